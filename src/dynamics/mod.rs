@@ -1,0 +1,1 @@
+//! Recursive Newton–Euler, mass matrix, gravity, forward dynamics.

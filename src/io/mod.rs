@@ -1,0 +1,1 @@
+//! File formats: TOML configs, CSV, URDF, SVG plots. Numerics never see these.

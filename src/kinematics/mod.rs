@@ -1,0 +1,1 @@
+//! DH links and chains, forward kinematics, Jacobians.

@@ -1,0 +1,16 @@
+//! biped-cosim: the models of seed 000 (biped gait, ZMP trunk motion, joint torques) and seed 001 (KUBIR-2 arm,
+//! ball-screw slider-crank joints, load torque, servo error), in SI units, with no FMI types and no `unsafe`.
+//!
+//! Module map (see `../shared/design.md`):
+//! - [`kinematics`]: DH links and chains, forward kinematics, Jacobians;
+//! - [`dynamics`]: recursive Newton–Euler, mass matrix, gravity, forward dynamics;
+//! - [`gait`]: seed 000;
+//! - [`arm`]: seed 001;
+//! - [`io`]: TOML configs, CSV, URDF, SVG plots.
+#![deny(unsafe_code)]
+
+pub mod arm;
+pub mod dynamics;
+pub mod gait;
+pub mod io;
+pub mod kinematics;
