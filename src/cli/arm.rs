@@ -10,3 +10,8 @@ pub struct Args {
 pub fn run(_a: Args) -> CliResult {
     Err(not_yet("arm"))
 }
+
+/// `biped-cosim urdf arm`.
+pub fn print_urdf() -> CliResult {
+    Err(not_yet("urdf arm"))
+}

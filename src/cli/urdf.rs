@@ -10,7 +10,7 @@ pub struct Args {
 pub fn run(a: Args) -> CliResult {
     match a.robot.as_str() {
         "biped" => Err(not_yet("urdf biped")),
-        "arm" => Err(not_yet("urdf arm")),
+        "arm" => super::arm::print_urdf(),
         other => Err(format!("unknown robot `{other}`: expected `biped` or `arm`").into()),
     }
 }
