@@ -1,1 +1,119 @@
-//! Recursive Newton–Euler, mass matrix, gravity, forward dynamics.
+//! Rigid-body dynamics of serial DH chains: recursive Newton–Euler inverse dynamics with a moving base and
+//! external wrenches, composite-rigid-body mass matrix, gravity vector, forward dynamics
+//! (Featherstone, *Rigid Body Dynamics Algorithms*, ch. 5–6; Spong, Hutchinson & Vidyasagar ch. 7).
+//!
+//! Everything is computed in the world frame: the forward pass propagates angular velocity and acceleration and
+//! the linear acceleration of each frame origin; the backward pass sums inertial wrenches about the world
+//! origin. The same per-body motion also serves the *base-side* recursion ([`ChainDynamics::joint_torques_from_base`])
+//! used for a leg whose foot wrench is known and whose hip wrench is not (seed 000 §4).
+//!
+//! [`tree`] is an independent floating-base implementation in spatial algebra (body coordinates), used to check
+//! this one and to compute whole-robot dynamics.
+
+mod chain;
+pub mod tree;
+
+pub use chain::{BaseMotion, ChainDynamics, ChainMotion};
+
+use nalgebra::{Matrix3, Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Mass properties of one rigid body.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass in the body's own frame (m).
+    pub com: Vector3<f64>,
+    /// Inertia tensor about the centre of mass, in the axes of the body's frame (kg·m²).
+    pub inertia: Matrix3<f64>,
+}
+
+impl Body {
+    /// A massless body.
+    pub const ZERO: Body = Body {
+        mass: 0.0,
+        com: Vector3::new(0.0, 0.0, 0.0),
+        inertia: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
+
+    /// Body with principal moments `j` along the frame's axes.
+    pub fn new(mass: f64, com: Vector3<f64>, j: Vector3<f64>) -> Self {
+        Self {
+            mass,
+            com,
+            inertia: Matrix3::from_diagonal(&j),
+        }
+    }
+}
+
+/// A force and a moment **about the world origin**, both in world coordinates (N, N·m).
+///
+/// Keeping every wrench about one point makes sums trivial; [`Wrench::moment_about`] moves it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Wrench {
+    /// Force (N).
+    pub force: Vector3<f64>,
+    /// Moment about the world origin (N·m).
+    pub moment: Vector3<f64>,
+}
+
+impl Wrench {
+    /// The zero wrench.
+    pub const ZERO: Wrench = Wrench {
+        force: Vector3::new(0.0, 0.0, 0.0),
+        moment: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// A force `force` acting at `point` plus a free moment `couple` (world frame).
+    pub fn at_point(force: Vector3<f64>, point: &Point3<f64>, couple: Vector3<f64>) -> Self {
+        Self {
+            force,
+            moment: point.coords.cross(&force) + couple,
+        }
+    }
+
+    /// Moment of this wrench about `p` (world frame).
+    #[inline]
+    pub fn moment_about(&self, p: &Point3<f64>) -> Vector3<f64> {
+        self.moment - p.coords.cross(&self.force)
+    }
+}
+
+impl std::ops::Add for Wrench {
+    type Output = Wrench;
+    fn add(self, o: Wrench) -> Wrench {
+        Wrench {
+            force: self.force + o.force,
+            moment: self.moment + o.moment,
+        }
+    }
+}
+
+impl std::ops::Sub for Wrench {
+    type Output = Wrench;
+    fn sub(self, o: Wrench) -> Wrench {
+        Wrench {
+            force: self.force - o.force,
+            moment: self.moment - o.moment,
+        }
+    }
+}
+
+impl std::ops::AddAssign for Wrench {
+    fn add_assign(&mut self, o: Wrench) {
+        self.force += o.force;
+        self.moment += o.moment;
+    }
+}
+
+impl std::ops::Neg for Wrench {
+    type Output = Wrench;
+    fn neg(self) -> Wrench {
+        Wrench {
+            force: -self.force,
+            moment: -self.moment,
+        }
+    }
+}

@@ -1,0 +1,73 @@
+use super::Pose;
+use nalgebra::{Matrix3, Rotation3, Translation3};
+use serde::{Deserialize, Serialize};
+
+/// One revolute joint in standard DH form: $A = R_z(q+\theta_0)\,T_z(d)\,T_x(a)\,R_x(\alpha)$. Lengths in m,
+/// angles in rad.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DhParam {
+    /// Link length along $x_i$ (m).
+    pub a: f64,
+    /// Link twist about $x_i$ (rad).
+    pub alpha: f64,
+    /// Link offset along $z_{i-1}$ (m).
+    pub d: f64,
+    /// Constant added to the joint variable: $\theta = q + \theta_0$ (rad).
+    #[serde(default)]
+    pub theta_offset: f64,
+}
+
+impl DhParam {
+    /// A revolute DH joint with no joint offset.
+    pub const fn new(a: f64, alpha: f64, d: f64) -> Self {
+        Self {
+            a,
+            alpha,
+            d,
+            theta_offset: 0.0,
+        }
+    }
+
+    /// ${}^{i-1}A_i(q)$: pose of frame $i$ in frame $i-1$.
+    #[inline]
+    pub fn transform(&self, q: f64) -> Pose {
+        let (st, ct) = (q + self.theta_offset).sin_cos();
+        let (sa, ca) = self.alpha.sin_cos();
+        let r = Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca);
+        Pose::from_parts(
+            Translation3::new(self.a * ct, self.a * st, self.d),
+            Rotation3::from_matrix_unchecked(r),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use nalgebra::{UnitQuaternion, Vector3};
+
+    #[test]
+    fn transform_equals_product_of_elementary_motions() {
+        let p = DhParam {
+            a: 0.3,
+            alpha: 0.7,
+            d: -0.2,
+            theta_offset: 0.1,
+        };
+        let q = 0.45;
+        let rz = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), q + 0.1);
+        let rx = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.7);
+        let expect = nalgebra::Isometry3::from_parts(Translation3::identity(), rz)
+            * nalgebra::Isometry3::translation(0.0, 0.0, -0.2)
+            * nalgebra::Isometry3::translation(0.3, 0.0, 0.0)
+            * nalgebra::Isometry3::from_parts(Translation3::identity(), rx);
+        let got = p.transform(q);
+        assert_relative_eq!(
+            got.to_homogeneous(),
+            expect.to_homogeneous(),
+            epsilon = 1e-14
+        );
+    }
+}
