@@ -10,6 +10,7 @@
 #![deny(unsafe_code)]
 
 pub mod arm;
+pub mod cosim;
 pub mod dynamics;
 pub mod gait;
 pub mod io;

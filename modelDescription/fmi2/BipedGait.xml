@@ -1,0 +1,575 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="BipedGait" guid="{0ba2be9a-8fac-954d-a9a3-055153e7c7d6}" description="Biped gait of seed 000 from ten walking parameters: leg and trunk joint motion and torques, ZMP, ground reactions, shoulder motion for the arms. INTERIM kinematics until src/gait lands." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BipedGait" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="0.017453292519943295"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="0.017453292519943295"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="0.017453292519943295"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: misuse of the API, invalid values, failed initialisation"/>
+    <Category name="logStatusWarning" description="Warnings: questionable values that the FMU accepts"/>
+    <Category name="logStatusDiscard" description="Steps that could not complete (Discard)"/>
+    <Category name="logStatusFatal" description="Fatal errors: internal failures (caught panics)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logEvents" description="Initialisation and step diagnostics (sub-step count)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="2.4" tolerance="0.000001" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="S_x" valueReference="1" description="Step length (Table 1/4); default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="S_theta" valueReference="2" description="Walking rotation angle per two-step cycle (not modelled by the interim plan); default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="H_a" valueReference="3" description="Hip lag displacement behind the feet midpoint; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="H_b" valueReference="4" description="Hip lateral displacement toward the supporting foot; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" start="-0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="H_theta" valueReference="5" description="Hip rotation angle toward the supporting foot; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="H_h" valueReference="6" description="Hip (trunk base TB) height during walking; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_d" valueReference="7" description="Departure angle of the foot; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" start="0.34907"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_p" valueReference="8" description="Contact angle of the foot; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" start="-0.17453"/>
+    </ScalarVariable>
+    <ScalarVariable name="g_theta" valueReference="9" description="Slope angle of the ground (not modelled by the interim plan); default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="S_h" valueReference="10" description="Maximum height of the swinging foot; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_d" valueReference="11" description="Duration of the depart phase; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_s" valueReference="12" description="Duration of the swing phase; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_p" valueReference="13" description="Duration of the place phase; default: seed 000 Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_steps" valueReference="14" description="Number of steps before standing still (ignored when continuous)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="continuous" valueReference="15" description="Walk continuously instead of n_steps steps" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="payload_expected" valueReference="16" description="Expected payload carried by the arms, added to the trunk mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_L.force.x" valueReference="17" description="External force on the trunk at the left shoulder (what the arm exerts), x in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_L.force.y" valueReference="18" description="External force on the trunk at the left shoulder (what the arm exerts), y in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_L.force.z" valueReference="19" description="External force on the trunk at the left shoulder (what the arm exerts), z in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_L.moment.x" valueReference="20" description="External moment on the trunk at the left shoulder (what the arm exerts), x in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_L.moment.y" valueReference="21" description="External moment on the trunk at the left shoulder (what the arm exerts), y in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_L.moment.z" valueReference="22" description="External moment on the trunk at the left shoulder (what the arm exerts), z in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_R.force.x" valueReference="23" description="External force on the trunk at the right shoulder (what the arm exerts), x in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_R.force.y" valueReference="24" description="External force on the trunk at the right shoulder (what the arm exerts), y in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_R.force.z" valueReference="25" description="External force on the trunk at the right shoulder (what the arm exerts), z in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_R.moment.x" valueReference="26" description="External moment on the trunk at the right shoulder (what the arm exerts), x in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_R.moment.y" valueReference="27" description="External moment on the trunk at the right shoulder (what the arm exerts), y in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_R.moment.z" valueReference="28" description="External moment on the trunk at the right shoulder (what the arm exerts), z in the trunk frame TB" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_L1" valueReference="29" description="Angle of joint L1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_L2" valueReference="30" description="Angle of joint L2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_L3" valueReference="31" description="Angle of joint L3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_L4" valueReference="32" description="Angle of joint L4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_L5" valueReference="33" description="Angle of joint L5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_L6" valueReference="34" description="Angle of joint L6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_R1" valueReference="35" description="Angle of joint R1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_R2" valueReference="36" description="Angle of joint R2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_R3" valueReference="37" description="Angle of joint R3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_R4" valueReference="38" description="Angle of joint R4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_R5" valueReference="39" description="Angle of joint R5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_R6" valueReference="40" description="Angle of joint R6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_T1" valueReference="41" description="Angle of joint T1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_T2" valueReference="42" description="Angle of joint T2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_L1" valueReference="43" description="Rate of joint L1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_L2" valueReference="44" description="Rate of joint L2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_L3" valueReference="45" description="Rate of joint L3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_L4" valueReference="46" description="Rate of joint L4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_L5" valueReference="47" description="Rate of joint L5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_L6" valueReference="48" description="Rate of joint L6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_R1" valueReference="49" description="Rate of joint R1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_R2" valueReference="50" description="Rate of joint R2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_R3" valueReference="51" description="Rate of joint R3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_R4" valueReference="52" description="Rate of joint R4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_R5" valueReference="53" description="Rate of joint R5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_R6" valueReference="54" description="Rate of joint R6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_T1" valueReference="55" description="Rate of joint T1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_T2" valueReference="56" description="Rate of joint T2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_L1" valueReference="57" description="Torque of joint L1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_L2" valueReference="58" description="Torque of joint L2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_L3" valueReference="59" description="Torque of joint L3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_L4" valueReference="60" description="Torque of joint L4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_L5" valueReference="61" description="Torque of joint L5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_L6" valueReference="62" description="Torque of joint L6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_R1" valueReference="63" description="Torque of joint R1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_R2" valueReference="64" description="Torque of joint R2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_R3" valueReference="65" description="Torque of joint R3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_R4" valueReference="66" description="Torque of joint R4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_R5" valueReference="67" description="Torque of joint R5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_R6" valueReference="68" description="Torque of joint R6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_T1" valueReference="69" description="Torque of joint T1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_T2" valueReference="70" description="Torque of joint T2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zmp.planned.x" valueReference="71" description="Planned ZMP, x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zmp.planned.y" valueReference="72" description="Planned ZMP, y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zmp.actual.x" valueReference="73" description="Actual ZMP with the shoulder wrenches, x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zmp.actual.y" valueReference="74" description="Actual ZMP with the shoulder wrenches, y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zmp.margin" valueReference="75" description="ZMP stability margin: signed distance of the actual ZMP to the support polygon edge (&gt; 0 inside)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="support_phase" valueReference="76" description="Supporting foot: 1 left, 2 right, 0 both (standing)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="step_phase" valueReference="77" description="Phase of the swinging foot: 1 depart, 2 swing, 3 place, 0 standing" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_L.x" valueReference="78" description="Pose of the left foot base frame: x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_L.y" valueReference="79" description="Pose of the left foot base frame: y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_L.z" valueReference="80" description="Pose of the left foot base frame: z in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_L.yaw" valueReference="81" description="Pose of the left foot base frame: yaw in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_L.pitch" valueReference="82" description="Pose of the left foot base frame: pitch in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_R.x" valueReference="83" description="Pose of the right foot base frame: x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_R.y" valueReference="84" description="Pose of the right foot base frame: y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_R.z" valueReference="85" description="Pose of the right foot base frame: z in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_R.yaw" valueReference="86" description="Pose of the right foot base frame: yaw in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="foot_R.pitch" valueReference="87" description="Pose of the right foot base frame: pitch in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip.x" valueReference="88" description="Pose of the trunk base frame TB (hip): x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip.y" valueReference="89" description="Pose of the trunk base frame TB (hip): y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip.z" valueReference="90" description="Pose of the trunk base frame TB (hip): z in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip.yaw" valueReference="91" description="Pose of the trunk base frame TB (hip): yaw in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_L.x" valueReference="92" description="Ground reaction on the left foot, x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_L.y" valueReference="93" description="Ground reaction on the left foot, y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_L.z" valueReference="94" description="Ground reaction on the left foot, z in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_R.x" valueReference="95" description="Ground reaction on the right foot, x in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_R.y" valueReference="96" description="Ground reaction on the right foot, y in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_R.z" valueReference="97" description="Ground reaction on the right foot, z in the inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.acc.x" valueReference="98" description="Linear acceleration (without gravity) of the left shoulder, x in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.acc.y" valueReference="99" description="Linear acceleration (without gravity) of the left shoulder, y in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.acc.z" valueReference="100" description="Linear acceleration (without gravity) of the left shoulder, z in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.omega.x" valueReference="101" description="Angular velocity of the left shoulder, x in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.omega.y" valueReference="102" description="Angular velocity of the left shoulder, y in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.omega.z" valueReference="103" description="Angular velocity of the left shoulder, z in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.alpha.x" valueReference="104" description="Angular acceleration of the left shoulder, x in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.alpha.y" valueReference="105" description="Angular acceleration of the left shoulder, y in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_L.alpha.z" valueReference="106" description="Angular acceleration of the left shoulder, z in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.acc.x" valueReference="107" description="Linear acceleration (without gravity) of the right shoulder, x in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.acc.y" valueReference="108" description="Linear acceleration (without gravity) of the right shoulder, y in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.acc.z" valueReference="109" description="Linear acceleration (without gravity) of the right shoulder, z in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.omega.x" valueReference="110" description="Angular velocity of the right shoulder, x in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.omega.y" valueReference="111" description="Angular velocity of the right shoulder, y in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.omega.z" valueReference="112" description="Angular velocity of the right shoulder, z in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.alpha.x" valueReference="113" description="Angular acceleration of the right shoulder, x in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.alpha.y" valueReference="114" description="Angular acceleration of the right shoulder, y in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="shoulder_R.alpha.z" valueReference="115" description="Angular acceleration of the right shoulder, z in the trunk frame TB (for KubirArm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="" dependenciesKind=""/>
+      <Unknown index="32" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="48" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="" dependenciesKind=""/>
+      <Unknown index="50" dependencies="" dependenciesKind=""/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="" dependenciesKind=""/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="57" dependencies="" dependenciesKind=""/>
+      <Unknown index="58" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

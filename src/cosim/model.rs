@@ -1,0 +1,435 @@
+//! The contract a model adapter fills, and the values store shared by all adapters.
+use super::error::CosimError;
+use super::state::{StateReader, StateWriter};
+use super::vars::{Causality, ModelInfo, VarType, Variability};
+use std::path::Path;
+use std::sync::Arc;
+
+/// Values of all variables of one instance, by type, indexed by [`super::Variable::index`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub ints: Vec<i32>,
+    pub bools: Vec<bool>,
+}
+
+impl Values {
+    /// Start values of the declarations (variables without a start value are 0 / false).
+    pub fn from_starts(info: &ModelInfo) -> Self {
+        let mut v = Values {
+            reals: vec![0.0; info.counts[0]],
+            ints: vec![0; info.counts[1]],
+            bools: vec![false; info.counts[2]],
+        };
+        for var in &info.variables {
+            let s = var.start.unwrap_or(0.0);
+            match var.ty {
+                VarType::Real => v.reals[var.index] = s,
+                VarType::Integer => v.ints[var.index] = s as i32,
+                VarType::Boolean => v.bools[var.index] = s != 0.0,
+            }
+        }
+        v
+    }
+}
+
+/// When a set happens, for the causality/variability rules of both standards.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetPhase {
+    /// After instantiate, before initialisation mode.
+    Instantiated,
+    /// In initialisation mode.
+    Initialization,
+    /// Between steps (step complete / step mode).
+    Stepping,
+}
+
+impl SetPhase {
+    fn describe(self) -> &'static str {
+        match self {
+            SetPhase::Instantiated => "after instantiation",
+            SetPhase::Initialization => "in initialization mode",
+            SetPhase::Stepping => "after initialization",
+        }
+    }
+}
+
+/// Result of a step that did not fail outright.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepOutcome {
+    /// Reached `t + h`.
+    Completed,
+}
+
+/// A co-simulation model behind an FMU. Implemented by the adapters; driven by the FMI layer.
+///
+/// Time bookkeeping (continuity of the communication point, h > 0) is done by [`Session`], not by the model.
+pub trait CosimModel: Send {
+    /// The declarations (shared, immutable).
+    fn info(&self) -> &Arc<ModelInfo>;
+    /// All variable values.
+    fn values(&self) -> &Values;
+    /// All variable values, mutable (the FMI layer writes inputs and parameters through [`Session`]).
+    fn values_mut(&mut self) -> &mut Values;
+    /// End of initialisation: parameters are final; compute the outputs at `t0`.
+    fn initialize(&mut self, t0: f64) -> Result<(), CosimError>;
+    /// Inputs changed at the current time: recompute the outputs that depend on them directly.
+    fn update_outputs(&mut self, t: f64);
+    /// Advance from `t` to `t + h` with internal sub-steps. On failure the model stays at the last completed
+    /// sub-step and reports its time in [`CosimError::StepFailed`].
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, CosimError>;
+    /// Internal state beyond the variable values (integrator states), written pointer-free.
+    fn save_internal(&self, w: &mut StateWriter);
+    /// Restores what [`CosimModel::save_internal`] wrote.
+    fn load_internal(&mut self, r: &mut StateReader) -> Result<(), CosimError>;
+    /// A hash of the robot data read from `resources/`, so a state is not restored over other data.
+    fn resource_hash(&self) -> u64;
+}
+
+/// The models this crate ships as FMUs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ModelKind {
+    /// Seed 000: gait, trunk motion, joint torques.
+    BipedGait,
+    /// Seed 001: one KUBIR-2 arm.
+    KubirArm,
+}
+
+impl ModelKind {
+    /// Every model, in packaging order.
+    pub const ALL: [ModelKind; 2] = [ModelKind::BipedGait, ModelKind::KubirArm];
+
+    /// The model identifier (binary and `.fmu` name).
+    pub fn identifier(self) -> &'static str {
+        match self {
+            ModelKind::BipedGait => "BipedGait",
+            ModelKind::KubirArm => "KubirArm",
+        }
+    }
+
+    /// The declarations of the model.
+    pub fn info(self) -> ModelInfo {
+        match self {
+            ModelKind::BipedGait => super::biped_gait::model_info(),
+            ModelKind::KubirArm => super::kubir_arm::model_info(),
+        }
+    }
+
+    /// The default robot TOML shipped in `resources/` (from the repository's data files).
+    pub fn default_resource(self) -> &'static str {
+        match self {
+            ModelKind::BipedGait => super::biped_gait::DEFAULT_RESOURCE,
+            ModelKind::KubirArm => super::kubir_arm::DEFAULT_RESOURCE,
+        }
+    }
+
+    /// Instantiates the model with the robot data from `resource_dir` (the FMU's `resources/`).
+    pub fn instantiate(
+        self,
+        info: Arc<ModelInfo>,
+        resource_dir: &Path,
+    ) -> Result<Box<dyn CosimModel>, CosimError> {
+        let path = resource_dir.join(info.resource_file);
+        let text =
+            std::fs::read_to_string(&path).map_err(|source| CosimError::ResourceMissing {
+                path: path.clone(),
+                source,
+            })?;
+        Ok(match self {
+            ModelKind::BipedGait => {
+                Box::new(super::biped_gait::BipedGait::new(info, &text, &path)?)
+            }
+            ModelKind::KubirArm => Box::new(super::kubir_arm::KubirArm::new(info, &text, &path)?),
+        })
+    }
+}
+
+/// Relative tolerance on the communication point: hosts accumulate `t += h` and jitter in the last bits.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// One model instance with its time, independent of the FMI version: get/set by value reference with the
+/// causality rules, the continuity check of the communication point, saved states.
+pub struct Session {
+    pub model: Box<dyn CosimModel>,
+    /// Current model time.
+    pub time: f64,
+    /// Time of the end of the last successful (sub-)step.
+    pub last_successful_time: f64,
+    /// Outputs need recomputing because inputs changed.
+    dirty: bool,
+}
+
+impl Session {
+    /// Wraps a freshly instantiated model at time 0.
+    pub fn new(model: Box<dyn CosimModel>) -> Self {
+        Session {
+            model,
+            time: 0.0,
+            last_successful_time: 0.0,
+            dirty: false,
+        }
+    }
+
+    /// The declarations.
+    pub fn info(&self) -> Arc<ModelInfo> {
+        self.model.info().clone()
+    }
+
+    fn check(&self, vr: u32, ty: VarType) -> Result<usize, CosimError> {
+        let info = self.model.info();
+        let (actual, index) = info.slot(vr).ok_or(CosimError::UnknownValueReference {
+            vr,
+            max: info.max_vr(),
+        })?;
+        if actual != ty {
+            return Err(CosimError::WrongType {
+                vr,
+                name: info.variables[vr as usize].name.clone(),
+                actual: actual.name(),
+                requested: ty.name(),
+            });
+        }
+        Ok(index)
+    }
+
+    fn check_settable(&self, vr: u32, phase: SetPhase) -> Result<(), CosimError> {
+        let v = &self.model.info().variables[vr as usize];
+        let ok = match (v.causality, v.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => phase != SetPhase::Stepping,
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(CosimError::NotSettable {
+                vr,
+                name: v.name.clone(),
+                causality: v.causality.as_str(),
+                variability: v.variability.as_str(),
+                when: phase.describe(),
+            })
+        }
+    }
+
+    fn refresh(&mut self) {
+        if self.dirty {
+            self.model.update_outputs(self.time);
+            self.dirty = false;
+        }
+    }
+
+    /// Reads reals (recomputing direct-feedthrough outputs first when inputs changed).
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CosimError> {
+        self.refresh();
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let i = self.check(*vr, VarType::Real)?;
+            *o = if *vr == 0 {
+                self.time
+            } else {
+                self.model.values().reals[i]
+            };
+        }
+        Ok(())
+    }
+
+    /// Reads integers.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CosimError> {
+        self.refresh();
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let i = self.check(*vr, VarType::Integer)?;
+            *o = self.model.values().ints[i];
+        }
+        Ok(())
+    }
+
+    /// Reads booleans.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), CosimError> {
+        self.refresh();
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let i = self.check(*vr, VarType::Boolean)?;
+            *o = self.model.values().bools[i];
+        }
+        Ok(())
+    }
+
+    /// Writes reals; all are checked before any is written, so a rejected call changes nothing.
+    pub fn set_real(
+        &mut self,
+        vrs: &[u32],
+        vals: &[f64],
+        phase: SetPhase,
+    ) -> Result<(), CosimError> {
+        for (vr, val) in vrs.iter().zip(vals) {
+            self.check(*vr, VarType::Real)?;
+            self.check_settable(*vr, phase)?;
+            let v = &self.model.info().variables[*vr as usize];
+            if !val.is_finite() {
+                return Err(CosimError::NonFinite {
+                    vr: *vr,
+                    name: v.name.clone(),
+                    value: *val,
+                });
+            }
+            check_range(v, *val)?;
+        }
+        for (vr, val) in vrs.iter().zip(vals) {
+            let i = self.check(*vr, VarType::Real)?;
+            self.model.values_mut().reals[i] = *val;
+        }
+        self.dirty |= phase == SetPhase::Stepping && !vrs.is_empty();
+        Ok(())
+    }
+
+    /// Writes integers.
+    pub fn set_integer(
+        &mut self,
+        vrs: &[u32],
+        vals: &[i32],
+        phase: SetPhase,
+    ) -> Result<(), CosimError> {
+        for (vr, val) in vrs.iter().zip(vals) {
+            self.check(*vr, VarType::Integer)?;
+            self.check_settable(*vr, phase)?;
+            check_range(&self.model.info().variables[*vr as usize], *val as f64)?;
+        }
+        for (vr, val) in vrs.iter().zip(vals) {
+            let i = self.check(*vr, VarType::Integer)?;
+            self.model.values_mut().ints[i] = *val;
+        }
+        self.dirty |= phase == SetPhase::Stepping && !vrs.is_empty();
+        Ok(())
+    }
+
+    /// Writes booleans.
+    pub fn set_boolean(
+        &mut self,
+        vrs: &[u32],
+        vals: &[bool],
+        phase: SetPhase,
+    ) -> Result<(), CosimError> {
+        for vr in vrs {
+            self.check(*vr, VarType::Boolean)?;
+            self.check_settable(*vr, phase)?;
+        }
+        for (vr, val) in vrs.iter().zip(vals) {
+            let i = self.check(*vr, VarType::Boolean)?;
+            self.model.values_mut().bools[i] = *val;
+        }
+        self.dirty |= phase == SetPhase::Stepping && !vrs.is_empty();
+        Ok(())
+    }
+
+    /// Sets the start time (setup experiment / enter initialisation mode).
+    pub fn set_start_time(&mut self, t0: f64) {
+        self.time = t0;
+        self.last_successful_time = t0;
+    }
+
+    /// End of initialisation mode.
+    pub fn initialize(&mut self) -> Result<(), CosimError> {
+        self.model.initialize(self.time)?;
+        self.dirty = false;
+        Ok(())
+    }
+
+    /// Checks the communication point against the model time (relative tolerance [`TIME_TOLERANCE`]).
+    pub fn check_step(&self, t: f64, h: f64) -> Result<(), String> {
+        if !(h > 0.0) || !h.is_finite() {
+            return Err(format!(
+                "communication step size h = {h} s must be > 0 and finite"
+            ));
+        }
+        if !t.is_finite() {
+            return Err(format!("communication point {t} s is not finite"));
+        }
+        let tol = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
+        if (t - self.time).abs() > tol {
+            return Err(format!(
+                "communication point {t} s differs from the FMU time {} s by {:e} s (tolerance {tol:e} s)",
+                self.time,
+                t - self.time
+            ));
+        }
+        Ok(())
+    }
+
+    /// One communication step from `t` (already checked with [`Session::check_step`]).
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, CosimError> {
+        self.refresh();
+        match self.model.do_step(t, h) {
+            Ok(o) => {
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                Ok(o)
+            }
+            Err(e) => {
+                if let CosimError::StepFailed {
+                    last_successful_time,
+                    ..
+                } = &e
+                {
+                    self.time = *last_successful_time;
+                    self.last_successful_time = *last_successful_time;
+                }
+                Err(e)
+            }
+        }
+    }
+
+    /// The complete state as versioned, pointer-free bytes.
+    pub fn save_state(&self) -> Vec<u8> {
+        let info = self.model.info();
+        let mut w = StateWriter::new(info.model_name, self.model.resource_hash());
+        w.f64(self.time);
+        w.f64(self.last_successful_time);
+        w.bool(self.dirty);
+        let v = self.model.values();
+        w.f64s(&v.reals);
+        w.i32s(&v.ints);
+        w.bools(&v.bools);
+        self.model.save_internal(&mut w);
+        w.finish()
+    }
+
+    /// Restores a state written by [`Session::save_state`] (possibly in another process).
+    pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), CosimError> {
+        let info = self.model.info().clone();
+        let mut r = StateReader::new(bytes, info.model_name, self.model.resource_hash())?;
+        let time = r.f64()?;
+        let lst = r.f64()?;
+        let dirty = r.bool()?;
+        let reals = r.f64s(info.counts[0])?;
+        let ints = r.i32s(info.counts[1])?;
+        let bools = r.bools(info.counts[2])?;
+        // Validate everything before touching the model: load into a copy first.
+        let backup = self.model.values().clone();
+        *self.model.values_mut() = Values { reals, ints, bools };
+        if let Err(e) = self.model.load_internal(&mut r).and_then(|_| r.end()) {
+            *self.model.values_mut() = backup;
+            return Err(e);
+        }
+        self.time = time;
+        self.last_successful_time = lst;
+        self.dirty = dirty;
+        Ok(())
+    }
+}
+
+fn check_range(v: &super::Variable, val: f64) -> Result<(), CosimError> {
+    let (min, max) = (
+        v.min.unwrap_or(f64::NEG_INFINITY),
+        v.max.unwrap_or(f64::INFINITY),
+    );
+    if val < min || val > max {
+        return Err(CosimError::OutOfRange {
+            vr: v.vr,
+            name: v.name.clone(),
+            value: val,
+            min,
+            max,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,199 @@
+//! Packaging of `.fmu` files: a zip with `modelDescription.xml`, the shared library under
+//! `binaries/<platform>/<modelIdentifier>.so`, the robot TOML under `resources/`, and `documentation/index.html`.
+//!
+//! One cdylib (`libbiped_cosim_fmu.so`) serves every model and both standards: it recognises the model by the
+//! GUID / instantiationToken at instantiation, so the same file is copied into every `.fmu`.
+use super::error::CosimError;
+use super::model::ModelKind;
+use super::vars::{Causality, ModelInfo, VarType};
+use super::{xml, FmiVersion};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// File name of the FMI cdylib built by `cargo build --release --workspace`.
+pub const CDYLIB_NAME: &str = "libbiped_cosim_fmu.so";
+
+/// Where the checked-in description of a model lives, relative to the repository root.
+pub fn description_path(kind: ModelKind, version: FmiVersion) -> PathBuf {
+    PathBuf::from("modelDescription")
+        .join(version.dir_name())
+        .join(format!("{}.xml", kind.identifier()))
+}
+
+/// Writes `modelDescription/<fmi2|fmi3>/<Model>.xml` for every model under `root`.
+pub fn write_descriptions(root: &Path) -> Result<Vec<PathBuf>, CosimError> {
+    let mut written = Vec::new();
+    for kind in ModelKind::ALL {
+        let info = kind.info();
+        for version in FmiVersion::ALL {
+            let path = root.join(description_path(kind, version));
+            let text = xml::model_description(&info, version)?;
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).map_err(|source| CosimError::Io {
+                    path: dir.into(),
+                    source,
+                })?;
+            }
+            std::fs::write(&path, text).map_err(|source| CosimError::Io {
+                path: path.clone(),
+                source,
+            })?;
+            written.push(path);
+        }
+    }
+    Ok(written)
+}
+
+/// Writes one `.fmu` to `path` with the cdylib bytes `lib`.
+pub fn write_fmu(
+    kind: ModelKind,
+    version: FmiVersion,
+    lib: &[u8],
+    path: &Path,
+) -> Result<(), CosimError> {
+    let info = kind.info();
+    let zerr = |e: zip::result::ZipError| CosimError::Zip {
+        path: path.into(),
+        message: e.to_string(),
+    };
+    let ioerr = |source: std::io::Error| CosimError::Io {
+        path: path.into(),
+        source,
+    };
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|source| CosimError::Io {
+            path: dir.into(),
+            source,
+        })?;
+    }
+    let file = std::fs::File::create(path).map_err(ioerr)?;
+    let mut z = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let bin_opts = opts.unix_permissions(0o755);
+    let id = kind.identifier();
+    let mut add =
+        |name: String, bytes: &[u8], o: zip::write::SimpleFileOptions| -> Result<(), CosimError> {
+            z.start_file(name, o).map_err(zerr)?;
+            z.write_all(bytes).map_err(ioerr)
+        };
+    add(
+        "modelDescription.xml".into(),
+        xml::model_description(&info, version)?.as_bytes(),
+        opts,
+    )?;
+    add(
+        format!("binaries/{}/{id}.so", version.platform_dir()),
+        lib,
+        bin_opts,
+    )?;
+    add(
+        format!("resources/{}", info.resource_file),
+        kind.default_resource().as_bytes(),
+        opts,
+    )?;
+    add(
+        "documentation/index.html".into(),
+        documentation(kind, &info, version).as_bytes(),
+        opts,
+    )?;
+    z.finish().map_err(zerr)?;
+    Ok(())
+}
+
+/// Writes `out/fmi2/<Model>.fmu` and `out/fmi3/<Model>.fmu` for every model, with the cdylib at `lib_path`.
+pub fn package_all(lib_path: &Path, out: &Path) -> Result<Vec<PathBuf>, CosimError> {
+    let lib = std::fs::read(lib_path).map_err(|source| CosimError::Io {
+        path: lib_path.into(),
+        source,
+    })?;
+    let mut written = Vec::new();
+    for version in FmiVersion::ALL {
+        for kind in ModelKind::ALL {
+            let path = out
+                .join(version.dir_name())
+                .join(format!("{}.fmu", kind.identifier()));
+            write_fmu(kind, version, &lib, &path)?;
+            written.push(path);
+        }
+    }
+    Ok(written)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Equations and notes of each model, as shown in its documentation.
+fn equations(kind: ModelKind) -> &'static str {
+    match kind {
+        ModelKind::BipedGait => {
+            "<p><b>Interim kinematics</b> (until the seed 000 gait model of <code>src/gait</code> is wired in):</p>
+<ul>
+<li>Steps of T1 = T_d + T_s + T_p, left support first; the supporting foot stays fixed; the swinging foot travels
+from max(0, (n&minus;1) S_x) to (n+1) S_x on the cycloid c(&sigma;) = &sigma; &minus; sin(2&pi;&sigma;)/(2&pi;)
+during the swing phase and rises S_h sin(&pi;&sigma;).</li>
+<li>Hip (TB): feet midpoint on c(t/T1) minus H_a, sway H_b sin(&pi;t/T1) and yaw H_&theta; sin(&pi;t/T1) toward the
+supporting foot, height H_h.</li>
+<li>Leg joints by geometric IK of thigh a2 and shank d4 (Table 2); trunk joints 0.</li>
+<li>Actual ZMP: moment balance of the total mass M lumped at TB and the shoulder wrenches (f, m):
+p_x = [c_x W_z &minus; c_z W_x + &Sigma;(r_x f_z &minus; r_z f_x) &minus; m_y] / (W_z + &Sigma; f_z), W = M (g &minus; a_c).</li>
+<li>Ground reaction F = &minus;(W + &Sigma; f) on the supporting foot; joint torques quasi-static.</li>
+</ul>"
+        }
+        ModelKind::KubirArm => {
+            "<p><b>Interim dynamics</b> (until the seed 001 arm model of <code>src/arm</code> is wired in):</p>
+<ul>
+<li>Standard DH of Table 3.1, A = Rz(&theta;) Tz(d) Tx(a) Rx(&alpha;).</li>
+<li>Per joint: J_i q&#776;_i = kp_i (q_set,i &minus; q_i) &minus; kd_i q&#775;_i + &tau;_load,i with
+&tau;_load = &Sigma;_k J_v,k(q)<sup>T</sup> m_k (g &minus; a_base), RK4 sub-steps &le; 0.25 ms.</li>
+<li>Ball screws (Table 4.1): stroke s = r q, force F = &tau;/r, motor torque &tau;_m = F l_b / (2&pi; &eta; A).</li>
+<li>Servo error (pulses) = (q_set &minus; q) / 2&pi; &middot; ppr &middot; motor revolutions per joint revolution.</li>
+<li>Deflection &delta; = c m_payload (g &minus; a_base), c from Table 5.3; shoulder reaction
+F = &Sigma; m_k (g &minus; a_base), M = &Sigma; p_k &times; m_k (g &minus; a_base).</li>
+</ul>"
+        }
+    }
+}
+
+/// `documentation/index.html`: variables with units, equations, an example.
+pub fn documentation(kind: ModelKind, info: &ModelInfo, version: FmiVersion) -> String {
+    let mut rows = String::new();
+    for v in &info.variables {
+        let start = match (v.causality, v.start, v.ty) {
+            (Causality::Output | Causality::Independent, _, _) | (_, None, _) => String::new(),
+            (_, Some(s), VarType::Boolean) => (s != 0.0).to_string(),
+            (_, Some(s), _) => s.to_string(),
+        };
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.vr,
+            esc(&v.name),
+            v.causality.as_str(),
+            v.ty.name(),
+            v.unit.unwrap_or(""),
+            v.display_unit.unwrap_or(""),
+            start,
+            esc(&v.description)
+        ));
+    }
+    let id = kind.identifier();
+    let dir = version.dir_name();
+    let example = match kind {
+        ModelKind::BipedGait => "import numpy as np\nfrom fmpy import simulate_fmu\nres = simulate_fmu('BipedGait.fmu', stop_time=2.4, output_interval=1e-3,\n                   start_values={'S_x': 0.3},\n                   output=['hip.x', 'zmp.actual.x', 'tau_L3', 'shoulder_L.acc.x'])\nprint(res['zmp.actual.x'][-1])",
+        ModelKind::KubirArm => "import numpy as np\nfrom fmpy import simulate_fmu\nsig = np.array([(0.0, 0.0, 0.0), (2.0, 0.3, 2.0)],\n               dtype=[('time', float), ('q_set[2]', float), ('payload.mass', float)])\nres = simulate_fmu('KubirArm.fmu', stop_time=2.0, output_interval=1e-3, input=sig,\n                   output=['q[2]', 'servo_error[2]', 'gripper.total.z', 'shoulder.force.z'])\nprint(res['q[2]'][-1])",
+    };
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id} ({dir})</title>\n<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head>\n<body>\n<h1>{id}</h1>\n<p>{}</p>\n<p>FMI {} Co-Simulation, generated by {}. Robot data: <code>resources/{}</code> (TOML; edit it to change the robot without rebuilding). SI units inside; angles are displayed in deg, deflections in mm.</p>\n<h2>Equations</h2>\n{}\n<h2>Variables</h2>\n<table><tr><th>vr</th><th>name</th><th>causality</th><th>type</th><th>unit</th><th>display</th><th>start</th><th>description</th></tr>\n{rows}</table>\n<h2>Example (FMPy)</h2>\n<pre>{}</pre>\n</body></html>\n",
+        esc(info.description),
+        if version == FmiVersion::Fmi2 { "2.0" } else { "3.0" },
+        xml::GENERATION_TOOL,
+        info.resource_file,
+        equations(kind),
+        esc(example)
+    )
+}
