@@ -22,6 +22,10 @@ pub struct BodyMotion {
     pub rotation: Matrix3<f64>,
     /// Origin of the body frame (m).
     pub origin: Point3<f64>,
+    /// Velocity of the body-frame origin (m/s).
+    pub v_origin: Vector3<f64>,
+    /// Acceleration of the body-frame origin (m/s²).
+    pub a_origin: Vector3<f64>,
     /// Centre of mass (m).
     pub com: Point3<f64>,
     /// Velocity of the centre of mass (m/s).
@@ -82,6 +86,8 @@ fn body_motion(
     BodyMotion {
         rotation,
         origin,
+        v_origin: *v_o,
+        a_origin: *a_o,
         com: origin + rc,
         v_com: v_o + w.cross(&rc),
         a_com: a_o + dw.cross(&rc) + w.cross(&w.cross(&rc)),
@@ -165,8 +171,10 @@ impl<const N: usize> ChainDynamics<N> {
     /// Torque about joint `i` (1-based) of a wrench acting on link `i`.
     #[inline]
     fn axis_torque(&self, m: &ChainMotion<N>, i: usize, w: &Wrench) -> f64 {
-        let (z, o) = self.chain.joint_axis(&m.frames, i);
-        z.dot(&w.moment_about(&o))
+        // frame i-1 as moved by the motion's own base pose (not necessarily `chain.base`)
+        let f = m.body(i - 1);
+        let z = f.rotation * Vector3::z();
+        z.dot(&w.moment_about(&f.origin))
     }
 
     /// Recursive Newton–Euler from the tip: joint torques for the given motion, gravity `gravity`

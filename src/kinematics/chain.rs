@@ -21,8 +21,13 @@ impl<const N: usize> Chain<N> {
 
     /// World poses of frames 1..N (index `i-1` holds frame `i`).
     pub fn forward(&self, q: &SVector<f64, N>) -> [Pose; N] {
+        self.forward_from(&self.base, q)
+    }
+
+    /// World poses of frames 1..N when frame 0 is at `base` instead of [`Chain::base`] (a moving base).
+    pub fn forward_from(&self, base: &Pose, q: &SVector<f64, N>) -> [Pose; N] {
         let mut frames = [Pose::identity(); N];
-        let mut t = self.base;
+        let mut t = *base;
         for i in 0..N {
             t *= self.joints[i].transform(q[i]);
             frames[i] = t;
