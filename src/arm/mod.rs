@@ -1,10 +1,23 @@
 //! Seed 001: the KUBIR-2 arm (Lim 2007) — a 5-DOF arm whose three pitch joints are ball-screw slider-cranks.
 //!
-//! This first increment holds the slider-crank joints ([`slider_crank`], eqs. (3.8)–(3.27)) and the error type;
-//! the arm model, dynamics, load torque and servo follow.
+//! What this module owns:
+//! - [`model`]: the immutable [`ArmModel`] (DH Table 3.1 with chosen lengths, link masses consistent with §4.1,
+//!   payload, ball-screw drives of Table 4.1, servo data), forward kinematics and Jacobians;
+//! - [`lagrange`]: `D(q)`, `C(q, q̇)`, `Φ(q)` by Euler–Lagrange through the link Jacobians (eqs. (3.6)–(3.7));
+//! - [`slider_crank`]: stroke `d(θ)`, `∂d/∂θ`, `∂²d/∂θ²`, the inverse, `q = 90° − α − θ`, force ↔ torque
+//!   (eqs. (3.8)–(3.27));
+//! - [`io`]: TOML arm data, CSV, URDF, SVG.
+//!
+//! Units are SI inside; mm, kgf, N·mm and encoder pulses appear only in [`io`] and the CLI.
+#![doc = "\n"]
 
 pub mod error;
+pub mod io;
+pub mod lagrange;
+pub mod model;
+pub mod params;
 pub mod slider_crank;
 
 pub use error::{ArmError, ArmResult};
+pub use model::{add_point_mass, ArmModel, LinkInertia, Matrix5, ScrewDrive, Vector5};
 pub use slider_crank::{ForceMapping, JointStroke, ScrewJoint, SliderCrank};

@@ -65,7 +65,7 @@ impl SliderCrank {
         let e1 = self.crank;
         let u = e1 * c_th - self.offset;
         let s = self.coupler * self.coupler - u * u;
-        if !(s > 0.0) {
+        if s.is_nan() || s <= 0.0 {
             return None;
         }
         let rs = s.sqrt();
@@ -96,7 +96,7 @@ impl SliderCrank {
             / (2.0 * e1);
         let rho = (self.offset * self.offset + d * d).sqrt();
         let arg = k / rho;
-        if !(arg.abs() <= 1.0) {
+        if arg.is_nan() || arg.abs() > 1.0 {
             return Err(arg);
         }
         let phi = d.atan2(self.offset);
