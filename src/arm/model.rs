@@ -441,4 +441,30 @@ impl ArmModel {
             )
             .expect("arm mass matrix is positive definite (every link has mass and inertia)")
     }
+
+    /// Inverse dynamics, mass matrix and gravity vector at each state `(q, q̇, q̈)` with `payload` (kg); every
+    /// state is checked (finite, inside the joint ranges, strokes inside the screws).
+    pub fn evaluate_states(
+        &self,
+        payload: f64,
+        states: &[(Vector5, Vector5, Vector5)],
+    ) -> ArmResult<Vec<(Vector5, Matrix5, Vector5)>> {
+        let dynm = self.dynamics(payload);
+        let g = self.gravity_vector();
+        let mut out = Vec::with_capacity(states.len());
+        for (q, qd, qdd) in states {
+            self.check_q(q)?;
+            self.strokes(q)?;
+            for i in 0..N {
+                finite(&format!("qd{}", i + 1), qd[i])?;
+                finite(&format!("qdd{}", i + 1), qdd[i])?;
+            }
+            out.push((
+                self.rnea(&dynm, q, qd, qdd),
+                dynm.mass_matrix(q),
+                dynm.gravity_torque(q, &g),
+            ));
+        }
+        Ok(out)
+    }
 }
