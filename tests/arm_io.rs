@@ -10,7 +10,7 @@ fn header() -> String {
 }
 
 fn row(q2_deg: f64) -> String {
-    let mut v = vec![0.0; 15];
+    let mut v = [0.0; 15];
     v[1] = q2_deg.to_radians();
     v[3] = 90f64.to_radians();
     v.iter()

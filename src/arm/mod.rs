@@ -6,6 +6,7 @@
 //! - [`lagrange`]: `D(q)`, `C(q, q̇)`, `Φ(q)` by Euler–Lagrange through the link Jacobians (eqs. (3.6)–(3.7));
 //! - [`slider_crank`]: stroke `d(θ)`, `∂d/∂θ`, `∂²d/∂θ²`, the inverse, `q = 90° − α − θ`, force ↔ torque
 //!   (eqs. (3.8)–(3.27));
+//! - [`screw_space`]: the dynamics in screw coordinates `H(d) d̈ + Q ḋ + h = F` (eq. (3.28), spec IN-A6);
 //! - [`io`]: TOML arm data, CSV, URDF, SVG.
 //!
 //! Units are SI inside; mm, kgf, N·mm and encoder pulses appear only in [`io`] and the CLI.
@@ -16,6 +17,7 @@ pub mod io;
 pub mod lagrange;
 pub mod model;
 pub mod params;
+pub mod screw_space;
 pub mod slider_crank;
 
 pub use error::{ArmError, ArmResult};
