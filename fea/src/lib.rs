@@ -1,2 +1,29 @@
-//! The structural check tool: beam and solid elements, assembly, solvers (filled by issue 4).
+//! The structural check tool: a compact linear-static finite-element module.
+//!
+//! - [`beam`]: 3D Timoshenko beam, sections;
+//! - [`solid`]: tet10 and hex20 solids;
+//! - [`model`]: nodes, elements, groups, supports, loads, rigid couplings, gravity;
+//! - [`assembly`]: DOF numbering (exact elimination of supports and couplings), sparsity pattern once,
+//!   parallel refill;
+//! - [`solver`]: sparse direct Cholesky (faer) and preconditioned CG, rigid-body-mode check;
+//! - [`analysis`]: one linear-static solve with displacements, reactions and von Mises stress;
+//! - [`generate`]: parametric meshes (bars, tubes);
+//! - [`io`]: TOML model files, Gmsh `.msh` 4.1, CSV, VTU, CalculiX `.inp`, SVG;
+//! - [`kubir2`]: the KUBIR-2 arm deflection study of seed 001 ch. 5 and the gripper compliance.
 #![deny(unsafe_code)]
+// Index loops mirror the element formulas (i, j, k over DOFs); `!(x > tol)` is deliberate: it also rejects NaN.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod analysis;
+pub mod assembly;
+pub mod beam;
+pub mod error;
+pub mod generate;
+pub mod io;
+pub mod kubir2;
+pub mod material;
+pub mod model;
+pub mod solid;
+pub mod solver;
+
+pub use error::{FeaError, Result};

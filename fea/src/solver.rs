@@ -1,0 +1,286 @@
+//! Linear solvers for the assembled stiffness: sparse direct Cholesky (faer, AMD fill-reducing ordering,
+//! symbolic and numeric phases separate) and a Jacobi-preconditioned conjugate gradient (parallel SpMV),
+//! plus the rigid-body-mode check that names free modes of an under-constrained model.
+use crate::assembly::DofMap;
+use crate::error::{FeaError, Result};
+use faer::linalg::solvers::SolveCore;
+use faer::sparse::linalg::LltError;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Side};
+use nalgebra::{DMatrix, SymmetricEigen, Vector3};
+use rayon::prelude::*;
+use sprs::CsMatI;
+
+/// Choice of solver.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverKind {
+    /// Direct below 300,000 equations, CG above.
+    #[default]
+    Auto,
+    Direct,
+    Cg,
+}
+
+/// Symbolic Cholesky of a pattern (reusable across refills).
+pub struct DirectSolver {
+    symbolic: faer::sparse::linalg::solvers::SymbolicLlt<u32>,
+}
+
+fn sym_ref(k: &CsMatI<f64, u32>) -> SymbolicSparseColMatRef<'_, u32> {
+    let n = k.rows();
+    // CSR of a symmetric matrix is its CSC.
+    SymbolicSparseColMatRef::new_checked(n, n, k.indptr().into_raw_storage(), None, k.indices())
+}
+
+impl DirectSolver {
+    /// Symbolic phase: AMD ordering and elimination tree of the pattern of `k`.
+    pub fn symbolic(k: &CsMatI<f64, u32>) -> Result<Self> {
+        let symbolic = faer::sparse::linalg::solvers::SymbolicLlt::try_new(sym_ref(k), Side::Lower)
+            .map_err(|e| FeaError::Factor(format!("{e:?}")))?;
+        Ok(DirectSolver { symbolic })
+    }
+
+    /// Numeric phase and solve for one or more right-hand sides (columns of `rhs`, in place).
+    pub fn solve(&self, k: &CsMatI<f64, u32>, dofs: &DofMap, rhs: &mut [Vec<f64>]) -> Result<()> {
+        let n = k.rows();
+        let mat = SparseColMatRef::new(sym_ref(k), k.data());
+        let llt = faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
+            self.symbolic.clone(),
+            mat,
+            Side::Lower,
+        )
+        .map_err(|e| match e {
+            LltError::Numeric(
+                faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index },
+            ) => {
+                let (node, dof) = if index < n {
+                    dofs.describe(index)
+                } else {
+                    (usize::MAX, "?")
+                };
+                FeaError::Singular {
+                    equation: index,
+                    n_eq: n,
+                    node,
+                    dof,
+                }
+            }
+            LltError::Generic(g) => FeaError::Factor(format!("{g:?}")),
+        })?;
+        for col in rhs.iter_mut() {
+            assert_eq!(col.len(), n, "rhs length: expected {n}, got {}", col.len());
+            let m = MatMut::from_column_major_slice_mut(col.as_mut_slice(), n, 1);
+            llt.solve_in_place_with_conj(Conj::No, m);
+        }
+        Ok(())
+    }
+}
+
+/// y = K x, parallel over rows.
+pub fn spmv(k: &CsMatI<f64, u32>, x: &[f64], y: &mut [f64]) {
+    let ip = k.indptr();
+    let ip = ip.raw_storage();
+    let (ind, val) = (k.indices(), k.data());
+    y.par_iter_mut()
+        .enumerate()
+        .with_min_len(1024)
+        .for_each(|(i, yi)| {
+            let (s, e) = (ip[i] as usize, ip[i + 1] as usize);
+            let mut acc = 0.0;
+            for p in s..e {
+                acc += val[p] * x[ind[p] as usize];
+            }
+            *yi = acc;
+        });
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.par_iter()
+        .zip(b)
+        .with_min_len(4096)
+        .map(|(x, y)| x * y)
+        .sum()
+}
+
+/// Jacobi-preconditioned conjugate gradient. `progress` gets (iteration, relative residual) every 100 steps.
+pub fn pcg(
+    k: &CsMatI<f64, u32>,
+    b: &[f64],
+    tol: f64,
+    max_iter: usize,
+    progress: &mut dyn FnMut(usize, f64),
+) -> Result<Vec<f64>> {
+    let n = b.len();
+    let mut diag = vec![1.0; n];
+    for (i, row) in k.outer_iterator().enumerate() {
+        if let Some(d) = row.get(i) {
+            if *d > 0.0 {
+                diag[i] = 1.0 / d;
+            }
+        }
+    }
+    let bn = dot(b, b).sqrt();
+    let mut x = vec![0.0; n];
+    if bn == 0.0 {
+        return Ok(x);
+    }
+    let mut r = b.to_vec();
+    let mut z: Vec<f64> = r.iter().zip(&diag).map(|(a, d)| a * d).collect();
+    let mut p = z.clone();
+    let mut q = vec![0.0; n];
+    let mut rz = dot(&r, &z);
+    let mut res = 1.0;
+    for it in 0..max_iter {
+        spmv(k, &p, &mut q);
+        let pq = dot(&p, &q);
+        if !(pq > 0.0) {
+            return Err(FeaError::NoConvergence {
+                iterations: it,
+                residual: res,
+                tolerance: tol,
+            });
+        }
+        let alpha = rz / pq;
+        x.par_iter_mut()
+            .zip(&p)
+            .for_each(|(xi, pi)| *xi += alpha * pi);
+        r.par_iter_mut()
+            .zip(&q)
+            .for_each(|(ri, qi)| *ri -= alpha * qi);
+        res = dot(&r, &r).sqrt() / bn;
+        if it.is_multiple_of(100) {
+            progress(it, res);
+        }
+        if res < tol {
+            return Ok(x);
+        }
+        z.par_iter_mut()
+            .zip(&r)
+            .zip(&diag)
+            .for_each(|((zi, ri), di)| *zi = ri * di);
+        let rz_new = dot(&r, &z);
+        let beta = rz_new / rz;
+        rz = rz_new;
+        p.par_iter_mut()
+            .zip(&z)
+            .for_each(|(pi, zi)| *pi = zi + beta * *pi);
+    }
+    Err(FeaError::NoConvergence {
+        iterations: max_iter,
+        residual: res,
+        tolerance: tol,
+    })
+}
+
+const MODE_NAMES: [&str; 6] = [
+    "translation x",
+    "translation y",
+    "translation z",
+    "rotation x",
+    "rotation y",
+    "rotation z",
+];
+
+/// Checks that no rigid-body motion of the whole model is left free by the supports. The six rigid modes
+/// (about the centroid of the active nodes) are restricted to the equations; a combination with
+/// energy $r^T K r$ below $10^{-9}$ of the mean stiffness times $r^T r$ is a free mode.
+pub fn check_rigid_modes(
+    k: &CsMatI<f64, u32>,
+    dofs: &DofMap,
+    nodes: &[Vector3<f64>],
+) -> Result<()> {
+    let n = dofs.n_eq();
+    let act: Vec<usize> = (0..nodes.len()).filter(|&i| dofs.active[i] > 0).collect();
+    let c = act.iter().map(|&i| nodes[i]).sum::<Vector3<f64>>() / act.len().max(1) as f64;
+    let mut size = 0.0f64;
+    for &i in &act {
+        size = size.max((nodes[i] - c).norm());
+    }
+    let size = size.max(1e-12);
+    let mut r = vec![vec![0.0; n]; 6];
+    for (e, &(node, d)) in dofs.eq_owner.iter().enumerate() {
+        let x = (nodes[node] - c) / size;
+        if d < 3 {
+            r[d][e] = 1.0;
+            // θ × x for unit θ along axis j: component d.
+            let ex = [Vector3::x(), Vector3::y(), Vector3::z()];
+            for j in 0..3 {
+                r[3 + j][e] = ex[j].cross(&x)[d];
+            }
+        } else {
+            // Rotation DOF: scaled so that rotation modes are dimensionless like translations.
+            r[d][e] = 1.0 / size;
+        }
+    }
+    let kr: Vec<Vec<f64>> = r
+        .iter()
+        .map(|v| {
+            let mut y = vec![0.0; n];
+            spmv(k, v, &mut y);
+            y
+        })
+        .collect();
+    let mut m = DMatrix::<f64>::zeros(6, 6);
+    let mut g = DMatrix::<f64>::zeros(6, 6);
+    for a in 0..6 {
+        for b in 0..6 {
+            m[(a, b)] = dot(&r[a], &kr[b]);
+            g[(a, b)] = dot(&r[a], &r[b]);
+        }
+    }
+    let kscale = {
+        let mut s = 0.0;
+        let mut cnt = 0usize;
+        for (i, row) in k.outer_iterator().enumerate() {
+            if dofs.eq_owner[i].1 < 3 {
+                s += row.get(i).copied().unwrap_or(0.0);
+                cnt += 1;
+            }
+        }
+        s / cnt.max(1) as f64
+    };
+    let ge = SymmetricEigen::new(g);
+    let gmax = ge.eigenvalues.max();
+    let keep: Vec<usize> = (0..6)
+        .filter(|&i| ge.eigenvalues[i] > 1e-12 * gmax)
+        .collect();
+    if keep.is_empty() {
+        return Ok(());
+    }
+    let mut q = DMatrix::<f64>::zeros(6, keep.len());
+    for (j, &i) in keep.iter().enumerate() {
+        q.set_column(j, &(ge.eigenvectors.column(i) / ge.eigenvalues[i].sqrt()));
+    }
+    let mr = q.transpose() * m * &q;
+    let me = SymmetricEigen::new(mr);
+    let mut free = Vec::new();
+    for i in 0..me.eigenvalues.len() {
+        if me.eigenvalues[i] < 1e-9 * kscale {
+            let v = &q * me.eigenvectors.column(i);
+            let v = &v / v.amax();
+            let parts: Vec<String> = (0..6)
+                .filter(|&j| v[j].abs() > 0.05)
+                .map(|j| {
+                    if (v[j].abs() - 1.0).abs() < 1e-6 {
+                        MODE_NAMES[j].to_string()
+                    } else {
+                        format!("{:.2}·{}", v[j], MODE_NAMES[j])
+                    }
+                })
+                .collect();
+            free.push(parts.join(" + "));
+        }
+    }
+    if free.is_empty() {
+        Ok(())
+    } else {
+        Err(FeaError::Unconstrained {
+            modes: format!(
+                "{} ({} of 6 rigid-body modes free; add supports)",
+                free.join("; "),
+                free.len()
+            ),
+        })
+    }
+}
