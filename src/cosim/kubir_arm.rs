@@ -480,19 +480,10 @@ impl KubirArm {
     }
 
     /// Joint accelerations of the interim servo dynamics.
-    fn qdd(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        q_set: &[f64; N],
-        kp: &[f64; N],
-        kd: &[f64; N],
-        m: &[f64; N],
-        g: V3,
-    ) -> [f64; N] {
-        let tau_load = load_torque(&self.data.geometry, q, m, g);
+    fn qdd(&self, q: &[f64; N], qd: &[f64; N], u: &Held) -> [f64; N] {
+        let tau_load = load_torque(&self.data.geometry, q, &u.m, u.g);
         std::array::from_fn(|i| {
-            (kp[i] * (q_set[i] - q[i]) - kd[i] * qd[i] + tau_load[i])
+            (u.kp[i] * (u.q_set[i] - q[i]) - u.kd[i] * qd[i] + tau_load[i])
                 / self.data.mass.joint_inertia[i]
         })
     }
@@ -565,6 +556,15 @@ impl KubirArm {
     }
 }
 
+/// Inputs and parameters held constant over one communication step.
+struct Held {
+    q_set: [f64; N],
+    kp: [f64; N],
+    kd: [f64; N],
+    m: [f64; N],
+    g: V3,
+}
+
 /// Generalised load torques `Σ_k J_v,kᵀ m_k g` of lumped masses at the distal origins (N·m).
 pub fn load_torque(geom: &Geometry, q: &[f64; N], m: &[f64; N], g: V3) -> [f64; N] {
     let (origins, axes) = fk(geom, q);
@@ -612,16 +612,18 @@ impl CosimModel for KubirArm {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, CosimError> {
         let v = self.vrs;
-        let q_set = v.q_set.map(|x| self.r(x));
-        let kp = v.kp.map(|x| self.r(x));
-        let kd = v.kd.map(|x| self.r(x));
-        let g = self.g_eff();
-        let m = self.masses();
+        let held = Held {
+            q_set: v.q_set.map(|x| self.r(x)),
+            kp: v.kp.map(|x| self.r(x)),
+            kd: v.kd.map(|x| self.r(x)),
+            m: self.masses(),
+            g: self.g_eff(),
+        };
         let n = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         for s in 0..n {
             let (q, qd) = (self.q, self.qd);
-            let f = |q: &[f64; N], qd: &[f64; N]| self.qdd(q, qd, &q_set, &kp, &kd, &m, g);
+            let f = |q: &[f64; N], qd: &[f64; N]| self.qdd(q, qd, &held);
             let add = |x: &[f64; N], dx: &[f64; N], c: f64| -> [f64; N] {
                 std::array::from_fn(|i| x[i] + c * dx[i])
             };

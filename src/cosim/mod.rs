@@ -14,6 +14,9 @@
 //!
 //! No FMI type appears here: the FMI layer maps the standard's calls onto [`model::CosimModel`].
 
+// Index loops mirror the component equations; `!(x > 0.0)` is meant to reject NaN as well.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod biped_gait;
 pub mod error;
 pub mod kubir_arm;

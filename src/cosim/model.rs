@@ -393,6 +393,16 @@ impl Session {
         w.finish()
     }
 
+    /// Checks that `bytes` is a state of this model and robot data (header and checksum), without loading it.
+    pub fn validate_state(&self, bytes: &[u8]) -> Result<(), CosimError> {
+        StateReader::new(
+            bytes,
+            self.model.info().model_name,
+            self.model.resource_hash(),
+        )
+        .map(|_| ())
+    }
+
     /// Restores a state written by [`Session::save_state`] (possibly in another process).
     pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), CosimError> {
         let info = self.model.info().clone();
