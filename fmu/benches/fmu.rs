@@ -1,0 +1,115 @@
+//! Cost of the FMI 2 C ABI from a native host: doStep at a 1 ms communication step (targets: BipedGait
+//! <= 10 us, KubirArm <= 20 us), one step with a set of the inputs and a get of all outputs, and
+//! instantiate + free (which includes hashing the model description to check the GUID).
+use biped_cosim::cosim::vars::Causality;
+use biped_cosim::cosim::{xml, FmiVersion, ModelKind};
+use biped_cosim_fmu::fmi2::*;
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::ffi::{c_char, c_void, CString};
+
+unsafe extern "C" fn quiet(
+    _: *mut c_void,
+    _: *const c_char,
+    _: i32,
+    _: *const c_char,
+    _: *const c_char,
+) {
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    // SAFETY: the logger is never called in these benchmarks (no errors, logging off); the fixed-argument
+    // form ignores the variadic part (x86-64 System V).
+    let logger = unsafe {
+        std::mem::transmute::<
+            unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char),
+            biped_cosim_fmu::core::Fmi2LoggerFn,
+        >(quiet)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+fn resources() -> std::path::PathBuf {
+    let dir = std::env::temp_dir()
+        .join(format!("biped-cosim-fmu-bench-{}", std::process::id()))
+        .join("resources");
+    std::fs::create_dir_all(&dir).unwrap();
+    for k in ModelKind::ALL {
+        std::fs::write(dir.join(k.info().resource_file), k.default_resource()).unwrap();
+    }
+    dir
+}
+
+fn bench(c: &mut Criterion) {
+    let res = resources();
+    let loc = CString::new(format!("file://{}", res.display())).unwrap();
+    let cbs = callbacks();
+    for kind in ModelKind::ALL {
+        let info = kind.info();
+        let guid = CString::new(xml::token(&info, FmiVersion::Fmi2).unwrap()).unwrap();
+        let name = CString::new(kind.identifier()).unwrap();
+        let outputs: Vec<u32> = info
+            .variables
+            .iter()
+            .filter(|v| {
+                v.causality == Causality::Output && v.ty == biped_cosim::cosim::VarType::Real
+            })
+            .map(|v| v.vr)
+            .collect();
+        let inputs: Vec<u32> = info
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| v.vr)
+            .collect();
+        // SAFETY: valid arguments; the instance is freed at the end of the block.
+        unsafe {
+            let inst = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), loc.as_ptr(), &cbs, 0, 0);
+            assert!(!inst.is_null());
+            assert_eq!(fmi2SetupExperiment(inst, 0, 0.0, 0.0, 0, 0.0), 0);
+            assert_eq!(fmi2EnterInitializationMode(inst), 0);
+            assert_eq!(fmi2ExitInitializationMode(inst), 0);
+            let h = 1e-3;
+            let mut t = 0.0;
+            c.bench_function(&format!("{}_doStep_1ms", kind.identifier()), |b| {
+                b.iter(|| {
+                    assert_eq!(fmi2DoStep(inst, t, h, 1), 0);
+                    t += h;
+                })
+            });
+            let mut out = vec![0.0; outputs.len()];
+            let vals: Vec<f64> = inputs.iter().map(|_| 0.0).collect();
+            c.bench_function(&format!("{}_set_doStep_get_1ms", kind.identifier()), |b| {
+                b.iter(|| {
+                    assert_eq!(
+                        fmi2SetReal(inst, inputs.as_ptr(), inputs.len(), vals.as_ptr()),
+                        0
+                    );
+                    assert_eq!(fmi2DoStep(inst, t, h, 1), 0);
+                    t += h;
+                    assert_eq!(
+                        fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()),
+                        0
+                    );
+                })
+            });
+            fmi2FreeInstance(inst);
+            c.bench_function(&format!("{}_instantiate_free", kind.identifier()), |b| {
+                b.iter(|| {
+                    let i =
+                        fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), loc.as_ptr(), &cbs, 0, 0);
+                    assert!(!i.is_null());
+                    fmi2FreeInstance(i);
+                })
+            });
+        }
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
