@@ -7,6 +7,10 @@
 //! - [`slider_crank`]: stroke `d(θ)`, `∂d/∂θ`, `∂²d/∂θ²`, the inverse, `q = 90° − α − θ`, force ↔ torque
 //!   (eqs. (3.8)–(3.27));
 //! - [`screw_space`]: the dynamics in screw coordinates `H(d) d̈ + Q ḋ + h = F` (eq. (3.28), spec IN-A6);
+//! - [`load_torque`]: motor load torque of the screw joints, static, dynamic and the thesis's lumped form
+//!   (eqs. (4.1)–(4.5), Table 4.1);
+//! - [`servo`]: encoder counts → joint error → gripper displacement, the Table 5.5 identification of the encoder
+//!   resolution and the servo gains, the payload → sag forward model;
 //! - [`io`]: TOML arm data, CSV, URDF, SVG.
 //!
 //! Units are SI inside; mm, kgf, N·mm and encoder pulses appear only in [`io`] and the CLI.
@@ -15,9 +19,11 @@
 pub mod error;
 pub mod io;
 pub mod lagrange;
+pub mod load_torque;
 pub mod model;
 pub mod params;
 pub mod screw_space;
+pub mod servo;
 pub mod slider_crank;
 
 pub use error::{ArmError, ArmResult};
