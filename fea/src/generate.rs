@@ -31,10 +31,8 @@ pub enum GenElement {
 }
 
 /// Generator parameters.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Generate {
-    #[serde(flatten)]
     pub shape: Shape,
     pub element: GenElement,
     /// Element divisions [x, y, z] (bar) or [axial, circumferential, wall] (tube).
@@ -76,7 +74,8 @@ pub fn add_solid(
             } => Vector3::new(x0 + u * length, (v - 0.5) * width, (w - 0.5) * height),
             Shape::Tube { length, d, t } => {
                 let r = d / 2.0 - t + w * t;
-                let th = 2.0 * std::f64::consts::PI * v;
+                // Angle decreasing with v keeps the (axial, circumferential, radial) mapping right-handed.
+                let th = -2.0 * std::f64::consts::PI * v;
                 Vector3::new(u * length, r * th.cos(), r * th.sin())
             }
         }

@@ -9,7 +9,7 @@ use std::fmt::Write;
 pub fn inp(m: &Model) -> Result<String> {
     let mut o = String::from("** written by biped-cosim fea (identical mesh for the CalculiX comparison)\n*NODE, NSET=NALL\n");
     for (i, p) in m.nodes.iter().enumerate() {
-        let _ = writeln!(o, "{},{:.15e},{:.15e},{:.15e}", i + 1, p.x, p.y, p.z);
+        let _ = writeln!(o, "{},{},{},{}", i + 1, p.x, p.y, p.z);
     }
     if m.gravity.is_some() {
         return Err(FeaError::Invalid(
@@ -80,7 +80,7 @@ pub fn inp(m: &Model) -> Result<String> {
     for (mi, (_, mat)) in m.materials.iter().enumerate() {
         let _ = writeln!(
             o,
-            "*MATERIAL, NAME=M{mi}\n*ELASTIC\n{:.15e},{:.15e}\n*DENSITY\n{:.15e}",
+            "*MATERIAL, NAME=M{mi}\n*ELASTIC\n{},{}\n*DENSITY\n{}",
             mat.e, mat.nu, mat.density
         );
     }
@@ -112,7 +112,7 @@ pub fn inp(m: &Model) -> Result<String> {
     for l in &m.loads {
         for d in 0..3 {
             if l.force[d] != 0.0 {
-                let _ = writeln!(o, "{},{},{:.15e}", l.node + 1, d + 1, l.force[d]);
+                let _ = writeln!(o, "{},{},{}", l.node + 1, d + 1, l.force[d]);
             }
         }
     }

@@ -15,8 +15,85 @@ use std::path::{Path, PathBuf};
 #[serde(deny_unknown_fields)]
 struct MeshSpec {
     file: Option<PathBuf>,
-    generate: Option<Generate>,
+    generate: Option<GenerateSpec>,
     material: String,
+}
+
+/// Flat form of [`Generate`] for TOML (`shape = "bar" | "tube"`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GenerateSpec {
+    shape: String,
+    element: crate::generate::GenElement,
+    divisions: [usize; 3],
+    length: f64,
+    width: Option<f64>,
+    height: Option<f64>,
+    d: Option<f64>,
+    t: Option<f64>,
+}
+
+impl GenerateSpec {
+    fn to_generate(&self) -> Result<Generate> {
+        let need = |v: Option<f64>, n: &str| -> Result<f64> {
+            match v {
+                Some(x) if x.is_finite() && x > 0.0 => Ok(x),
+                Some(x) => Err(FeaError::Invalid(format!(
+                    "generate.{n} = {x} must be positive"
+                ))),
+                None => Err(FeaError::Invalid(format!(
+                    "generate shape `{}` needs `{n}`",
+                    self.shape
+                ))),
+            }
+        };
+        if !(self.length.is_finite() && self.length > 0.0) {
+            return Err(FeaError::Invalid(format!(
+                "generate.length = {} must be positive",
+                self.length
+            )));
+        }
+        let shape = match self.shape.as_str() {
+            "bar" => crate::generate::Shape::Bar {
+                length: self.length,
+                width: need(self.width, "width")?,
+                height: need(self.height, "height")?,
+                x0: 0.0,
+            },
+            "tube" => {
+                let (d, t) = (need(self.d, "d")?, need(self.t, "t")?);
+                if 2.0 * t >= d {
+                    return Err(FeaError::Invalid(format!(
+                        "tube wall t = {t} m must be below the radius {} m",
+                        d / 2.0
+                    )));
+                }
+                if self.divisions[1] < 3 {
+                    return Err(FeaError::Invalid(format!(
+                        "a tube needs at least 3 circumferential divisions, got {}",
+                        self.divisions[1]
+                    )));
+                }
+                crate::generate::Shape::Tube {
+                    length: self.length,
+                    d,
+                    t,
+                }
+            }
+            s => {
+                return Err(FeaError::UnknownName {
+                    what: "generator shape",
+                    name: s.to_string(),
+                    known: "bar, tube".into(),
+                })
+            }
+        };
+        Ok(Generate {
+            shape,
+            element: self.element,
+            divisions: self.divisions,
+        })
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -227,6 +304,7 @@ pub fn read(path: &Path) -> Result<ModelFile> {
                 }
             }
             (None, Some(g)) => {
+                let g = &g.to_generate()?;
                 if g.divisions.contains(&0) {
                     return Err(FeaError::Invalid(format!(
                         "generator divisions {:?} must be positive",
