@@ -1,0 +1,67 @@
+//! The checked-in modelDescription/ files are the ones the Rust declarations generate. Regenerate with
+//! `biped-cosim fmu --write-descriptions` (or run this test with UPDATE_DESCRIPTIONS=1).
+use biped_cosim::cosim::{package, xml, FmiVersion, ModelKind};
+use std::path::Path;
+
+#[test]
+fn checked_in_model_descriptions_match_the_declarations() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if std::env::var_os("UPDATE_DESCRIPTIONS").is_some() {
+        package::write_descriptions(root).unwrap();
+    }
+    let mut drift = Vec::new();
+    for kind in ModelKind::ALL {
+        let info = kind.info();
+        for v in FmiVersion::ALL {
+            let path = root.join(package::description_path(kind, v));
+            let generated = xml::model_description(&info, v).unwrap();
+            match std::fs::read_to_string(&path) {
+                Ok(on_disk) if on_disk == generated => {}
+                Ok(_) => drift.push(format!("{} differs from the declarations", path.display())),
+                Err(e) => drift.push(format!("{}: {e}", path.display())),
+            }
+        }
+    }
+    assert!(
+        drift.is_empty(),
+        "{}\nregenerate with `target/release/biped-cosim fmu --write-descriptions` or UPDATE_DESCRIPTIONS=1",
+        drift.join("\n")
+    );
+}
+
+#[test]
+fn tokens_differ_between_models_and_standards_and_follow_the_content() {
+    let mut tokens = std::collections::HashSet::new();
+    for kind in ModelKind::ALL {
+        for v in FmiVersion::ALL {
+            assert!(tokens.insert(xml::token(&kind.info(), v).unwrap()));
+        }
+    }
+    let mut info = ModelKind::KubirArm.info();
+    let before = xml::token(&info, FmiVersion::Fmi2).unwrap();
+    info.variables[1].description.push('.');
+    assert_ne!(
+        xml::token(&info, FmiVersion::Fmi2).unwrap(),
+        before,
+        "any change of a declaration changes the GUID"
+    );
+}
+
+#[test]
+fn angles_display_in_degrees_deflections_in_millimetres_and_every_variable_is_described() {
+    for kind in ModelKind::ALL {
+        let info = kind.info();
+        for v in &info.variables {
+            assert!(!v.description.is_empty(), "{} has no description", v.name);
+            if v.ty == biped_cosim::cosim::VarType::Real {
+                assert!(v.unit.is_some(), "{} has no unit", v.name);
+            }
+            if v.unit == Some("rad") {
+                assert_eq!(v.display_unit, Some("deg"), "{}", v.name);
+            }
+            if v.name.contains("deflection") || v.name.contains("stroke") {
+                assert_eq!(v.display_unit, Some("mm"), "{}", v.name);
+            }
+        }
+    }
+}
