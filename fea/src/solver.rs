@@ -254,23 +254,63 @@ pub fn check_rigid_modes(
     }
     let mr = q.transpose() * m * &q;
     let me = SymmetricEigen::new(mr);
-    let mut free = Vec::new();
-    for i in 0..me.eigenvalues.len() {
-        if me.eigenvalues[i] < 1e-9 * kscale {
-            let v = &q * me.eigenvectors.column(i);
-            let v = &v / v.amax();
-            let parts: Vec<String> = (0..6)
-                .filter(|&j| v[j].abs() > 0.05)
-                .map(|j| {
-                    if (v[j].abs() - 1.0).abs() < 1e-6 {
-                        MODE_NAMES[j].to_string()
-                    } else {
-                        format!("{:.2}·{}", v[j], MODE_NAMES[j])
-                    }
+    // Null space of the reduced energy, in the original six-mode coordinates.
+    let null: Vec<nalgebra::DVector<f64>> = (0..me.eigenvalues.len())
+        .filter(|&i| me.eigenvalues[i] < 1e-9 * kscale)
+        .map(|i| &q * me.eigenvectors.column(i))
+        .collect();
+    // Canonical basis (reduced row echelon form), so that e.g. {ty, tz, rx} prints as those three.
+    let mut rows = DMatrix::<f64>::zeros(null.len(), 6);
+    for (i, v) in null.iter().enumerate() {
+        rows.set_row(i, &v.transpose());
+    }
+    let mut lead = 0;
+    for r in 0..rows.nrows() {
+        while lead < 6 {
+            let piv = (r..rows.nrows())
+                .max_by(|&a, &b| {
+                    rows[(a, lead)]
+                        .abs()
+                        .partial_cmp(&rows[(b, lead)].abs())
+                        .unwrap()
                 })
-                .collect();
-            free.push(parts.join(" + "));
+                .unwrap();
+            if rows[(piv, lead)].abs() > 1e-6 * rows.amax() {
+                rows.swap_rows(r, piv);
+                break;
+            }
+            lead += 1;
         }
+        if lead == 6 {
+            break;
+        }
+        let p = rows[(r, lead)];
+        for c in 0..6 {
+            rows[(r, c)] /= p;
+        }
+        for o in 0..rows.nrows() {
+            if o != r {
+                let f = rows[(o, lead)];
+                for c in 0..6 {
+                    rows[(o, c)] -= f * rows[(r, c)];
+                }
+            }
+        }
+        lead += 1;
+    }
+    let mut free = Vec::new();
+    for r in 0..rows.nrows() {
+        let parts: Vec<String> = (0..6)
+            .filter(|&j| rows[(r, j)].abs() > 0.05)
+            .map(|j| {
+                if (rows[(r, j)] - 1.0).abs() < 1e-6 {
+                    MODE_NAMES[j].to_string()
+                } else {
+                    format!("{:.2}·{}", rows[(r, j)], MODE_NAMES[j])
+                }
+            })
+            .collect();
+        free.push(parts.join(" + "));
     }
     if free.is_empty() {
         Ok(())
