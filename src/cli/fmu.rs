@@ -1,13 +1,15 @@
 //! `biped-cosim fmu --out DIR`: packages the FMI 2 and FMI 3 Co-Simulation FMUs of BipedGait and KubirArm;
-//! `biped-cosim fmu --write-descriptions` regenerates the checked-in `modelDescription/` files.
+//! `biped-cosim fmu --write-descriptions` regenerates the checked-in `modelDescription/` files;
+//! `biped-cosim fmu --reference MODEL ...` writes the library's own computation of a case as CSV (what host
+//! tests compare an FMU run against).
 use super::CliResult;
-use biped_cosim::cosim::package;
+use biped_cosim::cosim::{package, reference, ModelKind};
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Output directory: writes DIR/fmi2/<Model>.fmu and DIR/fmi3/<Model>.fmu.
-    #[arg(long, required_unless_present = "write_descriptions")]
+    #[arg(long, required_unless_present_any = ["write_descriptions", "reference"])]
     pub out: Option<PathBuf>,
     /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
     #[arg(long)]
@@ -18,6 +20,46 @@ pub struct Args {
     /// Repository root for --write-descriptions.
     #[arg(long, default_value = ".")]
     pub root: PathBuf,
+    /// Run the library's own computation of MODEL (BipedGait or KubirArm) and write it to --csv.
+    #[arg(long, value_parser = parse_model, requires = "csv")]
+    pub reference: Option<ModelKind>,
+    /// Stop time of --reference (s).
+    #[arg(long, default_value_t = 1.0)]
+    pub stop_time: f64,
+    /// Communication interval of --reference (s).
+    #[arg(long, default_value_t = 1e-3)]
+    pub interval: f64,
+    /// Start value NAME=VALUE of a parameter or input for --reference (repeatable).
+    #[arg(long = "start", value_parser = parse_start)]
+    pub starts: Vec<(String, f64)>,
+    /// Input signals for --reference: CSV with a time column, then one column per input, linear in between.
+    #[arg(long)]
+    pub input_csv: Option<PathBuf>,
+    /// Robot-data directory for --reference (default: the data the FMUs ship in resources/).
+    #[arg(long)]
+    pub resources: Option<PathBuf>,
+    /// Output CSV of --reference.
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+}
+
+fn parse_model(s: &str) -> Result<ModelKind, String> {
+    ModelKind::ALL
+        .into_iter()
+        .find(|k| k.identifier() == s)
+        .ok_or_else(|| format!("unknown model {s:?}: BipedGait or KubirArm"))
+}
+
+fn parse_start(s: &str) -> Result<(String, f64), String> {
+    let (n, v) = s
+        .split_once('=')
+        .ok_or_else(|| format!("expected NAME=VALUE, got {s:?}"))?;
+    let v = match v.trim() {
+        "true" => 1.0,
+        "false" => 0.0,
+        x => x.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))?,
+    };
+    Ok((n.trim().to_string(), v))
 }
 
 pub fn run(a: Args) -> CliResult {
@@ -25,6 +67,28 @@ pub fn run(a: Args) -> CliResult {
         for p in package::write_descriptions(&a.root)? {
             println!("wrote {}", p.display());
         }
+    }
+    if let (Some(kind), Some(csv)) = (a.reference, &a.csv) {
+        let signals = match &a.input_csv {
+            Some(p) => reference::Signals::parse_csv(
+                &std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?,
+            )?,
+            None => reference::Signals::default(),
+        };
+        let tmp;
+        let res = match &a.resources {
+            Some(r) => r.clone(),
+            None => {
+                tmp = std::env::temp_dir()
+                    .join(format!("biped-cosim-reference-{}", std::process::id()));
+                std::fs::create_dir_all(&tmp)?;
+                std::fs::write(tmp.join(kind.info().resource_file), kind.default_resource())?;
+                tmp.clone()
+            }
+        };
+        let traj = reference::run(kind, &res, &a.starts, &signals, a.stop_time, a.interval)?;
+        std::fs::write(csv, traj.to_csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
+        println!("wrote {} ({} samples)", csv.display(), traj.rows.len());
     }
     let Some(out) = a.out else { return Ok(()) };
     let lib = match a.lib {

@@ -22,6 +22,7 @@ pub mod error;
 pub mod kubir_arm;
 pub mod model;
 pub mod package;
+pub mod reference;
 pub mod state;
 pub mod vars;
 pub mod xml;
