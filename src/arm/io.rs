@@ -457,3 +457,28 @@ pub fn svg_line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series])
     s.push_str("</svg>\n");
     s
 }
+
+/// Rows of Table 5.5 from its CSV (columns `load_kg, wrist_pulse, elbow_pulse, shoulder_pulse,
+/// gripper_displacement_mm`); mm converted to m.
+pub fn servo_rows_from_table(t: &Table, file: &str) -> ArmResult<Vec<super::servo::ServoRow>> {
+    let load = t.column("load_kg", file)?;
+    let w = t.column("wrist_pulse", file)?;
+    let e = t.column("elbow_pulse", file)?;
+    let s = t.column("shoulder_pulse", file)?;
+    let d = t.column("gripper_displacement_mm", file)?;
+    Ok((0..load.len())
+        .map(|i| super::servo::ServoRow {
+            load: load[i],
+            counts: [s[i], e[i], w[i]],
+            displacement: d[i] * 1e-3,
+        })
+        .collect())
+}
+
+/// `(load_kg, displacement_mm)` columns of Tables 5.3 / 5.4.
+pub fn deflection_from_table(t: &Table, file: &str) -> ArmResult<(Vec<f64>, Vec<f64>)> {
+    Ok((
+        t.column("load_kg", file)?,
+        t.column("displacement_mm", file)?,
+    ))
+}

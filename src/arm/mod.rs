@@ -11,6 +11,7 @@
 //!   (eqs. (4.1)–(4.5), Table 4.1);
 //! - [`servo`]: encoder counts → joint error → gripper displacement, the Table 5.5 identification of the encoder
 //!   resolution and the servo gains, the payload → sag forward model;
+//! - [`sim`]: the servo-driven arm stepped in time ([`sim::ArmSim`]), the model behind the `KubirArm` FMU;
 //! - [`io`]: TOML arm data, CSV, URDF, SVG.
 //!
 //! Units are SI inside; mm, kgf, N·mm and encoder pulses appear only in [`io`] and the CLI.
@@ -24,6 +25,7 @@ pub mod model;
 pub mod params;
 pub mod screw_space;
 pub mod servo;
+pub mod sim;
 pub mod slider_crank;
 
 pub use error::{ArmError, ArmResult};

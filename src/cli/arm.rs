@@ -1,7 +1,7 @@
 //! `biped-cosim arm ...` (seed 001): dynamics of given states, load-torque study, servo-error study; and the
 //! arm's URDF for `biped-cosim urdf arm`. Numerics live in `biped_cosim::arm`; this file only parses arguments
 //! and writes files.
-use super::{not_yet, CliResult};
+use super::CliResult;
 use biped_cosim::arm::io as aio;
 use biped_cosim::arm::ArmModel;
 use std::path::{Path, PathBuf};
@@ -280,6 +280,210 @@ fn run_load_torque(m: &ArmModel, out: &Path) -> CliResult {
     Ok(())
 }
 
-fn run_servo(_m: &ArmModel, _out: &Path) -> CliResult {
-    Err(not_yet("arm servo"))
+/// Seed 001 Tables 5.3–5.5 as printed (copies of `../shared/spec/arm_table5_*.csv`, origin in their first line).
+const TABLE5_3: &str = include_str!("../../tests/fixtures/arm_table5_3_fem_deflection.csv");
+const TABLE5_4: &str = include_str!("../../tests/fixtures/arm_table5_4_measured_deflection.csv");
+const TABLE5_5: &str = include_str!("../../tests/fixtures/arm_table5_5_servo_correction.csv");
+
+fn run_servo(m: &ArmModel, out: &Path) -> CliResult {
+    use biped_cosim::arm::servo::{fit_encoder_resolution, fit_servo_gain, payload_sag};
+    let rows = aio::servo_rows_from_table(&aio::parse_csv(TABLE5_5, "Table 5.5")?, "Table 5.5")?;
+    let (l3, fem) =
+        aio::deflection_from_table(&aio::parse_csv(TABLE5_3, "Table 5.3")?, "Table 5.3")?;
+    let (l4, meas) =
+        aio::deflection_from_table(&aio::parse_csv(TABLE5_4, "Table 5.4")?, "Table 5.4")?;
+    let q0 = m.test_posture;
+    let res = fit_encoder_resolution(m, &q0, &rows)?;
+    let gains = fit_servo_gain(m, &q0, &rows, res.counts_per_rev)?;
+    // 1. identification table
+    let mut files: Vec<(PathBuf, String)> = Vec::new();
+    let h: Vec<String> = [
+        "load_kg",
+        "shoulder_counts",
+        "elbow_counts",
+        "wrist_counts",
+        "table_displacement_mm",
+        "model_displacement_mm",
+        "residual_mm",
+        "model_shoulder_counts",
+        "model_elbow_counts",
+        "model_wrist_counts",
+        "forward_sag_mm",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut r = Vec::new();
+    for (n, row) in rows.iter().enumerate() {
+        let (_, _, sag) = payload_sag(m, &q0, row.load, &gains.gain, res.counts_per_rev)?;
+        r.push(vec![
+            row.load,
+            row.counts[0],
+            row.counts[1],
+            row.counts[2],
+            row.displacement * 1e3,
+            res.predicted[n] * 1e3,
+            res.residual[n] * 1e3,
+            gains.predicted[n][0],
+            gains.predicted[n][1],
+            gains.predicted[n][2],
+            sag * 1e3,
+        ]);
+    }
+    files.push((out.join("servo_table5_5_fit.csv"), aio::csv_text(&h, &r)));
+    // 2. identified parameters
+    let mut txt = String::from("parameter,value,unit\n");
+    txt += &format!("encoder_counts_per_rev,{},counts/rev\n", res.counts_per_rev);
+    txt += &format!(
+        "encoder_counts_per_rev_linear_estimate,{},counts/rev\n",
+        res.linear_estimate
+    );
+    txt += &format!("displacement_fit_rms,{},mm\n", res.rms * 1e3);
+    txt += &format!("displacement_fit_max_abs,{},mm\n", res.max_abs * 1e3);
+    for (k, n) in ["shoulder", "elbow", "wrist"].iter().enumerate() {
+        txt += &format!("{n}_servo_gain,{},N mm/count\n", gains.gain[k] * 1e3);
+        txt += &format!("{n}_joint_stiffness,{},N m/rad\n", gains.joint_stiffness[k]);
+        txt += &format!("{n}_count_fit_rms,{},counts\n", gains.rms[k]);
+        txt += &format!("{n}_count_fit_rel_rms,{},-\n", gains.rel_rms[k]);
+    }
+    files.push((out.join("servo_fit.csv"), txt));
+    // 3. Table 5.4 − 5.5 − 5.3 residuals as printed
+    let rh: Vec<String> = [
+        "load_kg",
+        "measured_mm",
+        "servo_mm",
+        "measured_minus_servo_mm",
+        "fem_mm",
+        "residual_mm",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut rr = Vec::new();
+    for (n, row) in rows.iter().enumerate() {
+        if l3.get(n) != Some(&row.load) || l4.get(n) != Some(&row.load) {
+            return Err(format!("Tables 5.3-5.5: load column mismatch at row {}", n + 1).into());
+        }
+        let s = row.displacement * 1e3;
+        rr.push(vec![
+            row.load,
+            meas[n],
+            s,
+            meas[n] - s,
+            fem[n],
+            meas[n] - s - fem[n],
+        ]);
+    }
+    files.push((
+        out.join("table5_4_minus_5_5_minus_5_3.csv"),
+        aio::csv_text(&rh, &rr),
+    ));
+    // 4. forward model: sag versus payload 0..12 kg
+    let fh: Vec<String> = [
+        "load_kg",
+        "shoulder_counts",
+        "elbow_counts",
+        "wrist_counts",
+        "dq2_deg",
+        "dq3_deg",
+        "dq4_deg",
+        "sag_mm",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut fr = Vec::new();
+    let mut sag_pts = Vec::new();
+    for j in 0..=24 {
+        let load = 0.5 * j as f64;
+        let (c, dq, sag) = payload_sag(m, &q0, load, &gains.gain, res.counts_per_rev)?;
+        fr.push(vec![
+            load,
+            c[0],
+            c[1],
+            c[2],
+            dq[1].to_degrees(),
+            dq[2].to_degrees(),
+            dq[3].to_degrees(),
+            sag * 1e3,
+        ]);
+        sag_pts.push((load, sag * 1e3));
+    }
+    files.push((
+        out.join("servo_sag_vs_payload.csv"),
+        aio::csv_text(&fh, &fr),
+    ));
+    let table_pts: Vec<(f64, f64)> = rows
+        .iter()
+        .map(|r| (r.load, r.displacement * 1e3))
+        .collect();
+    let fit_pts: Vec<(f64, f64)> = rows
+        .iter()
+        .zip(&res.predicted)
+        .map(|(r, p)| (r.load, p * 1e3))
+        .collect();
+    let meas_pts: Vec<(f64, f64)> = l4.iter().zip(&meas).map(|(a, b)| (*a, *b)).collect();
+    let fem_pts: Vec<(f64, f64)> = l3.iter().zip(&fem).map(|(a, b)| (*a, *b)).collect();
+    let corr_pts: Vec<(f64, f64)> = rr.iter().map(|r| (r[0], r[3])).collect();
+    files.push((
+        out.join("servo_displacement.svg"),
+        aio::svg_line_plot(
+            "gripper displacement vs payload (seed 001 Tables 5.3-5.5, cf. Fig. 5.3)",
+            "payload (kg)",
+            "displacement (mm)",
+            &[
+                aio::Series {
+                    label: "Table 5.4 measured",
+                    points: &meas_pts,
+                    color: "#d62728",
+                    dashed: false,
+                },
+                aio::Series {
+                    label: "Table 5.3 FEM",
+                    points: &fem_pts,
+                    color: "#1f77b4",
+                    dashed: false,
+                },
+                aio::Series {
+                    label: "Table 5.4 - Table 5.5",
+                    points: &corr_pts,
+                    color: "#17becf",
+                    dashed: true,
+                },
+                aio::Series {
+                    label: "Table 5.5 servo part",
+                    points: &table_pts,
+                    color: "#2ca02c",
+                    dashed: false,
+                },
+                aio::Series {
+                    label: "model: Table 5.5 counts through the kinematics",
+                    points: &fit_pts,
+                    color: "#000000",
+                    dashed: true,
+                },
+                aio::Series {
+                    label: "model: forward sag (identified servo gains)",
+                    points: &sag_pts,
+                    color: "#ff7f0e",
+                    dashed: true,
+                },
+            ],
+        ),
+    ));
+    for (p, t) in &files {
+        aio::write_text(p, t)?;
+    }
+    eprintln!(
+        "encoder resolution {:.1} counts/rev (linear estimate {:.1}); Table 5.5 displacement fit RMS {:.4} mm, max {:.4} mm",
+        res.counts_per_rev, res.linear_estimate, res.rms * 1e3, res.max_abs * 1e3
+    );
+    for (k, n) in ["shoulder", "elbow", "wrist"].iter().enumerate() {
+        eprintln!(
+            "{n:8}: servo gain {:.5} N mm/count, joint stiffness {:.0} N m/rad, count fit RMS {:.1} counts ({:.1} %)",
+            gains.gain[k] * 1e3, gains.joint_stiffness[k], gains.rms[k], 100.0 * gains.rel_rms[k]
+        );
+    }
+    eprintln!("arm servo: {} files in {}", files.len(), out.display());
+    Ok(())
 }
