@@ -97,19 +97,52 @@ pub fn solve_cases(
     let t1 = Instant::now();
     let n = asm.dofs.n_eq();
     let kind = match opts.solver {
-        SolverKind::Auto if n > 300_000 => SolverKind::Cg,
+        // Measured on this 2-core machine (README): the two-level CG overtakes the direct solver at about
+        // 50,000 equations of a hex20 solid and needs a fraction of its memory.
+        SolverKind::Auto if n > 50_000 => SolverKind::Cg,
         SolverKind::Auto => SolverKind::Direct,
         k => k,
     };
     match kind {
         SolverKind::Cg => {
+            let tp = Instant::now();
+            let pre = crate::solver::TwoLevel::new(&asm.k, &asm.dofs, &m.nodes, 100)?;
+            if opts.verbose {
+                eprintln!(
+                    "fea: two-level preconditioner, coarse size {}, set up in {:.2} s",
+                    pre.coarse_size(),
+                    tp.elapsed().as_secs_f64()
+                );
+            }
+            for (i, b) in rhs.iter_mut().enumerate() {
+                let verbose = opts.verbose;
+                let mut prog = |it: usize, r: f64| {
+                    if verbose {
+                        eprintln!(
+                            "fea: CG load case {i}: iteration {it}, relative residual {r:.3e}"
+                        );
+                    }
+                };
+                let (x, its) = crate::solver::pcg_two_level(
+                    &asm.k,
+                    b,
+                    &pre,
+                    opts.cg_tol,
+                    opts.cg_max_iter,
+                    &mut prog,
+                )?;
+                if opts.verbose {
+                    eprintln!("fea: CG load case {i}: converged in {its} iterations");
+                }
+                *b = x;
+            }
+        }
+        SolverKind::JacobiCg => {
             for (i, b) in rhs.iter_mut().enumerate() {
                 let verbose = opts.verbose;
                 let mut prog = |it: usize, r: f64| {
                     if verbose && it.is_multiple_of(500) {
-                        eprintln!(
-                            "fea: CG load case {i}: iteration {it}, relative residual {r:.3e}"
-                        );
+                        eprintln!("fea: Jacobi-CG load case {i}: iteration {it}, relative residual {r:.3e}");
                     }
                 };
                 *b = pcg(&asm.k, b, opts.cg_tol, opts.cg_max_iter, &mut prog)?;

@@ -15,11 +15,14 @@ use sprs::CsMatI;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SolverKind {
-    /// Direct below 300,000 equations, CG above.
+    /// Direct up to 50,000 equations, two-level CG above.
     #[default]
     Auto,
     Direct,
+    /// CG with the two-level (rigid-body-mode aggregation) preconditioner.
     Cg,
+    /// CG with the diagonal (Jacobi) preconditioner only.
+    JacobiCg,
 }
 
 /// Symbolic Cholesky of a pattern (reusable across refills).
@@ -323,4 +326,275 @@ pub fn check_rigid_modes(
             ),
         })
     }
+}
+
+/// Two-level preconditioner for CG: damped-Jacobi smoothing and a coarse correction on the rigid-body modes
+/// of geometric node aggregates (unsmoothed aggregation with six modes per aggregate, the coarse space of
+/// smoothed-aggregation AMG without the prolongator smoothing), coarse matrix $P^T K P$ factored by Cholesky.
+/// Symmetric V(ν,ν) cycle, so CG stays valid.
+pub struct TwoLevel {
+    diag_inv: Vec<f64>,
+    omega: f64,
+    sweeps: usize,
+    p: CsMatI<f64, u32>,
+    pt: CsMatI<f64, u32>,
+    ac: CsMatI<f64, u32>,
+    coarse: DirectSolver,
+    coarse_dofs: DofMap,
+}
+
+impl TwoLevel {
+    /// Builds the preconditioner; `nodes_per_aggregate` sets the coarsening (about 100 is good for hex20).
+    pub fn new(
+        k: &CsMatI<f64, u32>,
+        dofs: &DofMap,
+        nodes: &[Vector3<f64>],
+        nodes_per_aggregate: usize,
+    ) -> Result<Self> {
+        let n = k.rows();
+        let mut diag_inv = vec![1.0; n];
+        for (i, row) in k.outer_iterator().enumerate() {
+            if let Some(d) = row.get(i) {
+                if *d > 0.0 {
+                    diag_inv[i] = 1.0 / d;
+                }
+            }
+        }
+        // Geometric aggregates: cubic cells of the bounding box with about `nodes_per_aggregate` nodes each.
+        let act: Vec<usize> = {
+            let mut v: Vec<usize> = dofs.eq_owner.iter().map(|e| e.0).collect();
+            v.dedup();
+            v.sort_unstable();
+            v.dedup();
+            v
+        };
+        let (mut lo, mut hi) = (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        );
+        for &i in &act {
+            lo = lo.inf(&nodes[i]);
+            hi = hi.sup(&nodes[i]);
+        }
+        let ext = (hi - lo).map(|v| v.max(1e-12));
+        let n_agg = (act.len() / nodes_per_aggregate.max(1)).max(1) as f64;
+        let mut cell = (ext.x * ext.y * ext.z / n_agg).cbrt();
+        // Thin directions: never more cells than the extent allows.
+        cell = cell.max(1e-12);
+        let dims = ext.map(|e| ((e / cell).ceil() as usize).max(1));
+        let cell_of = |p: &Vector3<f64>| -> usize {
+            let c = (p - lo).component_div(&ext);
+            let ix = ((c.x * dims.x as f64) as usize).min(dims.x - 1);
+            let iy = ((c.y * dims.y as f64) as usize).min(dims.y - 1);
+            let iz = ((c.z * dims.z as f64) as usize).min(dims.z - 1);
+            (ix * dims.y + iy) * dims.z + iz
+        };
+        let mut agg_nodes: std::collections::HashMap<usize, Vec<usize>> =
+            std::collections::HashMap::new();
+        for &i in &act {
+            agg_nodes.entry(cell_of(&nodes[i])).or_default().push(i);
+        }
+        let mut node_col: Vec<(usize, bool)> = vec![(usize::MAX, false); nodes.len()];
+        let mut centres: Vec<Vector3<f64>> = Vec::new();
+        let mut keys: Vec<usize> = agg_nodes.keys().copied().collect();
+        keys.sort_unstable();
+        for key in keys {
+            let ns = &agg_nodes[&key];
+            let a = centres.len();
+            centres.push(ns.iter().map(|&i| nodes[i]).sum::<Vector3<f64>>() / ns.len() as f64);
+            for &i in ns {
+                node_col[i] = (a, ns.len() >= 4);
+            }
+        }
+        let scale = cell;
+        let mut tri = sprs::TriMatI::<f64, u32>::new((n, 6 * centres.len()));
+        for (e, &(node, d)) in dofs.eq_owner.iter().enumerate() {
+            let (a, rot) = node_col[node];
+            if d < 3 {
+                tri.add_triplet(e, 6 * a + d, 1.0);
+                if rot {
+                    let x = (nodes[node] - centres[a]) / scale;
+                    let ex = [Vector3::x(), Vector3::y(), Vector3::z()];
+                    for j in 0..3 {
+                        let v = ex[j].cross(&x)[d];
+                        if v != 0.0 {
+                            tri.add_triplet(e, 6 * a + 3 + j, v);
+                        }
+                    }
+                }
+            } else if rot {
+                tri.add_triplet(e, 6 * a + d, 1.0 / scale);
+            }
+        }
+        let p_full: CsMatI<f64, u32> = tri.to_csc();
+        // Drop empty columns (modes an aggregate cannot carry).
+        let keep: Vec<usize> = (0..p_full.cols())
+            .filter(|&c| p_full.outer_view(c).map(|v| v.nnz() > 0).unwrap_or(false))
+            .collect();
+        let mut tri2 = sprs::TriMatI::<f64, u32>::new((n, keep.len()));
+        for (newc, &c) in keep.iter().enumerate() {
+            if let Some(col) = p_full.outer_view(c) {
+                for (r, v) in col.iter() {
+                    tri2.add_triplet(r, newc, *v);
+                }
+            }
+        }
+        let p: CsMatI<f64, u32> = tri2.to_csr();
+        let pt: CsMatI<f64, u32> = p.transpose_view().to_csr();
+        let kp: CsMatI<f64, u32> = (k * &p).to_csr();
+        let ac: CsMatI<f64, u32> = (&pt * &kp).to_csr();
+        let nc = ac.rows();
+        // Pseudo DOF map for error messages of the coarse factorisation.
+        let coarse_dofs = DofMap {
+            node: Vec::new(),
+            eq_owner: (0..nc).map(|i| (i / 6, i % 6)).collect(),
+            active: Vec::new(),
+        };
+        let coarse = DirectSolver::symbolic(&ac)?;
+        // Damping from a power-iteration estimate of λmax(D⁻¹K).
+        let mut v: Vec<f64> = (0..n)
+            .map(|i| 1.0 + ((i * 7919) % 13) as f64 / 13.0)
+            .collect();
+        let mut w = vec![0.0; n];
+        let mut lam = 1.0;
+        for _ in 0..20 {
+            spmv(k, &v, &mut w);
+            for i in 0..n {
+                w[i] *= diag_inv[i];
+            }
+            let nw = dot(&w, &w).sqrt();
+            let nv = dot(&v, &v).sqrt();
+            lam = nw / nv;
+            for i in 0..n {
+                v[i] = w[i] / nw;
+            }
+        }
+        let omega = 1.0 / (1.1 * lam);
+        Ok(TwoLevel {
+            diag_inv,
+            omega,
+            sweeps: 1,
+            p,
+            pt,
+            ac,
+            coarse,
+            coarse_dofs,
+        })
+    }
+
+    /// Coarse size.
+    pub fn coarse_size(&self) -> usize {
+        self.ac.rows()
+    }
+
+    fn factor(&self) -> Result<faer::sparse::linalg::solvers::Llt<u32, f64>> {
+        let mat = SparseColMatRef::new(sym_ref(&self.ac), self.ac.data());
+        faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
+            self.coarse.symbolic.clone(),
+            mat,
+            Side::Lower,
+        )
+        .map_err(|e| {
+            FeaError::Factor(format!(
+                "coarse level of the two-level preconditioner: {e:?}"
+            ))
+        })
+    }
+}
+
+/// CG preconditioned by [`TwoLevel`]. Falls back to an error if the coarse matrix cannot be factored.
+pub fn pcg_two_level(
+    k: &CsMatI<f64, u32>,
+    b: &[f64],
+    pre: &TwoLevel,
+    tol: f64,
+    max_iter: usize,
+    progress: &mut dyn FnMut(usize, f64),
+) -> Result<(Vec<f64>, usize)> {
+    let _ = &pre.coarse_dofs;
+    let n = b.len();
+    let llt = pre.factor()?;
+    let nc = pre.ac.rows();
+    let mut tmp = vec![0.0; n];
+    let mut rc = vec![0.0; nc];
+    let mut apply = |r: &[f64], z: &mut [f64]| {
+        // Pre-smoothing from z = 0.
+        z.iter_mut().for_each(|v| *v = 0.0);
+        for _ in 0..pre.sweeps {
+            spmv(k, z, &mut tmp);
+            z.par_iter_mut()
+                .zip(&tmp)
+                .zip(r)
+                .zip(&pre.diag_inv)
+                .for_each(|(((zi, ti), ri), di)| *zi += pre.omega * di * (ri - ti));
+        }
+        // Coarse correction.
+        spmv(k, z, &mut tmp);
+        let res: Vec<f64> = r.iter().zip(&tmp).map(|(a, b)| a - b).collect();
+        spmv(&pre.pt, &res, &mut rc);
+        llt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rc.as_mut_slice(), nc, 1),
+        );
+        spmv(&pre.p, &rc, &mut tmp);
+        z.par_iter_mut().zip(&tmp).for_each(|(zi, ti)| *zi += ti);
+        // Post-smoothing.
+        for _ in 0..pre.sweeps {
+            spmv(k, z, &mut tmp);
+            z.par_iter_mut()
+                .zip(&tmp)
+                .zip(r)
+                .zip(&pre.diag_inv)
+                .for_each(|(((zi, ti), ri), di)| *zi += pre.omega * di * (ri - ti));
+        }
+    };
+    let bn = dot(b, b).sqrt();
+    let mut x = vec![0.0; n];
+    if bn == 0.0 {
+        return Ok((x, 0));
+    }
+    let mut r = b.to_vec();
+    let mut z = vec![0.0; n];
+    apply(&r, &mut z);
+    let mut p = z.clone();
+    let mut q = vec![0.0; n];
+    let mut rz = dot(&r, &z);
+    let mut res = 1.0;
+    for it in 0..max_iter {
+        spmv(k, &p, &mut q);
+        let pq = dot(&p, &q);
+        if !(pq > 0.0) {
+            return Err(FeaError::NoConvergence {
+                iterations: it,
+                residual: res,
+                tolerance: tol,
+            });
+        }
+        let alpha = rz / pq;
+        x.par_iter_mut()
+            .zip(&p)
+            .for_each(|(xi, pi)| *xi += alpha * pi);
+        r.par_iter_mut()
+            .zip(&q)
+            .for_each(|(ri, qi)| *ri -= alpha * qi);
+        res = dot(&r, &r).sqrt() / bn;
+        if it.is_multiple_of(10) {
+            progress(it, res);
+        }
+        if res < tol {
+            return Ok((x, it + 1));
+        }
+        apply(&r, &mut z);
+        let rz_new = dot(&r, &z);
+        let beta = rz_new / rz;
+        rz = rz_new;
+        p.par_iter_mut()
+            .zip(&z)
+            .for_each(|(pi, zi)| *pi = zi + beta * *pi);
+    }
+    Err(FeaError::NoConvergence {
+        iterations: max_iter,
+        residual: res,
+        tolerance: tol,
+    })
 }

@@ -172,40 +172,76 @@ fn under_constrained_model_names_the_free_rigid_modes() {
 
 #[test]
 fn cg_matches_direct_and_reports_non_convergence() {
+    use fea::solver::SolverKind;
     let m = bar(GenElement::Hex20);
     let d = solve(
         &m,
         &Options {
-            solver: fea::solver::SolverKind::Direct,
-            ..Options::default()
-        },
-    )
-    .unwrap();
-    let c = solve(
-        &m,
-        &Options {
-            solver: fea::solver::SolverKind::Cg,
-            cg_tol: 1e-12,
+            solver: SolverKind::Direct,
             ..Options::default()
         },
     )
     .unwrap();
     let tip = m.group("tip").unwrap();
-    let (a, b) = (d.mean_translation(tip).z, c.mean_translation(tip).z);
-    assert!((a / b - 1.0).abs() < 1e-8, "direct {a} vs cg {b}");
-    let e = solve(
-        &m,
+    for kind in [SolverKind::Cg, SolverKind::JacobiCg] {
+        let c = solve(
+            &m,
+            &Options {
+                solver: kind,
+                cg_tol: 1e-12,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        let (a, b) = (d.mean_translation(tip).z, c.mean_translation(tip).z);
+        assert!((a / b - 1.0).abs() < 1e-8, "{kind:?}: direct {a} vs cg {b}");
+        let e = solve(
+            &m,
+            &Options {
+                solver: kind,
+                cg_tol: 1e-12,
+                cg_max_iter: 2,
+                ..Options::default()
+            },
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, FeaError::NoConvergence { iterations: 2, .. }),
+            "{e}"
+        );
+    }
+    // Beams, rotations and rigid couplings (the KUBIR-2 arm) through the two-level CG.
+    let g = fea::kubir2::Geometry::read(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/kubir2_structure.toml"),
+    )
+    .unwrap();
+    let mut arm = g.build().unwrap();
+    arm.model.loads.push(fea::model::PointLoad {
+        node: arm.gripper,
+        force: Vector3::new(0.0, 0.0, -98.0),
+        moment: Vector3::zeros(),
+    });
+    let d = solve(
+        &arm.model,
         &Options {
-            solver: fea::solver::SolverKind::Cg,
-            cg_tol: 1e-12,
-            cg_max_iter: 3,
+            solver: SolverKind::Direct,
             ..Options::default()
         },
     )
-    .unwrap_err();
+    .unwrap();
+    let c = solve(
+        &arm.model,
+        &Options {
+            solver: SolverKind::Cg,
+            cg_tol: 1e-12,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    let (a, b) = (d.u[arm.gripper][2], c.u[arm.gripper][2]);
     assert!(
-        matches!(e, FeaError::NoConvergence { iterations: 3, .. }),
-        "{e}"
+        (a / b - 1.0).abs() < 1e-7,
+        "arm: direct {a} vs two-level cg {b}"
     );
 }
 
