@@ -57,13 +57,9 @@ fn holding_the_payload_droops_like_the_identified_servo_model() {
     );
     // linear model vs the nonlinear equilibrium (stiffness and gravity at the drooped posture): a few per cent
     assert!((sim_sag / sag - 1.0).abs() < 0.05);
-    for k in 0..3 {
+    for (k, c) in counts.iter().enumerate() {
         let dc = (o10.servo_error_counts[k] - o0.servo_error_counts[k]).abs();
-        assert!(
-            (dc / counts[k] - 1.0).abs() < 0.05,
-            "joint {k}: {dc} vs {}",
-            counts[k]
-        );
+        assert!((dc / c - 1.0).abs() < 0.05, "joint {k}: {dc} vs {c}");
     }
     assert!(o10.torque_ratio[..3].iter().all(|r| *r < 1.0));
 }

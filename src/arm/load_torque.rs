@@ -182,6 +182,7 @@ pub fn range_sweep(
 }
 
 /// Largest ratio to the rated torque of each screw joint over `samples`: (static, dynamic, lumped).
+#[allow(clippy::needless_range_loop)]
 pub fn max_ratios(samples: &[LoadSample]) -> [[f64; 3]; 3] {
     let mut r = [[0.0f64; 3]; 3];
     for s in samples {

@@ -90,6 +90,9 @@ fn motor_damping(model: &ArmModel, payload: f64) -> ArmResult<[f64; 3]> {
     Ok(b)
 }
 
+/// Drive torques, strokes, servo errors (counts), motor torques (N·m), screw forces (N).
+type DriveOut = (Vector5, [JointStroke; 3], [f64; 3], [f64; 3], [f64; 3]);
+
 /// The servo-driven arm. Owns its model; no allocation per step.
 #[derive(Debug, Clone)]
 pub struct ArmSim {
@@ -176,7 +179,7 @@ impl ArmSim {
         qd: &Vector5,
         q_set: &Vector5,
         set_strokes: &[f64; 3],
-    ) -> ArmResult<(Vector5, [JointStroke; 3], [f64; 3], [f64; 3], [f64; 3])> {
+    ) -> ArmResult<DriveOut> {
         let st = self.strokes_in_screw(q)?;
         let mut tau = Vector5::zeros();
         let (mut err, mut tm, mut force) = ([0.0; 3], [0.0; 3], [0.0; 3]);
