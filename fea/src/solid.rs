@@ -260,6 +260,9 @@ pub fn check_geometry(kind: SolidKind, coords: &[Vector3<f64>], element: usize) 
 }
 
 /// Element stiffness (3n × 3n, DOF order x1 y1 z1 x2 ...). Geometry must have been checked.
+///
+/// Isotropic closed form of $B^T D B$ per node pair (no zero-heavy B product):
+/// $K_{ab,ij} = \int \lambda\,N_{a,i}N_{b,j} + \mu\,N_{a,j}N_{b,i} + \mu\,\delta_{ij}\,\nabla N_a\cdot\nabla N_b\,dV$.
 pub fn stiffness(kind: SolidKind, mat: &Material, coords: &[Vector3<f64>]) -> DMatrix<f64> {
     let nn = kind.n_nodes();
     assert_eq!(
@@ -268,6 +271,38 @@ pub fn stiffness(kind: SolidKind, mat: &Material, coords: &[Vector3<f64>]) -> DM
         "expected {nn} nodes, got {}",
         coords.len()
     );
+    let (e, nu) = (mat.e, mat.nu);
+    let lam = e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+    let mu = mat.g();
+    let mut k = DMatrix::<f64>::zeros(3 * nn, 3 * nn);
+    let (mut n, mut dn, mut dg) = (vec![0.0; nn], vec![[0.0; 3]; nn], vec![[0.0; 3]; nn]);
+    for (p, w) in quadrature(kind) {
+        let det = global_derivs(kind, coords, p, &mut n, &mut dn, &mut dg);
+        let f = det * w;
+        let (l, m) = (lam * f, mu * f);
+        for a in 0..nn {
+            let ga = dg[a];
+            for b in 0..nn {
+                let gb = dg[b];
+                let dot = ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2];
+                for i in 0..3 {
+                    for j in 0..3 {
+                        let mut v = l * ga[i] * gb[j] + m * ga[j] * gb[i];
+                        if i == j {
+                            v += m * dot;
+                        }
+                        k[(3 * a + i, 3 * b + j)] += v;
+                    }
+                }
+            }
+        }
+    }
+    k
+}
+
+/// Element stiffness by the explicit $\int B^T D B\,dV$ (reference for [`stiffness`] in tests).
+pub fn stiffness_btdb(kind: SolidKind, mat: &Material, coords: &[Vector3<f64>]) -> DMatrix<f64> {
+    let nn = kind.n_nodes();
     let d = mat.d_matrix();
     let mut k = DMatrix::<f64>::zeros(3 * nn, 3 * nn);
     let (mut n, mut dn, mut dg) = (vec![0.0; nn], vec![[0.0; 3]; nn], vec![[0.0; 3]; nn]);

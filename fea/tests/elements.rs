@@ -212,6 +212,14 @@ fn free_elements_have_exactly_six_zero_energy_modes_and_are_symmetric() {
         let c = distorted(kind);
         solid::check_geometry(kind, &c, 0).unwrap();
         let k = solid::stiffness(kind, &mat(), &c);
+        // The isotropic closed form equals the explicit B^T D B.
+        let kr = solid::stiffness_btdb(kind, &mat(), &c);
+        assert!(
+            (&k - &kr).amax() / kr.amax() < 1e-13,
+            "{kind:?}: closed form differs from B^T D B"
+        );
+        let asym_ref = (&kr - kr.transpose()).amax() / kr.amax();
+        assert!(asym_ref < 1e-13, "{kind:?}: B^T D B asymmetry {asym_ref:e}");
         let asym = (&k - k.transpose()).amax() / k.amax();
         assert!(asym < 1e-13, "{kind:?}: asymmetry {asym:e}");
         let (zero, seventh) = zero_modes(&k);
