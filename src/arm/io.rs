@@ -329,6 +329,16 @@ pub struct Series<'a> {
     pub dashed: bool,
 }
 
+fn tick_label(t: f64, ticks: &[f64]) -> String {
+    let step = if ticks.len() > 1 {
+        ticks[1] - ticks[0]
+    } else {
+        1.0
+    };
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    format!("{:.*}", decimals, t + 0.0)
+}
+
 fn nice_ticks(lo: f64, hi: f64) -> Vec<f64> {
     let span = (hi - lo).max(1e-12);
     let raw = span / 6.0;
@@ -368,7 +378,8 @@ pub fn svg_line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series])
         (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
     }
     y0 = y0.min(0.0);
-    let pad = 0.05 * (y1 - y0).max(1e-12);
+    // headroom for the legend above the curves
+    let pad = (0.12 + 0.07 * series.len() as f64) * (y1 - y0).max(1e-12);
     y1 += pad;
     if x1 <= x0 {
         x1 = x0 + 1.0;
@@ -392,17 +403,19 @@ pub fn svg_line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series])
         w - ml - mr,
         h - mt - mb
     );
-    for t in nice_ticks(x0, x1) {
+    let xt = nice_ticks(x0, x1);
+    for &t in &xt {
         let x = px(t);
         let _ = writeln!(
             s,
             "<line x1=\"{x:.1}\" y1=\"{:.1}\" x2=\"{x:.1}\" y2=\"{mt}\" stroke=\"#ddd\"/><text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>",
             h - mb,
             h - mb + 16.0,
-            t
+            tick_label(t, &xt)
         );
     }
-    for t in nice_ticks(y0, y1) {
+    let yt = nice_ticks(y0, y1);
+    for &t in &yt {
         let y = py(t);
         let _ = writeln!(
             s,
@@ -410,7 +423,7 @@ pub fn svg_line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series])
             w - mr,
             ml - 6.0,
             y + 4.0,
-            t
+            tick_label(t, &yt)
         );
     }
     let _ = writeln!(

@@ -14,8 +14,24 @@
 //! - [`sim`]: the servo-driven arm stepped in time ([`sim::ArmSim`]), the model behind the `KubirArm` FMU;
 //! - [`io`]: TOML arm data, CSV, URDF, SVG.
 //!
+//! Public API for a host (the `KubirArm` co-simulation unit):
+//!
+//! ```text
+//! let model = arm::io::load_model(path)?;            // or arm::io::builtin_model(); ArmModel::from_params(&p)
+//! let mut sim = arm::sim::ArmSim::new(model, q0)?;    // at rest at q0 (rad)
+//! let out = sim.step(dt, &ArmInputs { q_set, base: BaseMotion { a, w, dw, .. }, payload })?;
+//! // out.q, out.qd, out.stroke, out.screw_force, out.motor_torque, out.torque_ratio, out.servo_error_counts,
+//! // out.gripper (rigid, base frame), out.shoulder_wrench (arm on trunk, about the frame-0 origin)
+//! sim.state(); sim.set_state(t, q, qd)?;               // for FMU get/set state
+//! ```
+//!
+//! Lower level: [`ArmModel::dynamics`] (the core's `ChainDynamics` with a payload), [`ArmModel::rnea`],
+//! [`ArmModel::forward_dynamics`], [`ArmModel::strokes`], [`lagrange::lagrange_terms`],
+//! [`screw_space::screw_space_terms`], [`load_torque::trajectory_loads`], [`servo::fit_encoder_resolution`],
+//! [`servo::fit_servo_gain`], [`servo::payload_sag`]. Data problems return [`ArmError`]; contract violations
+//! (negative step size) panic.
+//!
 //! Units are SI inside; mm, kgf, N·mm and encoder pulses appear only in [`io`] and the CLI.
-#![doc = "\n"]
 
 pub mod error;
 pub mod io;
