@@ -87,6 +87,7 @@ fn arm_outputs() -> Vec<u32> {
     let mut o: Vec<u32> = v.q.to_vec();
     o.extend(v.qd);
     o.extend(v.servo_error);
+    o.extend(v.joint_torque);
     o.extend(v.reaction_force);
     o.extend(v.grip_total);
     o
@@ -111,7 +112,7 @@ fn run_arm(f: &Fmu, t0: f64, n: usize) -> Vec<Vec<f64>> {
         let t = t0 + k as f64 * h;
         let sp = if t >= 0.05 { 0.4 } else { 0.0 };
         assert_eq!(
-            f.set(&[v.q_set[1], v.q_set[2], v.payload], &[sp, -sp, 2.0]),
+            f.set(&[v.q_set[1], v.q_set[2], v.payload], &[sp, 0.5 * sp, 2.0]),
             OK,
             "{}",
             dump(&f.log)
@@ -169,14 +170,14 @@ fn instantiate_checks_name_guid_logger_and_resources() {
     let (f, log) = Fmu::try_new(ModelKind::KubirArm, &guid, &empty);
     assert!(f.is_none());
     assert!(
-        contains(&log, "KubirArm.toml not found in the FMU resources"),
+        contains(&log, "kubir2.toml not found in the FMU resources"),
         "{}",
         dump(&log)
     );
     // Invalid robot data.
     let bad = res.parent().unwrap().join("bad");
     std::fs::create_dir_all(&bad).unwrap();
-    std::fs::write(bad.join("KubirArm.toml"), "[geometry]\na1 = \"long\"\n").unwrap();
+    std::fs::write(bad.join("kubir2.toml"), "[geometry]\na1 = \"long\"\n").unwrap();
     let (f, log) = Fmu::try_new(ModelKind::KubirArm, &guid, &bad);
     assert!(f.is_none());
     assert!(contains(&log, "is invalid"), "{}", dump(&log));
@@ -184,7 +185,7 @@ fn instantiate_checks_name_guid_logger_and_resources() {
     let spaced = res.parent().unwrap().join("with space");
     std::fs::create_dir_all(&spaced).unwrap();
     std::fs::write(
-        spaced.join("KubirArm.toml"),
+        spaced.join("kubir2.toml"),
         ModelKind::KubirArm.default_resource(),
     )
     .unwrap();
@@ -335,8 +336,6 @@ fn null_pointers_invalid_references_and_nan_are_errors() {
         );
         assert_eq!(fmi2Reset(f.c), OK);
         f.init();
-        // Wrong type: the encoder resolution is an Integer.
-        assert_eq!(fmi2GetReal(f.c, [v.ppr].as_ptr(), 1, &mut x), ERROR);
         assert_eq!(fmi2Reset(f.c), OK);
         f.init();
     }
@@ -353,7 +352,7 @@ fn null_pointers_invalid_references_and_nan_are_errors() {
     // SAFETY: live instance.
     unsafe { assert_eq!(fmi2Reset(f.c), OK) };
     f.init();
-    assert_eq!(f.set(&[v.kp[0]], &[1.0]), ERROR);
+    assert_eq!(f.set(&[v.q0[0]], &[0.1]), ERROR);
     assert!(
         contains(&f.log, "cannot be set after initialization"),
         "{}",
@@ -362,8 +361,23 @@ fn null_pointers_invalid_references_and_nan_are_errors() {
     // SAFETY: live instance.
     unsafe { assert_eq!(fmi2Reset(f.c), OK) };
     // ... but before it, yes; and out of range is rejected.
-    assert_eq!(f.set(&[v.kp[0]], &[1.0]), OK);
+    assert_eq!(f.set(&[v.q0[0]], &[0.1]), OK);
     assert_eq!(f.set(&[v.payload], &[-1.0]), ERROR);
+}
+
+#[test]
+fn a_value_reference_of_another_type_is_an_error() {
+    let v = biped_gait::vrs();
+    let f = Fmu::new(ModelKind::BipedGait);
+    f.init();
+    let mut x = 0.0;
+    // SAFETY: live instance, arrays of length 1.
+    unsafe { assert_eq!(fmi2GetReal(f.c, [v.n_steps].as_ptr(), 1, &mut x), ERROR) };
+    assert!(
+        contains(&f.log, "is of type Integer, not Real"),
+        "{}",
+        dump(&f.log)
+    );
 }
 
 #[test]

@@ -269,6 +269,37 @@ fn variable_dependencies_are_the_declared_ones() {
             ),
             OK
         );
+        let mut expected = va.q_set.to_vec();
+        expected.extend(va.base_acc);
+        expected.extend(va.base_omega);
+        expected.extend(va.base_alpha);
+        expected.push(va.payload);
+        assert_eq!(
+            ind, expected,
+            "the reaction wrench responds at once to every input"
+        );
+        assert_eq!(
+            fmi3GetNumberOfVariableDependencies(f.c, va.grip_deflection[2], &mut n),
+            OK
+        );
+        let (mut e, mut ind, mut ei, mut k) = (
+            vec![0usize; n],
+            vec![0u32; n],
+            vec![0usize; n],
+            vec![0i32; n],
+        );
+        assert_eq!(
+            fmi3GetVariableDependencies(
+                f.c,
+                va.grip_deflection[2],
+                e.as_mut_ptr(),
+                ind.as_mut_ptr(),
+                ei.as_mut_ptr(),
+                k.as_mut_ptr(),
+                n
+            ),
+            OK
+        );
         let mut expected = va.base_acc.to_vec();
         expected.push(va.payload);
         assert_eq!(ind, expected);

@@ -42,7 +42,7 @@ def inputs(model):
     if model == "KubirArm":
         cols = {
             "q_set[2]": [0.0, 0.0, 0.4, 0.4, 0.2],
-            "q_set[3]": [0.0, 0.0, -0.3, -0.3, -0.1],
+            "q_set[3]": [0.0, 0.0, 0.3, 0.3, 0.1],
             "payload.mass": [0.0, 0.0, 2.0, 2.0, 5.0],
             "base.acc.x": [0.0, 0.5, -0.5, 0.2, 0.0],
             "base.acc.z": [0.0, 1.0, 0.0, -1.0, 0.0],
@@ -59,7 +59,7 @@ def inputs(model):
     return sig, cols
 
 
-STARTS = {"BipedGait": {"S_x": 0.3, "H_b": -0.02}, "KubirArm": {"servo.kp[2]": 400.0}}
+STARTS = {"BipedGait": {"S_x": 0.3, "H_b": -0.02}, "KubirArm": {"q0[2]": 0.05, "structure.compliance": 2e-4}}
 
 
 @pytest.mark.parametrize("version", VERSIONS)
@@ -158,7 +158,7 @@ def test_misuse_through_the_low_level_api_gets_the_prescribed_statuses(fmus, ver
 
     # Missing resources: instantiate fails with a clear message, no crash.
     fmu2, _, unzip2 = slave(fmus, version, "KubirArm")
-    (pathlib.Path(unzip2) / "resources" / "KubirArm.toml").unlink()
+    (pathlib.Path(unzip2) / "resources" / "kubir2.toml").unlink()
     with pytest.raises(Exception):
         fmu2.instantiate()
     fmu2.freeLibrary()
@@ -180,7 +180,7 @@ CONTINUE = textwrap.dedent("""
     for k in range(200):
         fmu.doStep(t, 1e-3)
         t = 0.1 + (k + 1) * 1e-3
-        out.append([v.hex() for v in fmu.getReal([vrs["q[2]"], vrs["qd[2]"], vrs["servo_error[2]"], vrs["shoulder.force.z"]])])
+        out.append([v.hex() for v in fmu.getReal([vrs["q[2]"], vrs["qd[2]"], vrs["ballscrew.shoulder.servo_error"], vrs["shoulder.force.z"]])])
     print(json.dumps(out))
 """)
 
@@ -204,7 +204,7 @@ def test_a_state_serialised_in_one_process_continues_bit_for_bit_in_another(fmus
     for k in range(200):
         fmu.doStep(t, 1e-3)
         t = 0.1 + (k + 1) * 1e-3
-        here.append([v.hex() for v in fmu.getReal([vrs["q[2]"], vrs["qd[2]"], vrs["servo_error[2]"], vrs["shoulder.force.z"]])])
+        here.append([v.hex() for v in fmu.getReal([vrs["q[2]"], vrs["qd[2]"], vrs["ballscrew.shoulder.servo_error"], vrs["shoulder.force.z"]])])
     fmu.freeFMUstate(state)
     fmu.terminate()
     fmu.freeInstance()
