@@ -109,7 +109,7 @@ pub fn run_deflection(a: DeflectionArgs) -> CliResult {
         );
         geo.link_wall = t;
     }
-    let servo = servo_mm();
+    let servo = servo_mm()?;
     let study = fea::kubir2::study(&geo, &servo)?;
     let files: Vec<(&str, Vec<u8>)> = vec![
         ("deflection.csv", study.csv().into_bytes()),
@@ -125,14 +125,25 @@ pub fn run_deflection(a: DeflectionArgs) -> CliResult {
     Ok(())
 }
 
-/// Servo-induced gripper displacement per payload 1..10 kg, mm.
-///
-/// FIXTURE: `biped_cosim::arm` has no servo-error chain (encoder pulses → joint errors → gripper displacement)
-/// yet, so this is Table 5.5's gripper column of seed 001 (spec/arm_table5_5_servo_correction.csv), labelled
-/// as such in deflection.csv (`servo_source`). Replace by the arm model's chain when it lands.
-fn servo_mm() -> fea::kubir2::Servo {
-    fea::kubir2::Servo {
-        source: "table5_5_fixture".into(),
-        mm: fea::kubir2::TABLE5_5_GRIPPER_MM.to_vec(),
+/// Servo-induced gripper displacement per payload 1..10 kg, mm, from the arm model's servo-error chain
+/// (`biped_cosim::arm::servo`): Table 5.5's recorded encoder counts of the shoulder, elbow and wrist motors →
+/// ball-screw strokes → joint errors → gripper displacement through the arm's forward kinematics, with the
+/// encoder resolution identified by the arm model from Table 5.5 (`fit_encoder_resolution`). Labelled in
+/// deflection.csv (`servo_source`).
+fn servo_mm() -> Result<fea::kubir2::Servo, super::CliError> {
+    use biped_cosim::arm::{io as aio, servo};
+    let m = aio::builtin_model()?;
+    let rows = aio::servo_rows_from_table(&aio::parse_csv(TABLE5_5, "Table 5.5")?, "Table 5.5")?;
+    if rows.len() != 10 {
+        return Err(format!("Table 5.5 has {} rows, expected 10 (1..10 kg)", rows.len()).into());
     }
+    let q0 = m.test_posture;
+    let fit = servo::fit_encoder_resolution(&m, &q0, &rows)?;
+    Ok(fea::kubir2::Servo {
+        source: format!("arm_servo_chain_table5_5_counts_N{:.1}", fit.counts_per_rev),
+        mm: fit.predicted.iter().map(|d| d * 1e3).collect(),
+    })
 }
+
+/// Seed 001 Table 5.5 (the arm's fixture copy of spec/arm_table5_5_servo_correction.csv).
+const TABLE5_5: &str = include_str!("../../tests/fixtures/arm_table5_5_servo_correction.csv");
