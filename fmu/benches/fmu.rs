@@ -83,7 +83,11 @@ fn bench(c: &mut Criterion) {
                 })
             });
             let mut out = vec![0.0; outputs.len()];
-            let vals: Vec<f64> = inputs.iter().map(|_| 0.0).collect();
+            // The start values (inside the joint ranges).
+            let vals: Vec<f64> = inputs
+                .iter()
+                .map(|vr| info.variables[*vr as usize].start.unwrap_or(0.0))
+                .collect();
             c.bench_function(&format!("{}_set_doStep_get_1ms", kind.identifier()), |b| {
                 b.iter(|| {
                     assert_eq!(
