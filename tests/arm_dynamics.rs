@@ -124,6 +124,25 @@ fn com_jacobians_equal_finite_differences() {
 }
 
 #[test]
+fn gripper_jacobian_equals_finite_differences() {
+    let m = model();
+    let mut rng = Rng::new(7);
+    let h = 1e-6;
+    for _ in 0..20 {
+        let (q, _, _) = random_state(&m, &mut rng);
+        let j = m.gripper_jacobian(&q);
+        for k in 0..5 {
+            let mut qp = q;
+            qp[k] += h;
+            let mut qm = q;
+            qm[k] -= h;
+            let fd = (m.gripper_position(&qp) - m.gripper_position(&qm)) / (2.0 * h);
+            assert!((j.fixed_view::<3, 1>(0, k) - fd).abs().max() < 1e-9);
+        }
+    }
+}
+
+#[test]
 fn euler_lagrange_equals_newton_euler_and_d_is_spd() {
     let m = model();
     let mut rng = Rng::new(4);

@@ -87,3 +87,24 @@ def test_gripper_frame_reaches_the_arm_length(binary, root):
     pin.framesForwardKinematics(model, pdata, q)
     p = pdata.oMf[model.getFrameId("gripper_centre")].translation
     assert np.allclose(p, [0.76, 0.0, 0.0], atol=1e-12), p
+
+
+def test_dynamics_cli_rejects_bad_states_files(binary, tmp_path):
+    """Wrong column names, wrong counts, NaN and unreachable angles end with a clear message and exit code 1."""
+    good = [f"q{i}" for i in range(1, 6)] + [f"qd{i}" for i in range(1, 6)] + [f"qdd{i}" for i in range(1, 6)]
+    row = ["0", "0", "0", "1.5707963", "0"] + ["0"] * 10
+    cases = {
+        "names": (",".join(good).replace("qd2", "qdot2"), ",".join(row), "missing column `qd2`"),
+        "count": (",".join(good[:-1]), ",".join(row[:-1]), "14 columns, expected 15"),
+        "fields": (",".join(good), ",".join(row + ["0"]), "16 fields, header has 15"),
+        "nan": (",".join(good), ",".join(["NaN"] + row[1:]), "non-finite input"),
+        "range": (",".join(good), ",".join(["0", "1.4"] + row[2:]), "outside range [-60.000, 60.000] deg"),
+    }
+    for name, (head, line, msg) in cases.items():
+        p = tmp_path / f"{name}.csv"
+        p.write_text(head + "\n" + line + "\n")
+        r = subprocess.run([str(binary), "arm", "dynamics", "--states", str(p), "--out", str(tmp_path / "o.csv")],
+                           capture_output=True, text=True)
+        assert r.returncode == 1, (name, r.stderr)
+        assert msg in r.stderr, (name, r.stderr)
+    assert not (tmp_path / "o.csv").exists()
