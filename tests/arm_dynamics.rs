@@ -124,6 +124,24 @@ fn com_jacobians_equal_finite_differences() {
 }
 
 #[test]
+fn printed_jv_c1_applies_and_is_reproduced() {
+    // Seed 001 Appendix A.1: J_vc1 = [(−s1 lc1, c1 lc1, 0), 0, 0, 0, 0], a point at radius lc1 about z0 — the only
+    // printed linear Jacobian that agrees with Table 3.1 (spec A-13). Here lc1 = a1 + com1.x (frame 1 x-axis is
+    // radial).
+    let m = model();
+    let lc1 = m.chain.joints[0].a + m.links[0].com.x;
+    let mut rng = Rng::new(8);
+    for _ in 0..20 {
+        let (q, _, _) = random_state(&m, &mut rng);
+        let (s1, c1) = q[0].sin_cos();
+        let jv = m.com_jacobian(&q, 1).fixed_view::<3, 5>(0, 0).into_owned();
+        let mut printed = nalgebra::SMatrix::<f64, 3, 5>::zeros();
+        printed.set_column(0, &Vector3::new(-s1 * lc1, c1 * lc1, 0.0));
+        assert!((jv - printed).abs().max() < 1e-15);
+    }
+}
+
+#[test]
 fn gripper_jacobian_equals_finite_differences() {
     let m = model();
     let mut rng = Rng::new(7);
