@@ -184,6 +184,7 @@ fn instantiate_checks_name_guid_logger_and_resources() {
     // Resource location forms: file:/ and percent-encoded.
     let spaced = res.parent().unwrap().join("with space");
     std::fs::create_dir_all(&spaced).unwrap();
+    ModelKind::KubirArm.write_resources(&spaced).unwrap();
     std::fs::write(
         spaced.join("kubir2.toml"),
         ModelKind::KubirArm.default_resource(),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{d5cfc827-e645-01c1-b9cc-8bed29a0a209}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{e8094254-a6f2-81b7-592e-fde942fda175}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KubirArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -33,10 +33,6 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="N.mm" factor="0.001"/>
-    </Unit>
-    <Unit name="m/N">
-      <BaseUnit kg="-1" s="2"/>
-      <DisplayUnit name="mm/N" factor="0.001"/>
     </Unit>
     <Unit name="1">
       <BaseUnit/>
@@ -73,198 +69,196 @@
     <ScalarVariable name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="structure.compliance" valueReference="6" description="Isotropic gripper compliance for the structural deflection (default: seed 001 Table 5.3 slope, 1.48377 mm/kg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/N" displayUnit="mm/N" min="0" start="0.00015130243253302605"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_set[1]" valueReference="7" description="Set-point of joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="q_set[1]" valueReference="6" description="Set-point of joint 1" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_set[2]" valueReference="8" description="Set-point of joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="q_set[2]" valueReference="7" description="Set-point of joint 2" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_set[3]" valueReference="9" description="Set-point of joint 3" causality="input" variability="continuous">
+    <ScalarVariable name="q_set[3]" valueReference="8" description="Set-point of joint 3" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_set[4]" valueReference="10" description="Set-point of joint 4" causality="input" variability="continuous">
+    <ScalarVariable name="q_set[4]" valueReference="9" description="Set-point of joint 4" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="q_set[5]" valueReference="11" description="Set-point of joint 5" causality="input" variability="continuous">
+    <ScalarVariable name="q_set[5]" valueReference="10" description="Set-point of joint 5" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.acc.x" valueReference="12" description="Linear acceleration of the shoulder (arm base, without gravity), x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.acc.x" valueReference="11" description="Linear acceleration of the shoulder (arm base, without gravity), x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.acc.y" valueReference="13" description="Linear acceleration of the shoulder (arm base, without gravity), y in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.acc.y" valueReference="12" description="Linear acceleration of the shoulder (arm base, without gravity), y in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.acc.z" valueReference="14" description="Linear acceleration of the shoulder (arm base, without gravity), z in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.acc.z" valueReference="13" description="Linear acceleration of the shoulder (arm base, without gravity), z in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.omega.x" valueReference="15" description="Angular velocity of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.omega.x" valueReference="14" description="Angular velocity of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.omega.y" valueReference="16" description="Angular velocity of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.omega.y" valueReference="15" description="Angular velocity of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.omega.z" valueReference="17" description="Angular velocity of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.omega.z" valueReference="16" description="Angular velocity of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.alpha.x" valueReference="18" description="Angular acceleration of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.alpha.x" valueReference="17" description="Angular acceleration of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.alpha.y" valueReference="19" description="Angular acceleration of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.alpha.y" valueReference="18" description="Angular acceleration of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.alpha.z" valueReference="20" description="Angular acceleration of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous">
+    <ScalarVariable name="base.alpha.z" valueReference="19" description="Angular acceleration of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="payload.mass" valueReference="21" description="Payload mass held at the gripper centre" causality="input" variability="continuous">
+    <ScalarVariable name="payload.mass" valueReference="20" description="Payload mass held at the gripper centre" causality="input" variability="continuous">
       <Real unit="kg" min="0" max="50" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q[1]" valueReference="22" description="Angle of joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[1]" valueReference="21" description="Angle of joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[2]" valueReference="23" description="Angle of joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[2]" valueReference="22" description="Angle of joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[3]" valueReference="24" description="Angle of joint 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[3]" valueReference="23" description="Angle of joint 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[4]" valueReference="25" description="Angle of joint 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[4]" valueReference="24" description="Angle of joint 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q[5]" valueReference="26" description="Angle of joint 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[5]" valueReference="25" description="Angle of joint 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[1]" valueReference="27" description="Rate of joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[1]" valueReference="26" description="Rate of joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[2]" valueReference="28" description="Rate of joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[2]" valueReference="27" description="Rate of joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[3]" valueReference="29" description="Rate of joint 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[3]" valueReference="28" description="Rate of joint 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[4]" valueReference="30" description="Rate of joint 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[4]" valueReference="29" description="Rate of joint 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd[5]" valueReference="31" description="Rate of joint 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd[5]" valueReference="30" description="Rate of joint 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_torque[1]" valueReference="32" description="Torque the drive applies at joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint_torque[1]" valueReference="31" description="Torque the drive applies at joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_torque[2]" valueReference="33" description="Torque the drive applies at joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint_torque[2]" valueReference="32" description="Torque the drive applies at joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_torque[3]" valueReference="34" description="Torque the drive applies at joint 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint_torque[3]" valueReference="33" description="Torque the drive applies at joint 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_torque[4]" valueReference="35" description="Torque the drive applies at joint 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint_torque[4]" valueReference="34" description="Torque the drive applies at joint 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint_torque[5]" valueReference="36" description="Torque the drive applies at joint 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint_torque[5]" valueReference="35" description="Torque the drive applies at joint 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="torque_ratio[1]" valueReference="37" description="Motor torque of joint 1 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_ratio[1]" valueReference="36" description="Motor torque of joint 1 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="torque_ratio[2]" valueReference="38" description="Motor torque of joint 2 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_ratio[2]" valueReference="37" description="Motor torque of joint 2 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="torque_ratio[3]" valueReference="39" description="Motor torque of joint 3 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_ratio[3]" valueReference="38" description="Motor torque of joint 3 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="torque_ratio[4]" valueReference="40" description="Motor torque of joint 4 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_ratio[4]" valueReference="39" description="Motor torque of joint 4 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="torque_ratio[5]" valueReference="41" description="Motor torque of joint 5 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque_ratio[5]" valueReference="40" description="Motor torque of joint 5 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.shoulder.stroke" valueReference="42" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.shoulder.stroke" valueReference="41" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.elbow.stroke" valueReference="43" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.elbow.stroke" valueReference="42" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.wrist.stroke" valueReference="44" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.wrist.stroke" valueReference="43" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.shoulder.force" valueReference="45" description="Axial force of the shoulder ball screw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.shoulder.force" valueReference="44" description="Axial force of the shoulder ball screw" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.elbow.force" valueReference="46" description="Axial force of the elbow ball screw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.elbow.force" valueReference="45" description="Axial force of the elbow ball screw" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.wrist.force" valueReference="47" description="Axial force of the wrist ball screw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.wrist.force" valueReference="46" description="Axial force of the wrist ball screw" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.shoulder.motor_torque" valueReference="48" description="Motor torque driving the shoulder ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.shoulder.motor_torque" valueReference="47" description="Motor torque driving the shoulder ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="N.mm"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.elbow.motor_torque" valueReference="49" description="Motor torque driving the elbow ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.elbow.motor_torque" valueReference="48" description="Motor torque driving the elbow ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="N.mm"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.wrist.motor_torque" valueReference="50" description="Motor torque driving the wrist ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.wrist.motor_torque" valueReference="49" description="Motor torque driving the wrist ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="N.mm"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.shoulder.servo_error" valueReference="51" description="Servo error of the shoulder motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.shoulder.servo_error" valueReference="50" description="Servo error of the shoulder motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="pulse"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.elbow.servo_error" valueReference="52" description="Servo error of the elbow motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.elbow.servo_error" valueReference="51" description="Servo error of the elbow motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="pulse"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.wrist.servo_error" valueReference="53" description="Servo error of the wrist motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballscrew.wrist.servo_error" valueReference="52" description="Servo error of the wrist motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="pulse"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.rigid.x" valueReference="54" description="Gripper centre of the rigid arm, x in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.rigid.x" valueReference="53" description="Gripper centre of the rigid arm, x in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.rigid.y" valueReference="55" description="Gripper centre of the rigid arm, y in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.rigid.y" valueReference="54" description="Gripper centre of the rigid arm, y in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.rigid.z" valueReference="56" description="Gripper centre of the rigid arm, z in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.rigid.z" valueReference="55" description="Gripper centre of the rigid arm, z in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.deflection.x" valueReference="57" description="Structural deflection of the gripper centre, x in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.deflection.x" valueReference="56" description="Structural deflection of the gripper centre, x in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.deflection.y" valueReference="58" description="Structural deflection of the gripper centre, y in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.deflection.y" valueReference="57" description="Structural deflection of the gripper centre, y in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.deflection.z" valueReference="59" description="Structural deflection of the gripper centre, z in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.deflection.z" valueReference="58" description="Structural deflection of the gripper centre, z in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.total.x" valueReference="60" description="Gripper centre with structural deflection, x in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.total.x" valueReference="59" description="Gripper centre with structural deflection, x in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.total.y" valueReference="61" description="Gripper centre with structural deflection, y in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.total.y" valueReference="60" description="Gripper centre with structural deflection, y in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gripper.total.z" valueReference="62" description="Gripper centre with structural deflection, z in the arm base frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gripper.total.z" valueReference="61" description="Gripper centre with structural deflection, z in the arm base frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="shoulder.force.x" valueReference="63" description="Force the arm exerts on the trunk at the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shoulder.force.x" valueReference="62" description="Force the arm exerts on the trunk at the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="shoulder.force.y" valueReference="64" description="Force the arm exerts on the trunk at the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shoulder.force.y" valueReference="63" description="Force the arm exerts on the trunk at the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="shoulder.force.z" valueReference="65" description="Force the arm exerts on the trunk at the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shoulder.force.z" valueReference="64" description="Force the arm exerts on the trunk at the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="shoulder.moment.x" valueReference="66" description="Moment the arm exerts on the trunk about the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shoulder.moment.x" valueReference="65" description="Moment the arm exerts on the trunk about the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="shoulder.moment.y" valueReference="67" description="Moment the arm exerts on the trunk about the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shoulder.moment.y" valueReference="66" description="Moment the arm exerts on the trunk about the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="shoulder.moment.z" valueReference="68" description="Moment the arm exerts on the trunk about the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shoulder.moment.z" valueReference="67" description="Moment the arm exerts on the trunk about the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="22" dependencies="" dependenciesKind=""/>
       <Unknown index="23" dependencies="" dependenciesKind=""/>
       <Unknown index="24" dependencies="" dependenciesKind=""/>
       <Unknown index="25" dependencies="" dependenciesKind=""/>
@@ -274,46 +268,46 @@
       <Unknown index="29" dependencies="" dependenciesKind=""/>
       <Unknown index="30" dependencies="" dependenciesKind=""/>
       <Unknown index="31" dependencies="" dependenciesKind=""/>
-      <Unknown index="32" dependencies="" dependenciesKind=""/>
-      <Unknown index="33" dependencies="8" dependenciesKind="dependent"/>
-      <Unknown index="34" dependencies="9 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="35" dependencies="10 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="36" dependencies="11 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="37" dependencies="12" dependenciesKind="dependent"/>
-      <Unknown index="38" dependencies="8" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="9 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="40" dependencies="10 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="41" dependencies="11 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="42" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="32" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="33" dependencies="8 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="34" dependencies="9 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="35" dependencies="10 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="36" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="8 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="39" dependencies="9 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="40" dependencies="10 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="41" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
       <Unknown index="44" dependencies="" dependenciesKind=""/>
-      <Unknown index="45" dependencies="" dependenciesKind=""/>
-      <Unknown index="46" dependencies="9 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="47" dependencies="10 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="48" dependencies="11 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="49" dependencies="9 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="50" dependencies="10 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="51" dependencies="11 22" dependenciesKind="dependent dependent"/>
+      <Unknown index="45" dependencies="8 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="46" dependencies="9 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="47" dependencies="10 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="48" dependencies="8 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="49" dependencies="9 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="50" dependencies="10 21" dependenciesKind="dependent dependent"/>
+      <Unknown index="51" dependencies="8" dependenciesKind="dependent"/>
       <Unknown index="52" dependencies="9" dependenciesKind="dependent"/>
       <Unknown index="53" dependencies="10" dependenciesKind="dependent"/>
-      <Unknown index="54" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
       <Unknown index="55" dependencies="" dependenciesKind=""/>
       <Unknown index="56" dependencies="" dependenciesKind=""/>
-      <Unknown index="57" dependencies="" dependenciesKind=""/>
-      <Unknown index="58" dependencies="13 14 15 22" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="13 14 15 22" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="13 14 15 22" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="13 14 15 22" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="13 14 15 22" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="13 14 15 22" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
       <Unknown index="25"/>
@@ -360,7 +354,6 @@
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
-      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

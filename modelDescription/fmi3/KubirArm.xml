@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="KubirArm" instantiationToken="{cf332f5d-6224-dfb7-e328-acb3778eb01b}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="KubirArm" instantiationToken="{dd7df326-7991-30ca-6a02-50feaca76f76}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="KubirArm" canHandleVariableCommunicationStepSize="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -34,10 +34,6 @@
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="N.mm" factor="0.001"/>
     </Unit>
-    <Unit name="m/N">
-      <BaseUnit kg="-1" s="2"/>
-      <DisplayUnit name="mm/N" factor="0.001"/>
-    </Unit>
     <Unit name="1">
       <BaseUnit/>
     </Unit>
@@ -61,71 +57,71 @@
     <Float64 name="q0[3]" valueReference="3" description="Initial angle of joint 3 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     <Float64 name="q0[4]" valueReference="4" description="Initial angle of joint 4 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
     <Float64 name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="structure.compliance" valueReference="6" description="Isotropic gripper compliance for the structural deflection (default: seed 001 Table 5.3 slope, 1.48377 mm/kg)" causality="parameter" variability="fixed" initial="exact" unit="m/N" displayUnit="mm/N" min="0" start="0.00015130243253302605"/>
-    <Float64 name="q_set[1]" valueReference="7" description="Set-point of joint 1" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="q_set[2]" valueReference="8" description="Set-point of joint 2" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="q_set[3]" valueReference="9" description="Set-point of joint 3" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="q_set[4]" valueReference="10" description="Set-point of joint 4" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
-    <Float64 name="q_set[5]" valueReference="11" description="Set-point of joint 5" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="base.acc.x" valueReference="12" description="Linear acceleration of the shoulder (arm base, without gravity), x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="base.acc.y" valueReference="13" description="Linear acceleration of the shoulder (arm base, without gravity), y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="base.acc.z" valueReference="14" description="Linear acceleration of the shoulder (arm base, without gravity), z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="base.omega.x" valueReference="15" description="Angular velocity of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
-    <Float64 name="base.omega.y" valueReference="16" description="Angular velocity of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
-    <Float64 name="base.omega.z" valueReference="17" description="Angular velocity of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
-    <Float64 name="base.alpha.x" valueReference="18" description="Angular acceleration of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
-    <Float64 name="base.alpha.y" valueReference="19" description="Angular acceleration of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
-    <Float64 name="base.alpha.z" valueReference="20" description="Angular acceleration of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
-    <Float64 name="payload.mass" valueReference="21" description="Payload mass held at the gripper centre" causality="input" variability="continuous" unit="kg" min="0" max="50" start="0"/>
-    <Float64 name="q[1]" valueReference="22" description="Angle of joint 1" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[2]" valueReference="23" description="Angle of joint 2" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[3]" valueReference="24" description="Angle of joint 3" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[4]" valueReference="25" description="Angle of joint 4" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[5]" valueReference="26" description="Angle of joint 5" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="qd[1]" valueReference="27" description="Rate of joint 1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[2]" valueReference="28" description="Rate of joint 2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[3]" valueReference="29" description="Rate of joint 3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[4]" valueReference="30" description="Rate of joint 4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[5]" valueReference="31" description="Rate of joint 5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="joint_torque[1]" valueReference="32" description="Torque the drive applies at joint 1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[2]" valueReference="33" description="Torque the drive applies at joint 2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[3]" valueReference="34" description="Torque the drive applies at joint 3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[4]" valueReference="35" description="Torque the drive applies at joint 4" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[5]" valueReference="36" description="Torque the drive applies at joint 5" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="torque_ratio[1]" valueReference="37" description="Motor torque of joint 1 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[2]" valueReference="38" description="Motor torque of joint 2 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[3]" valueReference="39" description="Motor torque of joint 3 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[4]" valueReference="40" description="Motor torque of joint 4 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[5]" valueReference="41" description="Motor torque of joint 5 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="ballscrew.shoulder.stroke" valueReference="42" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="ballscrew.elbow.stroke" valueReference="43" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="ballscrew.wrist.stroke" valueReference="44" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="ballscrew.shoulder.force" valueReference="45" description="Axial force of the shoulder ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="ballscrew.elbow.force" valueReference="46" description="Axial force of the elbow ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="ballscrew.wrist.force" valueReference="47" description="Axial force of the wrist ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="ballscrew.shoulder.motor_torque" valueReference="48" description="Motor torque driving the shoulder ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="N.mm"/>
-    <Float64 name="ballscrew.elbow.motor_torque" valueReference="49" description="Motor torque driving the elbow ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="N.mm"/>
-    <Float64 name="ballscrew.wrist.motor_torque" valueReference="50" description="Motor torque driving the wrist ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="N.mm"/>
-    <Float64 name="ballscrew.shoulder.servo_error" valueReference="51" description="Servo error of the shoulder motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated" unit="pulse"/>
-    <Float64 name="ballscrew.elbow.servo_error" valueReference="52" description="Servo error of the elbow motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated" unit="pulse"/>
-    <Float64 name="ballscrew.wrist.servo_error" valueReference="53" description="Servo error of the wrist motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated" unit="pulse"/>
-    <Float64 name="gripper.rigid.x" valueReference="54" description="Gripper centre of the rigid arm, x in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="gripper.rigid.y" valueReference="55" description="Gripper centre of the rigid arm, y in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="gripper.rigid.z" valueReference="56" description="Gripper centre of the rigid arm, z in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="gripper.deflection.x" valueReference="57" description="Structural deflection of the gripper centre, x in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="gripper.deflection.y" valueReference="58" description="Structural deflection of the gripper centre, y in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="gripper.deflection.z" valueReference="59" description="Structural deflection of the gripper centre, z in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="gripper.total.x" valueReference="60" description="Gripper centre with structural deflection, x in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="gripper.total.y" valueReference="61" description="Gripper centre with structural deflection, y in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="gripper.total.z" valueReference="62" description="Gripper centre with structural deflection, z in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="shoulder.force.x" valueReference="63" description="Force the arm exerts on the trunk at the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="shoulder.force.y" valueReference="64" description="Force the arm exerts on the trunk at the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="shoulder.force.z" valueReference="65" description="Force the arm exerts on the trunk at the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="shoulder.moment.x" valueReference="66" description="Moment the arm exerts on the trunk about the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="shoulder.moment.y" valueReference="67" description="Moment the arm exerts on the trunk about the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="shoulder.moment.z" valueReference="68" description="Moment the arm exerts on the trunk about the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="q_set[1]" valueReference="6" description="Set-point of joint 1" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="q_set[2]" valueReference="7" description="Set-point of joint 2" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="q_set[3]" valueReference="8" description="Set-point of joint 3" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="q_set[4]" valueReference="9" description="Set-point of joint 4" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    <Float64 name="q_set[5]" valueReference="10" description="Set-point of joint 5" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="base.acc.x" valueReference="11" description="Linear acceleration of the shoulder (arm base, without gravity), x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
+    <Float64 name="base.acc.y" valueReference="12" description="Linear acceleration of the shoulder (arm base, without gravity), y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
+    <Float64 name="base.acc.z" valueReference="13" description="Linear acceleration of the shoulder (arm base, without gravity), z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
+    <Float64 name="base.omega.x" valueReference="14" description="Angular velocity of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="base.omega.y" valueReference="15" description="Angular velocity of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="base.omega.z" valueReference="16" description="Angular velocity of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="base.alpha.x" valueReference="17" description="Angular acceleration of the arm base, x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    <Float64 name="base.alpha.y" valueReference="18" description="Angular acceleration of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    <Float64 name="base.alpha.z" valueReference="19" description="Angular acceleration of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    <Float64 name="payload.mass" valueReference="20" description="Payload mass held at the gripper centre" causality="input" variability="continuous" unit="kg" min="0" max="50" start="0"/>
+    <Float64 name="q[1]" valueReference="21" description="Angle of joint 1" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q[2]" valueReference="22" description="Angle of joint 2" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q[3]" valueReference="23" description="Angle of joint 3" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q[4]" valueReference="24" description="Angle of joint 4" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q[5]" valueReference="25" description="Angle of joint 5" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="qd[1]" valueReference="26" description="Rate of joint 1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd[2]" valueReference="27" description="Rate of joint 2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd[3]" valueReference="28" description="Rate of joint 3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd[4]" valueReference="29" description="Rate of joint 4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd[5]" valueReference="30" description="Rate of joint 5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint_torque[1]" valueReference="31" description="Torque the drive applies at joint 1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint_torque[2]" valueReference="32" description="Torque the drive applies at joint 2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint_torque[3]" valueReference="33" description="Torque the drive applies at joint 3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint_torque[4]" valueReference="34" description="Torque the drive applies at joint 4" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint_torque[5]" valueReference="35" description="Torque the drive applies at joint 5" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="torque_ratio[1]" valueReference="36" description="Motor torque of joint 1 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="torque_ratio[2]" valueReference="37" description="Motor torque of joint 2 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="torque_ratio[3]" valueReference="38" description="Motor torque of joint 3 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="torque_ratio[4]" valueReference="39" description="Motor torque of joint 4 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="torque_ratio[5]" valueReference="40" description="Motor torque of joint 5 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="ballscrew.shoulder.stroke" valueReference="41" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="ballscrew.elbow.stroke" valueReference="42" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="ballscrew.wrist.stroke" valueReference="43" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="ballscrew.shoulder.force" valueReference="44" description="Axial force of the shoulder ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="ballscrew.elbow.force" valueReference="45" description="Axial force of the elbow ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="ballscrew.wrist.force" valueReference="46" description="Axial force of the wrist ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="ballscrew.shoulder.motor_torque" valueReference="47" description="Motor torque driving the shoulder ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="N.mm"/>
+    <Float64 name="ballscrew.elbow.motor_torque" valueReference="48" description="Motor torque driving the elbow ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="N.mm"/>
+    <Float64 name="ballscrew.wrist.motor_torque" valueReference="49" description="Motor torque driving the wrist ball screw (eq. 4.5)" causality="output" variability="continuous" initial="calculated" unit="N.m" displayUnit="N.mm"/>
+    <Float64 name="ballscrew.shoulder.servo_error" valueReference="50" description="Servo error of the shoulder motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated" unit="pulse"/>
+    <Float64 name="ballscrew.elbow.servo_error" valueReference="51" description="Servo error of the elbow motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated" unit="pulse"/>
+    <Float64 name="ballscrew.wrist.servo_error" valueReference="52" description="Servo error of the wrist motor in encoder pulses (set-point minus actual, Table 5.5)" causality="output" variability="continuous" initial="calculated" unit="pulse"/>
+    <Float64 name="gripper.rigid.x" valueReference="53" description="Gripper centre of the rigid arm, x in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="gripper.rigid.y" valueReference="54" description="Gripper centre of the rigid arm, y in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="gripper.rigid.z" valueReference="55" description="Gripper centre of the rigid arm, z in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="gripper.deflection.x" valueReference="56" description="Structural deflection of the gripper centre, x in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="gripper.deflection.y" valueReference="57" description="Structural deflection of the gripper centre, y in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="gripper.deflection.z" valueReference="58" description="Structural deflection of the gripper centre, z in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="gripper.total.x" valueReference="59" description="Gripper centre with structural deflection, x in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="gripper.total.y" valueReference="60" description="Gripper centre with structural deflection, y in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="gripper.total.z" valueReference="61" description="Gripper centre with structural deflection, z in the arm base frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="shoulder.force.x" valueReference="62" description="Force the arm exerts on the trunk at the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="shoulder.force.y" valueReference="63" description="Force the arm exerts on the trunk at the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="shoulder.force.z" valueReference="64" description="Force the arm exerts on the trunk at the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="shoulder.moment.x" valueReference="65" description="Moment the arm exerts on the trunk about the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="shoulder.moment.y" valueReference="66" description="Moment the arm exerts on the trunk about the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="shoulder.moment.z" valueReference="67" description="Moment the arm exerts on the trunk about the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
   </ModelVariables>
   <ModelStructure>
+    <Output valueReference="21" dependencies="" dependenciesKind=""/>
     <Output valueReference="22" dependencies="" dependenciesKind=""/>
     <Output valueReference="23" dependencies="" dependenciesKind=""/>
     <Output valueReference="24" dependencies="" dependenciesKind=""/>
@@ -135,44 +131,44 @@
     <Output valueReference="28" dependencies="" dependenciesKind=""/>
     <Output valueReference="29" dependencies="" dependenciesKind=""/>
     <Output valueReference="30" dependencies="" dependenciesKind=""/>
-    <Output valueReference="31" dependencies="" dependenciesKind=""/>
-    <Output valueReference="32" dependencies="7" dependenciesKind="dependent"/>
-    <Output valueReference="33" dependencies="8 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="34" dependencies="9 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="35" dependencies="10 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="36" dependencies="11" dependenciesKind="dependent"/>
-    <Output valueReference="37" dependencies="7" dependenciesKind="dependent"/>
-    <Output valueReference="38" dependencies="8 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="39" dependencies="9 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="40" dependencies="10 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="41" dependencies="11" dependenciesKind="dependent"/>
+    <Output valueReference="31" dependencies="6" dependenciesKind="dependent"/>
+    <Output valueReference="32" dependencies="7 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="33" dependencies="8 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="34" dependencies="9 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="35" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="36" dependencies="6" dependenciesKind="dependent"/>
+    <Output valueReference="37" dependencies="7 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="38" dependencies="8 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="39" dependencies="9 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="40" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="41" dependencies="" dependenciesKind=""/>
     <Output valueReference="42" dependencies="" dependenciesKind=""/>
     <Output valueReference="43" dependencies="" dependenciesKind=""/>
-    <Output valueReference="44" dependencies="" dependenciesKind=""/>
-    <Output valueReference="45" dependencies="8 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="46" dependencies="9 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="47" dependencies="10 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="48" dependencies="8 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="49" dependencies="9 21" dependenciesKind="dependent dependent"/>
-    <Output valueReference="50" dependencies="10 21" dependenciesKind="dependent dependent"/>
+    <Output valueReference="44" dependencies="7 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="45" dependencies="8 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="46" dependencies="9 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="47" dependencies="7 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="48" dependencies="8 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="49" dependencies="9 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="50" dependencies="7" dependenciesKind="dependent"/>
     <Output valueReference="51" dependencies="8" dependenciesKind="dependent"/>
     <Output valueReference="52" dependencies="9" dependenciesKind="dependent"/>
-    <Output valueReference="53" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="53" dependencies="" dependenciesKind=""/>
     <Output valueReference="54" dependencies="" dependenciesKind=""/>
     <Output valueReference="55" dependencies="" dependenciesKind=""/>
-    <Output valueReference="56" dependencies="" dependenciesKind=""/>
-    <Output valueReference="57" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="58" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="59" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="60" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="61" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="62" dependencies="12 13 14 21" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="63" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="64" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="65" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="66" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="67" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="68" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="56" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="57" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="58" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="59" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="60" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="61" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="62" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="63" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="64" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="65" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="66" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="67" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="21"/>
     <InitialUnknown valueReference="22"/>
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>
@@ -219,6 +215,5 @@
     <InitialUnknown valueReference="65"/>
     <InitialUnknown valueReference="66"/>
     <InitialUnknown valueReference="67"/>
-    <InitialUnknown valueReference="68"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -81,8 +81,7 @@ pub fn run(a: Args) -> CliResult {
             None => {
                 tmp = std::env::temp_dir()
                     .join(format!("biped-cosim-reference-{}", std::process::id()));
-                std::fs::create_dir_all(&tmp)?;
-                std::fs::write(tmp.join(kind.info().resource_file), kind.default_resource())?;
+                kind.write_resources(&tmp)?;
                 tmp.clone()
             }
         };

@@ -6,10 +6,11 @@
 //! the repository's `data/kubir2.toml`, shipped as `resources/kubir2.toml` (edit it there to change the arm
 //! without rebuilding).
 //!
-//! Still simplified here: the structural deflection of the gripper is `δ = c · m_payload (g − a_base)` with an
-//! isotropic compliance `c` (parameter `structure.compliance`, default the Table 5.3 slope 1.48377 mm/kg)
-//! until the compliance matrix of the `fea` crate is wired in. Frames: the arm base frame is the shoulder frame
-//! 0 of Table 3.1, taken aligned with the trunk frame TB (z up).
+//! Structural deflection of the gripper: `δ = C · m_payload (g − a_base)` with the translational gripper
+//! compliance `C` (3×3, m/N) that the `fea` crate computes for the arm of `data/kubir2_structure.toml` in the
+//! ch. 5 load-test posture (calibrated to Table 5.3); packaging writes it to `resources/kubir2_compliance.toml`.
+//! It is posture-independent here (the FE model is solved once, in the load-test posture). Frames: the arm base
+//! frame is the shoulder frame 0 of Table 3.1, taken aligned with the trunk frame TB (z up).
 use super::error::CosimError;
 use super::model::{CosimModel, StepOutcome, Values};
 use super::state::{fnv1a, StateReader, StateWriter};
@@ -30,14 +31,41 @@ const SCREW_NAMES: [&str; 3] = ["shoulder", "elbow", "wrist"];
 const XYZ: [&str; 3] = ["x", "y", "z"];
 /// Start posture: the ch. 5 load-test posture of data/kubir2.toml (arm stretched forward), in rad.
 const Q_START: [f64; N] = [0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0];
-/// Table 5.3 slope through the origin, 1.48377 mm per kg at g = 9.80665 m/s², as compliance (m/N).
-const COMPLIANCE: f64 = 1.48377e-3 / 9.80665;
+/// The structural model the compliance is computed from (shipped only through its result).
+pub const STRUCTURE_DATA: &str = include_str!("../../data/kubir2_structure.toml");
+/// Name of the compliance file in `resources/`.
+pub const COMPLIANCE_FILE: &str = "kubir2_compliance.toml";
+
+/// `resources/kubir2_compliance.toml`: the translational block of the fea gripper compliance (m/N).
+pub fn compliance_resource() -> Result<String, CosimError> {
+    let fe = |m: String| {
+        CosimError::InvalidParameters(format!("fea compliance of data/kubir2_structure.toml: {m}"))
+    };
+    let geo: fea::kubir2::Geometry =
+        toml::from_str(STRUCTURE_DATA).map_err(|e| fe(e.to_string()))?;
+    let c = fea::kubir2::gripper_compliance(&geo).map_err(|e| fe(e.to_string()))?;
+    let row = |i: usize| format!("[{:e}, {:e}, {:e}]", c[(i, 0)], c[(i, 1)], c[(i, 2)]);
+    Ok(format!(
+        "# Translational gripper compliance of the KUBIR-2 arm (m/N), arm base frame, rows ux uy uz per Fx Fy Fz:\n\
+         # computed by the fea crate from data/kubir2_structure.toml (ch. 5 load-test posture, link wall calibrated\n\
+         # to Table 5.3) when the FMU was packaged. Edit to change the structure without rebuilding.\n\
+         translational = [{}, {}, {}]\n",
+        row(0),
+        row(1),
+        row(2)
+    ))
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ComplianceFile {
+    translational: [[f64; 3]; 3],
+}
 
 /// Value references of the arm (dense, in declaration order).
 #[derive(Debug, Clone, Copy)]
 pub struct ArmVrs {
     pub q0: [u32; N],
-    pub compliance: u32,
     pub q_set: [u32; N],
     pub base_acc: [u32; 3],
     pub base_omega: [u32; 3],
@@ -70,14 +98,6 @@ fn declare() -> (Declare, ArmVrs) {
             &format!("Initial angle of joint {} (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)", i + 1),
         )
     });
-    let compliance = d.param(
-        "structure.compliance",
-        "m/N",
-        COMPLIANCE,
-        (Some(0.0), None),
-        "Isotropic gripper compliance for the structural deflection (default: seed 001 Table 5.3 slope, 1.48377 mm/kg)",
-    );
-    d.display(compliance, "mm/N");
     let q_set = std::array::from_fn(|i| {
         d.input(
             &format!("q_set[{}]", i + 1),
@@ -274,7 +294,6 @@ fn declare() -> (Declare, ArmVrs) {
     });
     let vrs = ArmVrs {
         q0,
-        compliance,
         q_set,
         base_acc,
         base_omega,
@@ -321,6 +340,8 @@ pub struct KubirArm {
     vrs: ArmVrs,
     model: ArmModel,
     sim: Option<ArmSim>,
+    /// Translational gripper compliance (m/N), base frame.
+    compliance: nalgebra::Matrix3<f64>,
     resource_hash: u64,
     values: Values,
 }
@@ -339,13 +360,34 @@ impl KubirArm {
         let params = arm_io::params_from_toml(text, &path.display().to_string())
             .map_err(|e| invalid(e.to_string()))?;
         let model = ArmModel::from_params(&params).map_err(|e| invalid(e.to_string()))?;
+        let cpath = path.with_file_name(COMPLIANCE_FILE);
+        let ctext =
+            std::fs::read_to_string(&cpath).map_err(|source| CosimError::ResourceMissing {
+                path: cpath.clone(),
+                source,
+            })?;
+        let cf: ComplianceFile =
+            toml::from_str(&ctext).map_err(|e| CosimError::ResourceInvalid {
+                path: cpath.clone(),
+                message: e.to_string(),
+            })?;
+        if cf.translational.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(CosimError::ResourceInvalid {
+                path: cpath,
+                message: "non-finite compliance".into(),
+            });
+        }
+        let compliance = nalgebra::Matrix3::from_fn(|i, j| cf.translational[i][j]);
         let values = Values::from_starts(&info);
+        let mut hashed = text.as_bytes().to_vec();
+        hashed.extend_from_slice(ctext.as_bytes());
         Ok(KubirArm {
             vrs: vrs(),
             info,
             model,
             sim: None,
-            resource_hash: fnv1a(text.as_bytes()),
+            compliance,
+            resource_hash: fnv1a(&hashed),
             values,
         })
     }
@@ -391,10 +433,10 @@ impl KubirArm {
             self.set(v.motor_torque[k], o.motor_torque[k]);
             self.set(v.servo_error[k], o.servo_error_counts[k]);
         }
-        let c = self.r(v.compliance);
         let g_eff = Vector3::new(0.0, 0.0, -self.model.gravity) - inp.base.a;
+        let deflection = self.compliance * (g_eff * inp.payload);
         for a in 0..3 {
-            let defl = c * inp.payload * g_eff[a];
+            let defl = deflection[a];
             self.set(v.grip_rigid[a], o.gripper[a]);
             self.set(v.grip_deflection[a], defl);
             self.set(v.grip_total[a], o.gripper[a] + defl);

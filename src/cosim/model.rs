@@ -123,6 +123,37 @@ impl ModelKind {
         }
     }
 
+    /// Every file of `resources/`: (name, contents). KubirArm adds the fea compliance, computed here.
+    pub fn resources(self) -> Result<Vec<(String, String)>, CosimError> {
+        let mut r = vec![(
+            self.info().resource_file.to_string(),
+            self.default_resource().to_string(),
+        )];
+        if self == ModelKind::KubirArm {
+            r.push((
+                super::kubir_arm::COMPLIANCE_FILE.to_string(),
+                super::kubir_arm::compliance_resource()?,
+            ));
+        }
+        Ok(r)
+    }
+
+    /// Writes [`ModelKind::resources`] into `dir`.
+    pub fn write_resources(self, dir: &Path) -> Result<(), CosimError> {
+        std::fs::create_dir_all(dir).map_err(|source| CosimError::Io {
+            path: dir.into(),
+            source,
+        })?;
+        for (name, text) in self.resources()? {
+            let p = dir.join(name);
+            std::fs::write(&p, text).map_err(|source| CosimError::Io {
+                path: p.clone(),
+                source,
+            })?;
+        }
+        Ok(())
+    }
+
     /// Instantiates the model with the robot data from `resource_dir` (the FMU's `resources/`).
     pub fn instantiate(
         self,

@@ -88,11 +88,9 @@ pub fn write_fmu(
         lib,
         bin_opts,
     )?;
-    add(
-        format!("resources/{}", info.resource_file),
-        kind.default_resource().as_bytes(),
-        opts,
-    )?;
+    for (name, text) in kind.resources()? {
+        add(format!("resources/{name}"), text.as_bytes(), opts)?;
+    }
     add(
         "documentation/index.html".into(),
         documentation(kind, &info, version).as_bytes(),
@@ -156,8 +154,9 @@ b<sub>m</sub> &omega;<sub>m</sub>; screw force F = 2&pi; &eta; A &tau;<sub>m</su
 joint torque &tau; = F &part;d/&part;q. Joints 1 and 5: joint-space PD.</li>
 <li>Rigid-body dynamics on the moving shoulder (base acceleration, angular velocity and acceleration), RK4
 sub-steps of <code>servo.substep</code>; shoulder reaction wrench by Newton&ndash;Euler.</li>
-<li>Deflection &delta; = c m<sub>payload</sub> (g &minus; a<sub>base</sub>), c = parameter
-<code>structure.compliance</code> (Table 5.3 slope by default).</li>
+<li>Deflection &delta; = C m<sub>payload</sub> (g &minus; a<sub>base</sub>), C the translational gripper
+compliance computed by the fea crate at packaging (<code>resources/kubir2_compliance.toml</code>, load-test
+posture, calibrated to Table 5.3).</li>
 </ul>"
         }
     }

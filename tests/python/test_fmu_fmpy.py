@@ -59,7 +59,7 @@ def inputs(model):
     return sig, cols
 
 
-STARTS = {"BipedGait": {"S_x": 0.3, "H_b": -0.02}, "KubirArm": {"q0[2]": 0.05, "structure.compliance": 2e-4}}
+STARTS = {"BipedGait": {"S_x": 0.3, "H_b": -0.02}, "KubirArm": {"q0[2]": 0.05, "q0[4]": 1.5}}
 
 
 @pytest.mark.parametrize("version", VERSIONS)
@@ -72,8 +72,10 @@ def test_simulate_fmu_with_inputs_equals_the_library_computation(cli, fmus, tmp_
         for row in sig:
             f.write(",".join(repr(float(x)) for x in row) + "\n")
     ref_csv = tmp_path / "reference.csv"
+    # The library run reads the robot data shipped inside this very FMU.
+    resources = pathlib.Path(extract(str(fmus[(version, model)]))) / "resources"
     args = [str(cli), "fmu", "--reference", model, "--stop-time", "1.0", "--interval", "1e-3",
-            "--input-csv", str(csv_in), "--csv", str(ref_csv)]
+            "--input-csv", str(csv_in), "--csv", str(ref_csv), "--resources", str(resources)]
     for k, v in STARTS[model].items():
         args += ["--start", f"{k}={v!r}"]
     subprocess.run(args, check=True, capture_output=True, text=True)

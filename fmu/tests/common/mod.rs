@@ -15,7 +15,7 @@ pub fn resources() -> PathBuf {
         .join("resources");
     std::fs::create_dir_all(&dir).unwrap();
     for k in ModelKind::ALL {
-        std::fs::write(dir.join(k.info().resource_file), k.default_resource()).unwrap();
+        k.write_resources(&dir).unwrap();
     }
     dir
 }
