@@ -15,7 +15,11 @@ pub type CliError = Box<dyn std::error::Error + Send + Sync + 'static>;
 pub type CliResult = Result<(), CliError>;
 
 #[derive(Parser, Debug)]
-#[command(name = "biped-cosim", version, about = "Biped gait and KUBIR-2 arm models, FMUs and structural check")]
+#[command(
+    name = "biped-cosim",
+    version,
+    about = "Biped gait and KUBIR-2 arm models, FMUs and structural check"
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -49,6 +53,7 @@ pub fn run(cli: Cli) -> CliResult {
 }
 
 /// Error for a subcommand whose issue has not landed yet.
+#[allow(dead_code)]
 pub fn not_yet(what: &str) -> CliError {
     format!("`{what}` is not implemented yet").into()
 }

@@ -1,5 +1,6 @@
 //! `biped-cosim urdf biped|arm`.
-use super::{not_yet, CliResult};
+use super::CliResult;
+use biped_cosim::gait::BipedRobot;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -9,7 +10,21 @@ pub struct Args {
 
 pub fn run(a: Args) -> CliResult {
     match a.robot.as_str() {
-        "biped" => Err(not_yet("urdf biped")),
+        "biped" => {
+            // root link = hip (TB), joints L1..L6, R1..R6, T1, T2 with the model's angles, world = inertial frame
+            let tree = BipedRobot::default_robot().tree();
+            print!(
+                "{}",
+                biped_cosim::io::urdf::to_urdf(
+                    &tree,
+                    "seed000_biped",
+                    2.0 * std::f64::consts::PI,
+                    2000.0,
+                    50.0
+                )
+            );
+            Ok(())
+        }
         "arm" => super::arm::print_urdf(),
         other => Err(format!("unknown robot `{other}`: expected `biped` or `arm`").into()),
     }

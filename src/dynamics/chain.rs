@@ -72,6 +72,11 @@ pub struct ChainDynamics<const N: usize> {
     pub bodies: [Body; N],
 }
 
+/// Motion of a single body at `pose` moving with `base` (world frame).
+pub fn chain_body_motion(body: &Body, pose: &Pose, base: &BaseMotion) -> BodyMotion {
+    body_motion(body, pose, &base.v, &base.a, &base.w, &base.dw)
+}
+
 fn body_motion(
     body: &Body,
     pose: &Pose,
@@ -98,7 +103,7 @@ fn body_motion(
 
 /// Inertial wrench minus weight of one body: $(m(\ddot c - g),\ c\times m(\ddot c-g) + I\dot\omega + \omega\times I\omega)$.
 #[inline]
-fn inertial_wrench(body: &Body, m: &BodyMotion, gravity: &Vector3<f64>) -> Wrench {
+pub fn body_inertial_wrench(body: &Body, m: &BodyMotion, gravity: &Vector3<f64>) -> Wrench {
     let f = body.mass * (m.a_com - gravity);
     let iw = m.rotation * body.inertia * m.rotation.transpose();
     let n = iw * m.dw + m.w.cross(&(iw * m.w));
@@ -123,10 +128,23 @@ impl<const N: usize> ChainDynamics<N> {
         qdd: &SVector<f64, N>,
         base: &BaseMotion,
     ) -> ChainMotion<N> {
-        let frames = self.chain.forward(q);
+        self.motion_from(&self.chain.base, q, qd, qdd, base)
+    }
+
+    /// [`ChainDynamics::motion`] with frame 0 at `base_pose` (a moving base such as a foot or the hip) instead
+    /// of [`Chain::base`]; the returned frames are those of this base pose.
+    pub fn motion_from(
+        &self,
+        base_pose: &Pose,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        base: &BaseMotion,
+    ) -> ChainMotion<N> {
+        let frames = self.chain.forward_from(base_pose, q);
         let base_m = body_motion(
             &self.base_body,
-            &self.chain.base,
+            base_pose,
             &base.v,
             &base.a,
             &base.w,
@@ -134,7 +152,7 @@ impl<const N: usize> ChainDynamics<N> {
         );
         let mut links = [base_m; N];
         let (mut w, mut dw, mut v_o, mut a_o) = (base.w, base.dw, base.v, base.a);
-        let mut prev = self.chain.base;
+        let mut prev = *base_pose;
         for i in 0..N {
             let z = prev.rotation * Vector3::z();
             let wz = z * qd[i];
@@ -160,12 +178,17 @@ impl<const N: usize> ChainDynamics<N> {
         m: &ChainMotion<N>,
         gravity: &Vector3<f64>,
     ) -> (Wrench, [Wrench; N]) {
-        let base = inertial_wrench(&self.base_body, &m.base, gravity);
-        let mut links = [Wrench::ZERO; N];
-        for i in 0..N {
-            links[i] = inertial_wrench(&self.bodies[i], &m.links[i], gravity);
-        }
+        let base = body_inertial_wrench(&self.base_body, &m.base, gravity);
+        let links =
+            std::array::from_fn(|i| body_inertial_wrench(&self.bodies[i], &m.links[i], gravity));
         (base, links)
+    }
+
+    /// Sum of the inertial wrenches minus weights of all bodies (base included), about the world origin: the
+    /// wrench the chain needs from outside to perform the motion `m`.
+    pub fn total_inertial_wrench(&self, m: &ChainMotion<N>, gravity: &Vector3<f64>) -> Wrench {
+        let (base, links) = self.inertial_wrenches(m, gravity);
+        links.iter().fold(base, |acc, w| acc + *w)
     }
 
     /// Torque about joint `i` (1-based) of a wrench acting on link `i`.

@@ -13,7 +13,9 @@
 mod chain;
 pub mod tree;
 
-pub use chain::{BaseMotion, ChainDynamics, ChainMotion};
+pub use chain::{
+    body_inertial_wrench, chain_body_motion, BaseMotion, BodyMotion, ChainDynamics, ChainMotion,
+};
 
 use nalgebra::{Matrix3, Point3, Vector3};
 use serde::{Deserialize, Serialize};

@@ -1,1 +1,358 @@
-//! placeholder, filled by its issue
+//! Seed 000 (Kim & Kim): biped gait from ten walking parameters, the trunk motion that keeps the ZMP on plan,
+//! and the joint torques — the four stages of the paper's algorithm (§5, spec §14):
+//!
+//! 1. [`plan`]: base-frame trajectories of both feet and the hip, eqs. (2.4)–(2.10), contact state, desired ZMP;
+//! 2. [`ik`]: leg inverse kinematics with rates and accelerations, (2.1)–(2.3);
+//! 3. [`trunk`]: the trunk equation (3.5) with the boundary condition (3.6);
+//! 4. [`simulate`]: ground reaction reduced to the ZMP (4.1), distributed to the feet (4.2), joint torques by
+//!    Newton–Euler recursions (4.3)–(4.4).
+//!
+//! Gravity (IN-6) is carried as the gravitational acceleration vector and included everywhere consistently:
+//! $F_{ZMP} = \sum m(\ddot r - g)$. On the slope (G-23) the inertial frame lies in the slope surface, z normal to
+//! it, and the robot walks uphill along +x: $g = (-|g|\sin g_\theta,\ 0,\ -|g|\cos g_\theta)$.
+//!
+//! Joint torques: each leg's from its foot side (foot wrench known from (4.2)), which equals (4.3)–(4.4) from the
+//! hip side because the two foot wrenches sum to the whole robot's inertial wrench; the trunk's by Newton–Euler
+//! from its tip. All are the generalised forces of the model's q (the torque of link i−1 on link i about
+//! $z_{i-1}$).
+
+pub mod config;
+pub mod error;
+pub mod ik;
+pub mod jet;
+pub mod params;
+pub mod plan;
+pub mod robot;
+pub mod trunk;
+
+pub use error::{GaitError, Result};
+pub use params::{experiment, WalkingParams};
+pub use plan::{Boundary, GaitPlan, ZmpDesign};
+pub use robot::{BipedRobot, Side};
+
+use crate::dynamics::Wrench;
+use ik::LegState;
+use nalgebra::{Point3, Vector2, Vector3};
+use plan::{FrameState, Phase};
+use trunk::{TrunkBoundary, TrunkContext};
+
+/// One output sample.
+#[derive(Clone, Debug)]
+pub struct GaitSample {
+    /// Time (s).
+    pub t: f64,
+    /// Hip frame (TB) motion, world frame.
+    pub hip: FrameState,
+    /// Left foot base frame (LB).
+    pub left_foot: FrameState,
+    /// Right foot base frame (RB).
+    pub right_foot: FrameState,
+    /// Joint angles `L1…L6, R1…R6, T1, T2` (rad).
+    pub q: [f64; 14],
+    /// Joint rates (rad/s).
+    pub qd: [f64; 14],
+    /// Joint accelerations (rad/s²).
+    pub qdd: [f64; 14],
+    /// Joint torques (N·m).
+    pub tau: [f64; 14],
+    /// Desired ZMP (m).
+    pub zmp_plan: (f64, f64),
+    /// ZMP of the computed motion, from the whole-body wrench (m).
+    pub zmp: (f64, f64),
+    /// Supporting foot (`None` while standing).
+    pub support: Option<Side>,
+    /// Phase of the swing foot.
+    pub phase: Phase,
+    /// Contact coefficients (K_L, K_R).
+    pub contact: (f64, f64),
+    /// Ground wrench on the left foot: force (N) and moment about the LB origin (N·m), world frame.
+    pub left_wrench: FootLoad,
+    /// Ground wrench on the right foot, about the RB origin.
+    pub right_wrench: FootLoad,
+    /// Signed distance of the ZMP to the support-polygon boundary (m, positive inside).
+    pub zmp_margin: f64,
+    /// Ground reaction on the robot (sum of both feet), world frame about the world origin.
+    pub ground: Wrench,
+}
+
+/// Result of a gait simulation.
+#[derive(Clone, Debug)]
+pub struct GaitResult {
+    /// The plan.
+    pub plan: GaitPlan,
+    /// Gravitational acceleration (m/s²), world frame.
+    pub gravity: Vector3<f64>,
+    /// Samples, uniform in time.
+    pub samples: Vec<GaitSample>,
+    /// Sample spacing (s).
+    pub dt: f64,
+    /// Boundary residual of the trunk solution (angles and rates).
+    pub trunk_residual: f64,
+    /// Newton iterations of the trunk BVP.
+    pub trunk_iterations: usize,
+}
+
+/// Largest trunk angle accepted (rad): beyond it the planned ZMP is judged not followable.
+pub const TRUNK_LIMIT: f64 = 1.2;
+
+/// Steps of the slope continuation of the trunk solve.
+pub const CONTINUATION_STEPS: usize = 10;
+
+/// Longest shooting segment of the trunk boundary-value problem (s).
+pub const SHOOTING_SPAN: f64 = 0.1;
+
+struct Known {
+    legs: [LegState; 2],
+    ctx: TrunkContext,
+    inst: plan::Instant,
+}
+
+fn known_at(robot: &BipedRobot, plan: &GaitPlan, gravity: &Vector3<f64>, t: f64) -> Result<Known> {
+    let inst = plan.at(t);
+    let l = ik::leg_state(&robot.left, &inst.left, &inst.hip, Side::Left, t)?;
+    let r = ik::leg_state(&robot.right, &inst.right, &inst.hip, Side::Right, t)?;
+    let hip_m =
+        crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
+    let known = robot
+        .left
+        .dynamics
+        .total_inertial_wrench(&l.motion, gravity)
+        + robot
+            .right
+            .dynamics
+            .total_inertial_wrench(&r.motion, gravity)
+        + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
+    // mass and first moment of legs and hip, for re-weighing under another gravity
+    let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
+    for (leg, m) in [(&robot.left, &l.motion), (&robot.right, &r.motion)] {
+        for k in 0..=6 {
+            let b = if k == 0 {
+                &leg.dynamics.base_body
+            } else {
+                &leg.dynamics.bodies[k - 1]
+            };
+            mass.0 += b.mass;
+            mass.1 += b.mass * m.body(k).com.coords;
+        }
+    }
+    Ok(Known {
+        legs: [l, r],
+        ctx: TrunkContext {
+            t,
+            hip: inst.hip,
+            known,
+            mass,
+            zmp: (inst.zmp.0.v, inst.zmp.1.v),
+        },
+        inst,
+    })
+}
+
+/// Gravitational acceleration for slope angle `g_theta` (walking uphill along +x).
+pub fn gravity_vector(g: f64, g_theta: f64) -> Vector3<f64> {
+    Vector3::new(-g * g_theta.sin(), 0.0, -g * g_theta.cos())
+}
+
+/// ZMP on the ground plane z = 0 of a whole-body wrench (the ground reaction): the point about which its
+/// horizontal moment vanishes.
+pub fn zmp_of(w: &Wrench) -> (f64, f64) {
+    (-w.moment.y / w.force.z, w.moment.x / w.force.z)
+}
+
+/// Force (N) and moment about the foot base origin (N·m) on one foot, world frame.
+pub type FootLoad = (Vector3<f64>, Vector3<f64>);
+
+/// Distribution (4.2) of the ground reaction `ground` (about the world origin) to the feet at `pl`, `pr`
+/// (foot base origins) with contact coefficients `(kl, kr)`, ZMP `zmp`. Returns (force, moment about the
+/// foot origin) of each foot.
+pub fn distribute(
+    ground: &Wrench,
+    zmp: (f64, f64),
+    pl: &Point3<f64>,
+    pr: &Point3<f64>,
+    (kl, kr): (f64, f64),
+) -> (FootLoad, FootLoad) {
+    let p = Point3::new(zmp.0, zmp.1, 0.0);
+    let m_zmp = ground.moment_about(&p);
+    let (vl, vr) = (pl - p, pr - p);
+    let (nl, nr) = (vl.norm(), vr.norm());
+    let wl = ((1.0 - kr) * nl + kl * nr) / (nl + nr);
+    let wr = (kr * nl + (1.0 - kl) * nr) / (nl + nr);
+    let (fl, fr) = (wl * ground.force, wr * ground.force);
+    let mo = m_zmp - vl.cross(&fl) - vr.cross(&fr);
+    ((fl, wl * mo), (fr, wr * mo))
+}
+
+/// Runs the four stages for `plan` at sample spacing `dt` (s).
+pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResult> {
+    error::check_positive("dt", dt, 0.1)?;
+    let duration = plan.duration();
+    let n = ((duration / dt).round() as usize).max(2);
+    if n > 10_000_000 {
+        return Err(GaitError::Parameter {
+            name: "dt".into(),
+            value: dt,
+            limit: format!("gives {n} samples; at most 10^7"),
+        });
+    }
+    let h = duration / n as f64;
+    let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
+    // stages 1–2 on the half-sample grid
+    let mut grid = Vec::with_capacity(2 * n + 1);
+    for k in 0..=2 * n {
+        grid.push(known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?);
+    }
+    let ctx: Vec<TrunkContext> = grid.iter().map(|k| k.ctx).collect();
+    // stage 3
+    // shooting segments: every walking segment, split to at most SHOOTING_SPAN so that the unstable trunk
+    // equation cannot run away inside one segment from the zero initial guess
+    let mut seg_starts = Vec::new();
+    for w in plan.times.windows(2) {
+        let (a, b) = (
+            (w[0] / h).round() as usize,
+            ((w[1] / h).round() as usize).min(n),
+        );
+        let pieces = (((b - a) as f64 * h) / SHOOTING_SPAN).ceil().max(1.0) as usize;
+        for p in 0..pieces {
+            seg_starts.push(a + (b - a) * p / pieces);
+        }
+    }
+    seg_starts.dedup();
+    seg_starts.retain(|&s| s < n);
+    let boundary = match plan.boundary {
+        Boundary::Periodic => TrunkBoundary::Periodic,
+        Boundary::RestToRest => TrunkBoundary::RestToRest,
+    };
+    let sol = solve_trunk(robot, &ctx, &gravity, h, &seg_starts, n, boundary)?;
+    // stage 4
+    let mut samples = Vec::with_capacity(n + 1);
+    for i in 0..=n {
+        let k = &grid[2 * i];
+        let x = sol.states[i];
+        let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
+        for (j, a) in qt.iter().enumerate() {
+            if a.abs() > TRUNK_LIMIT {
+                return Err(GaitError::TrunkRange {
+                    angle: *a,
+                    time: k.ctx.t,
+                    limit: TRUNK_LIMIT,
+                });
+            }
+            let _ = j;
+        }
+        let qddt = trunk::trunk_qdd(&robot.trunk, &k.ctx, &gravity, &qt, &qdt)?;
+        samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt));
+    }
+    Ok(GaitResult {
+        plan,
+        gravity,
+        samples,
+        dt: h,
+        trunk_residual: sol.boundary_residual,
+        trunk_iterations: sol.iterations,
+    })
+}
+
+/// The trunk BVP; when Newton fails from upright (strong slopes), by continuation in the slope angle: the
+/// tilt of gravity is raised in steps, each solution the initial guess of the next.
+fn solve_trunk(
+    robot: &BipedRobot,
+    ctx: &[TrunkContext],
+    gravity: &Vector3<f64>,
+    h: f64,
+    seg_starts: &[usize],
+    n: usize,
+    boundary: TrunkBoundary,
+) -> Result<trunk::TrunkSolution> {
+    let direct = trunk::solve_bvp(&robot.trunk, ctx, gravity, h, seg_starts, n, boundary, None);
+    let tilt = (-gravity.x).atan2(-gravity.z);
+    if direct.is_ok() || tilt.abs() < 1e-12 {
+        return direct;
+    }
+    let mut guess = None;
+    let mut last = direct;
+    for k in 0..=CONTINUATION_STEPS {
+        let lambda = k as f64 / CONTINUATION_STEPS as f64;
+        let g = gravity_vector(robot.gravity, lambda * tilt);
+        let c: Vec<TrunkContext> = ctx.iter().map(|c| c.with_gravity(gravity, &g)).collect();
+        last = trunk::solve_bvp(
+            &robot.trunk,
+            &c,
+            &g,
+            h,
+            seg_starts,
+            n,
+            boundary,
+            guess.as_ref(),
+        );
+        match &last {
+            Ok(sol) => guess = Some(sol.nodes.clone()),
+            Err(_) => return last,
+        }
+    }
+    last
+}
+
+fn sample(
+    robot: &BipedRobot,
+    plan: &GaitPlan,
+    gravity: &Vector3<f64>,
+    k: &Known,
+    qt: Vector2<f64>,
+    qdt: Vector2<f64>,
+    qddt: Vector2<f64>,
+) -> GaitSample {
+    let inst = &k.inst;
+    let tm = trunk::trunk_motion(&robot.trunk, &inst.hip, &qt, &qdt, &qddt);
+    let ground = k.ctx.known + robot.trunk.total_inertial_wrench(&tm, gravity);
+    let zmp = zmp_of(&ground);
+    let pl = Point3::from(inst.left.pose.translation.vector);
+    let pr = Point3::from(inst.right.pose.translation.vector);
+    let (wl, wr) = distribute(&ground, k.ctx.zmp, &pl, &pr, inst.contact);
+    let mut q = [0.0; 14];
+    let mut qd = [0.0; 14];
+    let mut qdd = [0.0; 14];
+    let mut tau = [0.0; 14];
+    for (s, (leg, w, p)) in [(&robot.left, wl, pl), (&robot.right, wr, pr)]
+        .into_iter()
+        .enumerate()
+    {
+        let ls = &k.legs[s];
+        let foot = Wrench::at_point(w.0, &p, w.1);
+        let (t, _to_hip) =
+            leg.dynamics
+                .joint_torques_from_base(&ls.motion, gravity, &foot, &[Wrench::ZERO; 6]);
+        for j in 0..6 {
+            q[6 * s + j] = ls.q[j];
+            qd[6 * s + j] = ls.qd[j];
+            qdd[6 * s + j] = ls.qdd[j];
+            tau[6 * s + j] = t[j];
+        }
+    }
+    let (tt, _) = robot.trunk.rnea_motion(&tm, gravity, &[Wrench::ZERO; 2]);
+    for j in 0..2 {
+        q[12 + j] = qt[j];
+        qd[12 + j] = qdt[j];
+        qdd[12 + j] = qddt[j];
+        tau[12 + j] = tt[j];
+    }
+    GaitSample {
+        t: inst.t,
+        hip: inst.hip,
+        left_foot: inst.left,
+        right_foot: inst.right,
+        q,
+        qd,
+        qdd,
+        tau,
+        zmp_plan: k.ctx.zmp,
+        zmp,
+        support: inst.support,
+        phase: inst.phase,
+        contact: inst.contact,
+        left_wrench: wl,
+        right_wrench: wr,
+        zmp_margin: plan.support_margin(inst, k.ctx.zmp.0, k.ctx.zmp.1),
+        ground,
+    }
+}

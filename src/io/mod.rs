@@ -1,6 +1,7 @@
 //! File formats: TOML configs, CSV, URDF, SVG plots. Numerics never see these.
 
 pub mod csv;
+pub mod gait_output;
 pub mod svg;
 pub mod urdf;
 

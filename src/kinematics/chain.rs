@@ -63,10 +63,25 @@ impl<const N: usize> Chain<N> {
         link: usize,
         point: &Point3<f64>,
     ) -> SMatrix<f64, 6, N> {
+        self.jacobian_from(&self.base, frames, link, point)
+    }
+
+    /// [`Chain::jacobian`] for frames computed by [`Chain::forward_from`] on base pose `base`.
+    pub fn jacobian_from(
+        &self,
+        base: &Pose,
+        frames: &[Pose; N],
+        link: usize,
+        point: &Point3<f64>,
+    ) -> SMatrix<f64, 6, N> {
         assert!(link <= N, "link index {link} out of range 0..={N}");
         let mut j = SMatrix::<f64, 6, N>::zeros();
         for i in 1..=link {
-            let (z, o) = self.joint_axis(frames, i);
+            let f = if i == 1 { *base } else { frames[i - 2] };
+            let (z, o) = (
+                f.rotation * Vector3::z(),
+                Point3::from(f.translation.vector),
+            );
             let v = z.cross(&(point - o));
             j.fixed_view_mut::<3, 1>(0, i - 1).copy_from(&v);
             j.fixed_view_mut::<3, 1>(3, i - 1).copy_from(&z);

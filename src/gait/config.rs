@@ -1,0 +1,112 @@
+//! Gait configuration files (`biped-cosim gait --config FILE.toml`): walking parameters, the walk (cyclic or
+//! a sequence of steps with start and stop), the ZMP design, sampling and an optional robot data file.
+//!
+//! ```toml
+//! dt = 0.001                  # sample spacing (s)
+//! robot = "my_biped.toml"     # optional; default: the built-in data/biped.toml; relative to this file
+//! [walk]                      # the ten walking parameters and the phase durations (Table 4 names)
+//! s_x = 0.4
+//! s_theta = 0.0
+//! h_a = 0.0
+//! h_b = -0.03
+//! h_theta = 0.0
+//! h_h = 1.0
+//! alpha_d = 0.34907
+//! alpha_p = -0.17453
+//! g_theta = 0.0
+//! s_h = 0.05
+//! t_d = 0.2
+//! t_s = 0.2
+//! t_p = 0.2
+//! [mode]
+//! kind = "cyclic"             # periodic two-step cycles, trunk periodic (3.6)
+//! cycles = 2
+//! # or: kind = "sequence", first_support = "left", stand = 0.6,
+//! #     steps = [[0.2, -0.27, 0.0], [0.4, 0.27, 0.0], [0.2, -0.27, 0.0]]   # forward, lateral, turn
+//! [zmp]                       # optional
+//! forward = 0.025
+//! inset = 0.04
+//! ```
+
+use super::error::{GaitError, Result};
+use super::params::WalkingParams;
+use super::plan::{GaitPlan, ZmpDesign};
+use super::robot::{BipedRobot, Side};
+use serde::Deserialize;
+
+/// The walk.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Mode {
+    /// Periodic cycles.
+    Cyclic {
+        /// Number of two-step cycles.
+        cycles: usize,
+    },
+    /// Steps from standing to standing.
+    Sequence {
+        /// Supporting foot of the first step (`left` or `right`).
+        first_support: String,
+        /// Standing time before and after (s).
+        stand: f64,
+        /// `[forward, lateral, turn]` of each landing relative to the supporting foot (m, m, rad).
+        steps: Vec<[f64; 3]>,
+    },
+}
+
+/// A gait configuration file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GaitConfig {
+    /// Sample spacing (s).
+    #[serde(default = "default_dt")]
+    pub dt: f64,
+    /// Robot data file, relative to the configuration file.
+    pub robot: Option<String>,
+    /// Walking parameters.
+    pub walk: WalkingParams,
+    /// The walk.
+    pub mode: Mode,
+    /// ZMP design.
+    #[serde(default)]
+    pub zmp: ZmpDesign,
+}
+
+fn default_dt() -> f64 {
+    1e-3
+}
+
+impl GaitConfig {
+    /// Parses TOML text; `origin` names the source in errors.
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self> {
+        toml::from_str(text).map_err(|e| GaitError::Config {
+            path: origin.into(),
+            message: e.to_string(),
+        })
+    }
+
+    /// The plan of this configuration on `robot`.
+    pub fn plan(&self, robot: &BipedRobot) -> Result<GaitPlan> {
+        match &self.mode {
+            Mode::Cyclic { cycles } => GaitPlan::cyclic(robot, &self.walk, *cycles, self.zmp),
+            Mode::Sequence {
+                first_support,
+                stand,
+                steps,
+            } => {
+                let side = match first_support.as_str() {
+                    "left" => Side::Left,
+                    "right" => Side::Right,
+                    other => {
+                        return Err(GaitError::Config {
+                            path: "mode.first_support".into(),
+                            message: format!("`{other}`: expected `left` or `right`"),
+                        })
+                    }
+                };
+                let st: Vec<(f64, f64, f64)> = steps.iter().map(|s| (s[0], s[1], s[2])).collect();
+                GaitPlan::sequence(robot, &self.walk, &st, side, *stand, self.zmp)
+            }
+        }
+    }
+}

@@ -1,0 +1,800 @@
+//! Gait planning (seed 000 §2.3, eqs. 2.4–2.10): foot and hip base-frame trajectories for a sequence of steps,
+//! contact state and the desired ZMP.
+//!
+//! **Steps.** Each step has a supporting foot that stays fixed and a swing foot that moves from one ground
+//! pose to another through the three phases of Fig. 3: depart (rotation about the toe, pitch 0 → α_d, eq. 2.7),
+//! swing (cycloidal travel, height up to S_h at mid-swing, pitch α_d → α_p, yaw to the new heading, eq. 2.8 in
+//! its corrected form G-15/G-16) and place (rotation about the heel, pitch α_p → 0, eq. 2.9, G-17). The paper's
+//! two-step cycle (2.4) is the case "right foot from (−S_x, −H_w) to (S_x, S_y − H_w, S_θ), then left foot
+//! from the origin to P_L"; cycles are composed by the left foot's pose at the end of each cycle (IN-3).
+//!
+//! **Hip.** At every step boundary the hip (TB) is at the midpoint of the two foot base origins plus H_a along
+//! the mean heading, at height H_h, with the mean yaw — the closure property of (2.4)/(2.10) (spec §7). Within a
+//! step it moves by a cycloid (2.6), sways by H_b along **n₃/n₄ = the horizontal unit vector from the support
+//! foot toward the swing foot's side** (so Table 1's "toward the supporting foot" is H_b < 0, as in Exps 1 and
+//! 3; §17.12–13), and rolls by S₂H_θ toward the supporting foot at mid-step.
+//!
+//! **Desired ZMP** (the paper gives none, §17.17). Each foot has a ZMP point at `forward` ahead of its base
+//! origin (moved downhill by $H_h\tan g_\theta$ on a slope, within 20 mm of heel and toe) and `inset` toward
+//! the other foot. The ZMP rests on the support foot's point during the swing
+//! phase and moves by a cycloid (C²-continuous) from the old support point to the new one across the place
+//! phase of one step and the depart phase of the next, while both feet touch the ground; during standing
+//! phases it goes to or from the midpoint of the two points. That path stays inside the convex hull of the
+//! contacts: the support sole, plus the swing foot's toe line (depart) or heel line (place).
+//!
+//! **Contact coefficients** K_L, K_R of (4.2): 1 for the supporting foot; the swing foot's falls from 1 to 0 by a
+//! cycloid over the depart phase and rises back over the place phase (a continuous reading of "1 in contact"
+//! that avoids a jump of the foot loads at lift-off and touch-down, §17.18).
+
+use super::error::{check_positive, check_range, GaitError, Result};
+use super::jet::Jet;
+use super::params::WalkingParams;
+use super::robot::{BipedRobot, Side};
+use crate::kinematics::Pose;
+use nalgebra::{Matrix3, Point3, Rotation3, Translation3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// A foot pose on the ground: base-frame origin (x, y) and heading (yaw), world frame.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FootPlace {
+    /// m.
+    pub x: f64,
+    /// m.
+    pub y: f64,
+    /// rad.
+    pub yaw: f64,
+}
+
+impl FootPlace {
+    /// Pose `rel` (forward, left, turn in this foot's frame) composed onto this place.
+    pub fn then(&self, forward: f64, left: f64, turn: f64) -> FootPlace {
+        let (s, c) = self.yaw.sin_cos();
+        FootPlace {
+            x: self.x + c * forward - s * left,
+            y: self.y + s * forward + c * left,
+            yaw: self.yaw + turn,
+        }
+    }
+    fn heading(&self) -> Vector3<f64> {
+        Vector3::new(self.yaw.cos(), self.yaw.sin(), 0.0)
+    }
+    fn xy(&self) -> Vector3<f64> {
+        Vector3::new(self.x, self.y, 0.0)
+    }
+}
+
+/// Position, orientation and their first two derivatives of a frame, world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameState {
+    /// Pose.
+    pub pose: Pose,
+    /// Origin velocity (m/s).
+    pub v: Vector3<f64>,
+    /// Angular velocity (rad/s).
+    pub w: Vector3<f64>,
+    /// Origin acceleration (m/s²).
+    pub a: Vector3<f64>,
+    /// Angular acceleration (rad/s²).
+    pub dw: Vector3<f64>,
+}
+
+impl FrameState {
+    /// A frame at rest at `pose`.
+    pub fn at_rest(pose: Pose) -> Self {
+        Self {
+            pose,
+            v: Vector3::zeros(),
+            w: Vector3::zeros(),
+            a: Vector3::zeros(),
+            dw: Vector3::zeros(),
+        }
+    }
+
+    /// Motion of the frame `self · offset` (rigidly attached).
+    pub fn then(&self, offset: &Pose) -> FrameState {
+        let r = self.pose.rotation * offset.translation.vector;
+        FrameState {
+            pose: self.pose * offset,
+            v: self.v + self.w.cross(&r),
+            w: self.w,
+            a: self.a + self.dw.cross(&r) + self.w.cross(&self.w.cross(&r)),
+            dw: self.dw,
+        }
+    }
+
+    /// As a chain base motion.
+    pub fn base_motion(&self) -> crate::dynamics::BaseMotion {
+        crate::dynamics::BaseMotion {
+            v: self.v,
+            a: self.a,
+            w: self.w,
+            dw: self.dw,
+        }
+    }
+}
+
+/// Phase of the swing foot within a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Phase {
+    /// Both feet flat (start or stop).
+    Stand,
+    /// Swing foot rotating about its toe.
+    Depart,
+    /// Swing foot off the ground.
+    Swing,
+    /// Swing foot rotating about its heel.
+    Place,
+}
+
+/// One segment of a walk.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Segment {
+    /// Both feet flat and still, hip still, for `duration` s.
+    Stand {
+        /// s.
+        duration: f64,
+        /// Left foot.
+        left: FootPlace,
+        /// Right foot.
+        right: FootPlace,
+    },
+    /// A step.
+    Step {
+        /// Supporting foot.
+        support: Side,
+        /// Its place.
+        support_at: FootPlace,
+        /// Swing foot start.
+        from: FootPlace,
+        /// Swing foot end.
+        to: FootPlace,
+    },
+}
+
+/// Boundary conditions of the trunk motion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Boundary {
+    /// (3.6): trunk angles and rates equal at the start and the end (a cyclic gait).
+    Periodic,
+    /// Trunk at rest (zero rates) at the start and the end (a walk with start and stop).
+    RestToRest,
+}
+
+/// ZMP design parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ZmpDesign {
+    /// Each foot's ZMP point ahead of its base origin (m).
+    pub forward: f64,
+    /// Each foot's ZMP point toward the other foot from its base origin (m).
+    pub inset: f64,
+}
+
+impl Default for ZmpDesign {
+    fn default() -> Self {
+        // Chosen: 25 mm ahead of the base origin is near the middle of the sole (−0.07 … +0.125 m), 40 mm inward
+        // keeps 20 mm to the inner edge of a 120 mm sole and shortens the lateral ZMP travel the trunk must
+        // produce.
+        Self {
+            forward: 0.025,
+            inset: 0.04,
+        }
+    }
+}
+
+/// Everything at one instant of the plan.
+#[derive(Clone, Copy, Debug)]
+pub struct Instant {
+    /// Time (s).
+    pub t: f64,
+    /// Left foot base frame (LB).
+    pub left: FrameState,
+    /// Right foot base frame (RB).
+    pub right: FrameState,
+    /// Hip frame (TB).
+    pub hip: FrameState,
+    /// Contact coefficients (K_L, K_R) of (4.2).
+    pub contact: (f64, f64),
+    /// Supporting foot (`None` while standing).
+    pub support: Option<Side>,
+    /// Phase of the swing foot.
+    pub phase: Phase,
+    /// Desired ZMP (x, y) on the ground, with rates.
+    pub zmp: (Jet, Jet),
+    /// Index of the segment.
+    pub segment: usize,
+}
+
+/// A planned walk: segments, timing, hip boundary poses, desired ZMP keyframes.
+#[derive(Clone, Debug)]
+pub struct GaitPlan {
+    /// Parameters.
+    pub params: WalkingParams,
+    /// ZMP design.
+    pub zmp_design: ZmpDesign,
+    /// Segments in order.
+    pub segments: Vec<Segment>,
+    /// Start time of each segment, and the end time last (s).
+    pub times: Vec<f64>,
+    /// Trunk boundary conditions.
+    pub boundary: Boundary,
+    geometry: (f64, f64, f64, f64),
+    /// Forward offset of the foot ZMP points actually used (m): `zmp_design.forward` moved downhill by
+    /// $H_h\tan g_\theta$ on a slope, at least 20 mm inside heel and toe.
+    pub zmp_forward: f64,
+    zmp_keys: Vec<(f64, Vector3<f64>)>,
+}
+
+fn wrap(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
+fn xyz(x: Jet, y: Jet, z: Jet) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    (
+        Vector3::new(x.v, y.v, z.v),
+        Vector3::new(x.d, y.d, z.d),
+        Vector3::new(x.dd, y.dd, z.dd),
+    )
+}
+
+/// Frame state from position jets and (yaw, pitch) foot angles: $R = R_z(\alpha_z)R_y(\alpha_y)$ with (2.5).
+fn foot_state(x: Jet, y: Jet, z: Jet, yaw: Jet, pitch: Jet) -> FrameState {
+    let (p, v, a) = xyz(x, y, z);
+    let (s, c) = yaw.v.sin_cos();
+    let r = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw.v)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), pitch.v);
+    FrameState {
+        pose: Pose::from_parts(Translation3::from(p), r),
+        v,
+        a,
+        w: Vector3::new(-pitch.d * s, pitch.d * c, yaw.d),
+        dw: Vector3::new(
+            -pitch.dd * s - pitch.d * yaw.d * c,
+            pitch.dd * c - pitch.d * yaw.d * s,
+            yaw.dd,
+        ),
+    }
+}
+
+/// Frame state of the hip: $R = R_z(\beta_z)R_x(\beta_x)$ with (2.5).
+fn hip_state(x: Jet, y: Jet, z: Jet, yaw: Jet, roll: Jet) -> FrameState {
+    let (p, v, a) = xyz(x, y, z);
+    let (s, c) = yaw.v.sin_cos();
+    let r = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw.v)
+        * Rotation3::from_axis_angle(&Vector3::x_axis(), roll.v);
+    FrameState {
+        pose: Pose::from_parts(Translation3::from(p), r),
+        v,
+        a,
+        w: Vector3::new(roll.d * c, roll.d * s, yaw.d),
+        dw: Vector3::new(
+            roll.dd * c - roll.d * yaw.d * s,
+            roll.dd * s + roll.d * yaw.d * c,
+            yaw.dd,
+        ),
+    }
+}
+
+fn flat(p: &FootPlace) -> FrameState {
+    foot_state(
+        Jet::c(p.x),
+        Jet::c(p.y),
+        Jet::c(0.0),
+        Jet::c(p.yaw),
+        Jet::c(0.0),
+    )
+}
+
+/// `+1` ramp over a half period: rises by cycloid to `k` over `[0, T/2]` and returns to 0 over `[T/2, T]`.
+fn bump(k: f64, t: f64, period: f64) -> Jet {
+    let half = 0.5 * period;
+    if t < half {
+        Jet::cycloid(k, t, half)
+    } else {
+        Jet::c(k) - Jet::cycloid(k, t - half, half)
+    }
+}
+
+impl GaitPlan {
+    /// The paper's gait: `cycles` two-step cycles (left support first), trunk periodic (3.6).
+    pub fn cyclic(
+        robot: &BipedRobot,
+        params: &WalkingParams,
+        cycles: usize,
+        zmp: ZmpDesign,
+    ) -> Result<Self> {
+        params.validate()?;
+        if cycles == 0 || cycles > 1000 {
+            return Err(GaitError::Parameter {
+                name: "cycles".into(),
+                value: cycles as f64,
+                limit: "must lie in 1..=1000".into(),
+            });
+        }
+        if params.s_theta != 0.0 && params.g_theta != 0.0 {
+            return Err(GaitError::Parameter {
+                name: "s_theta".into(),
+                value: params.s_theta,
+                limit: "a periodic gait (3.6) on a slope (g_theta ≠ 0) cannot turn: gravity does not turn with the cycle".into(),
+            });
+        }
+        let hw = robot.geometry.hip_width;
+        let (sx, th) = (params.s_x, params.s_theta);
+        let sy = sx * th.tan();
+        let mut segments = Vec::with_capacity(2 * cycles);
+        let mut origin = FootPlace {
+            x: 0.0,
+            y: 0.0,
+            yaw: 0.0,
+        };
+        for _ in 0..cycles {
+            let left0 = origin;
+            let right0 = origin.then(-sx, -hw, 0.0);
+            let right1 = origin.then(sx, sy - hw, th);
+            // P_L = S_x i + (S_y − H_w) j + S_x n1 + H_w n2 (2.4): S_x ahead of the right foot, H_w to its left
+            let left1 = right1.then(sx, hw, 0.0);
+            segments.push(Segment::Step {
+                support: Side::Left,
+                support_at: left0,
+                from: right0,
+                to: right1,
+            });
+            segments.push(Segment::Step {
+                support: Side::Right,
+                support_at: right1,
+                from: left0,
+                to: left1,
+            });
+            origin = left1;
+        }
+        Self::build(robot, params, segments, Boundary::Periodic, zmp)
+    }
+
+    /// A walk from standing to standing: `stand` s of standing, the given steps, `stand` s of standing. Each
+    /// step is `(forward, lateral, turn)` of the swing foot's landing pose relative to the supporting foot
+    /// (lateral positive to the left); supports alternate starting with `first_support`; the feet start side by
+    /// side, H_w apart.
+    pub fn sequence(
+        robot: &BipedRobot,
+        params: &WalkingParams,
+        steps: &[(f64, f64, f64)],
+        first_support: Side,
+        stand: f64,
+        zmp: ZmpDesign,
+    ) -> Result<Self> {
+        params.validate()?;
+        check_positive("stand", stand, 100.0)?;
+        if steps.is_empty() || steps.len() > 2000 {
+            return Err(GaitError::Parameter {
+                name: "steps".into(),
+                value: steps.len() as f64,
+                limit: "need 1..=2000 steps".into(),
+            });
+        }
+        let hw = robot.geometry.hip_width;
+        let mut left = FootPlace {
+            x: 0.0,
+            y: 0.0,
+            yaw: 0.0,
+        };
+        let mut right = left.then(0.0, -hw, 0.0);
+        let mut segments = vec![Segment::Stand {
+            duration: stand,
+            left,
+            right,
+        }];
+        let mut support = first_support;
+        for (k, &(f, l, turn)) in steps.iter().enumerate() {
+            check_range(&format!("steps[{k}].forward"), f, -2.0, 2.0)?;
+            check_range(&format!("steps[{k}].lateral"), l, -2.0, 2.0)?;
+            check_range(&format!("steps[{k}].turn"), turn, -1.0, 1.0)?;
+            if l * support.sign() > -0.5 * hw {
+                return Err(GaitError::Parameter {
+                    name: format!("steps[{k}].lateral"),
+                    value: l,
+                    limit: format!(
+                        "the {} foot must land at least H_w/2 = {:.3} m to the {} of the {} foot",
+                        support.other().name(),
+                        0.5 * hw,
+                        support.other().name(),
+                        support.name()
+                    ),
+                });
+            }
+            let (s_at, from) = match support {
+                Side::Left => (left, right),
+                Side::Right => (right, left),
+            };
+            let to = s_at.then(f, l, turn);
+            segments.push(Segment::Step {
+                support,
+                support_at: s_at,
+                from,
+                to,
+            });
+            match support {
+                Side::Left => right = to,
+                Side::Right => left = to,
+            }
+            support = support.other();
+        }
+        segments.push(Segment::Stand {
+            duration: stand,
+            left,
+            right,
+        });
+        Self::build(robot, params, segments, Boundary::RestToRest, zmp)
+    }
+
+    fn build(
+        robot: &BipedRobot,
+        params: &WalkingParams,
+        segments: Vec<Segment>,
+        boundary: Boundary,
+        zmp: ZmpDesign,
+    ) -> Result<Self> {
+        check_range(
+            "zmp.forward",
+            zmp.forward,
+            -robot.geometry.heel,
+            robot.geometry.toe,
+        )?;
+        check_range(
+            "zmp.inset",
+            zmp.inset,
+            -0.5 * robot.geometry.sole_width,
+            0.5 * robot.geometry.sole_width,
+        )?;
+        let g = &robot.geometry;
+        let mut times = Vec::with_capacity(segments.len() + 1);
+        let mut t = 0.0;
+        for s in &segments {
+            times.push(t);
+            t += match s {
+                Segment::Stand { duration, .. } => *duration,
+                Segment::Step { .. } => params.step_time(),
+            };
+        }
+        times.push(t);
+        // On the slope gravity pulls the static ZMP a distance (COM height)·tan(g_θ) downhill of the centre of
+        // mass; planning the foot ZMP points that much downhill (as far as the sole allows) leaves the trunk
+        // only the dynamic part to do.
+        let zmp_forward =
+            (zmp.forward - params.h_h * params.g_theta.tan()).clamp(-g.heel + 0.02, g.toe - 0.02);
+        let mut plan = Self {
+            params: *params,
+            zmp_design: zmp,
+            segments,
+            times,
+            boundary,
+            geometry: (g.hip_width, g.toe, g.heel, g.sole_width),
+            zmp_forward,
+            zmp_keys: Vec::new(),
+        };
+        plan.zmp_keys = plan.zmp_keyframes();
+        Ok(plan)
+    }
+
+    /// Total duration (s).
+    pub fn duration(&self) -> f64 {
+        *self.times.last().expect("times has the end time")
+    }
+
+    /// ZMP point of a foot placed at `p` on `side`.
+    pub fn zmp_point(&self, p: &FootPlace, side: Side) -> Vector3<f64> {
+        let q = p.then(self.zmp_forward, -side.sign() * self.zmp_design.inset, 0.0);
+        q.xy()
+    }
+
+    fn zmp_keyframes(&self) -> Vec<(f64, Vector3<f64>)> {
+        let p = &self.params;
+        let mut keys = Vec::new();
+        let n = self.segments.len();
+        for (k, s) in self.segments.iter().enumerate() {
+            let t0 = self.times[k];
+            match s {
+                Segment::Stand {
+                    duration,
+                    left,
+                    right,
+                } => {
+                    let mid = 0.5
+                        * (self.zmp_point(left, Side::Left) + self.zmp_point(right, Side::Right));
+                    if k == 0 {
+                        keys.push((t0, mid));
+                    } else {
+                        keys.push((t0 + duration, mid));
+                    }
+                }
+                Segment::Step {
+                    support,
+                    support_at,
+                    from,
+                    to,
+                } => {
+                    let sp = self.zmp_point(support_at, *support);
+                    if k == 0 && self.boundary == Boundary::Periodic {
+                        // the previous step's support is this step's swing foot at its start
+                        keys.push((t0 - p.t_p, self.zmp_point(from, support.other())));
+                    }
+                    keys.push((t0 + p.t_d, sp));
+                    keys.push((t0 + p.t_d + p.t_s, sp));
+                    if k + 1 == n && self.boundary == Boundary::Periodic {
+                        keys.push((
+                            t0 + p.step_time() + p.t_d,
+                            self.zmp_point(to, support.other()),
+                        ));
+                    }
+                }
+            }
+        }
+        keys
+    }
+
+    fn zmp_at(&self, t: f64) -> (Jet, Jet) {
+        let keys = &self.zmp_keys;
+        let i = keys.partition_point(|k| k.0 <= t);
+        if i == 0 {
+            return (Jet::c(keys[0].1.x), Jet::c(keys[0].1.y));
+        }
+        if i == keys.len() {
+            let l = keys[keys.len() - 1].1;
+            return (Jet::c(l.x), Jet::c(l.y));
+        }
+        let ((ta, a), (tb, b)) = (keys[i - 1], keys[i]);
+        let s = Jet::cycloid(1.0, t - ta, tb - ta);
+        (Jet::c(a.x) + (b.x - a.x) * s, Jet::c(a.y) + (b.y - a.y) * s)
+    }
+
+    /// Hip boundary pose between the feet: midpoint + H_a along the mean heading, mean yaw.
+    fn hip_between(&self, left: &FootPlace, right: &FootPlace) -> (Vector3<f64>, f64) {
+        let yaw = left.yaw + 0.5 * wrap(right.yaw - left.yaw);
+        let mid = 0.5 * (left.xy() + right.xy())
+            + self.params.h_a * Vector3::new(yaw.cos(), yaw.sin(), 0.0);
+        (Vector3::new(mid.x, mid.y, self.params.h_h), yaw)
+    }
+
+    /// Segment index and local time at `t` (clamped to the plan).
+    fn locate(&self, t: f64) -> (usize, f64) {
+        let n = self.segments.len();
+        let k = self
+            .times
+            .partition_point(|&s| s <= t)
+            .saturating_sub(1)
+            .min(n - 1);
+        (
+            k,
+            (t - self.times[k]).clamp(0.0, self.times[k + 1] - self.times[k]),
+        )
+    }
+
+    /// Plan state at time `t` (s), clamped to `[0, duration]`.
+    pub fn at(&self, t: f64) -> Instant {
+        let (k, tau) = self.locate(t);
+        let p = &self.params;
+        let (_hw, toe, heel, _w) = self.geometry;
+        let zmp = self.zmp_at(t);
+        match self.segments[k] {
+            Segment::Stand { left, right, .. } => {
+                let (h, yaw) = self.hip_between(&left, &right);
+                let hip = hip_state(
+                    Jet::c(h.x),
+                    Jet::c(h.y),
+                    Jet::c(h.z),
+                    Jet::c(yaw),
+                    Jet::c(0.0),
+                );
+                Instant {
+                    t,
+                    left: flat(&left),
+                    right: flat(&right),
+                    hip,
+                    contact: (1.0, 1.0),
+                    support: None,
+                    phase: Phase::Stand,
+                    zmp,
+                    segment: k,
+                }
+            }
+            Segment::Step {
+                support,
+                support_at,
+                from,
+                to,
+            } => {
+                // swing foot (2.7)–(2.9), generalised to arbitrary start and end poses
+                let (u0, u1) = (from.heading(), to.heading());
+                let (phase, foot, k_swing) = if tau < p.t_d {
+                    let a = Jet::cycloid(p.alpha_d, tau, p.t_d);
+                    let back = toe * (Jet::c(1.0) - a.cos());
+                    let f = foot_state(
+                        Jet::c(from.x) + u0.x * back,
+                        Jet::c(from.y) + u0.y * back,
+                        toe * a.sin(),
+                        Jet::c(from.yaw),
+                        a,
+                    );
+                    (
+                        Phase::Depart,
+                        f,
+                        Jet::c(1.0) - Jet::cycloid(1.0, tau, p.t_d),
+                    )
+                } else if tau < p.t_d + p.t_s {
+                    let t1 = tau - p.t_d;
+                    let s = Jet::cycloid(1.0, t1, p.t_s);
+                    let pa = from.xy() + toe * (1.0 - p.alpha_d.cos()) * u0;
+                    let pb = to.xy() - heel * (1.0 - p.alpha_p.cos()) * u1;
+                    let z = if t1 < 0.5 * p.t_s {
+                        Jet::cycloid(p.s_h - toe * p.alpha_d.sin(), t1, 0.5 * p.t_s)
+                            + Jet::c(toe * p.alpha_d.sin())
+                    } else {
+                        Jet::cycloid(
+                            -heel * p.alpha_p.sin() - p.s_h,
+                            t1 - 0.5 * p.t_s,
+                            0.5 * p.t_s,
+                        ) + Jet::c(p.s_h)
+                    };
+                    let pitch = Jet::c(p.alpha_d) + (p.alpha_p - p.alpha_d) * s;
+                    let yaw = Jet::c(from.yaw) + wrap(to.yaw - from.yaw) * s;
+                    let f = foot_state(
+                        Jet::c(pa.x) + (pb.x - pa.x) * s,
+                        Jet::c(pa.y) + (pb.y - pa.y) * s,
+                        z,
+                        yaw,
+                        pitch,
+                    );
+                    (Phase::Swing, f, Jet::c(0.0))
+                } else {
+                    let t1 = tau - p.t_d - p.t_s;
+                    let a = Jet::c(p.alpha_p) - Jet::cycloid(p.alpha_p, t1, p.t_p);
+                    let fwd = heel * (a.cos() - Jet::c(1.0));
+                    let f = foot_state(
+                        Jet::c(to.x) + u1.x * fwd,
+                        Jet::c(to.y) + u1.y * fwd,
+                        -(heel * a.sin()),
+                        Jet::c(to.yaw),
+                        a,
+                    );
+                    (Phase::Place, f, Jet::cycloid(1.0, t1, p.t_p))
+                };
+                // hip (2.6)
+                let (lf, rf) = match support {
+                    Side::Left => ((support_at, from), (support_at, to)),
+                    Side::Right => ((from, support_at), (to, support_at)),
+                };
+                let (h0, y0) = self.hip_between(&lf.0, &lf.1);
+                let (h1, y1) = self.hip_between(&rf.0, &rf.1);
+                let t1 = p.step_time();
+                let s = Jet::cycloid(1.0, tau, t1);
+                // n3/n4: from the support foot toward the swing foot's side, normal to the support heading
+                let side_dir = -support.sign()
+                    * Vector3::new(-support_at.yaw.sin(), support_at.yaw.cos(), 0.0);
+                let sway = bump(p.h_b, tau, t1);
+                // S2 = −1 on left support, +1 on right support (2.6): roll toward the supporting foot
+                let s2 = -support.sign();
+                let roll = bump(s2 * p.h_theta, tau, t1);
+                let hx = Jet::c(h0.x) + (h1.x - h0.x) * s + side_dir.x * sway;
+                let hy = Jet::c(h0.y) + (h1.y - h0.y) * s + side_dir.y * sway;
+                let yaw = Jet::c(y0) + wrap(y1 - y0) * s;
+                let hip = hip_state(hx, hy, Jet::c(p.h_h), yaw, roll);
+                let fixed = flat(&support_at);
+                let (left, right, contact) = match support {
+                    Side::Left => (fixed, foot, (1.0, k_swing.v)),
+                    Side::Right => (foot, fixed, (k_swing.v, 1.0)),
+                };
+                Instant {
+                    t,
+                    left,
+                    right,
+                    hip,
+                    contact,
+                    support: Some(support),
+                    phase,
+                    zmp,
+                    segment: k,
+                }
+            }
+        }
+    }
+
+    /// Ground contact points (world) of the feet at `inst`: the sole corners of both feet that lie within
+    /// [`CONTACT_TOLERANCE`] of the ground (whole soles of flat feet, the toe line while the heel lifts, the heel
+    /// line while the toe comes down, nothing while swinging).
+    pub fn contact_points(&self, inst: &Instant) -> Vec<Point3<f64>> {
+        let (_hw, toe, heel, w) = self.geometry;
+        let mut pts = Vec::with_capacity(8);
+        for f in [&inst.left, &inst.right] {
+            for x in [-heel, toe] {
+                for y in [-0.5 * w, 0.5 * w] {
+                    let p = f.pose * Point3::new(x, y, 0.0);
+                    if p.z.abs() <= CONTACT_TOLERANCE {
+                        pts.push(Point3::new(p.x, p.y, 0.0));
+                    }
+                }
+            }
+        }
+        pts
+    }
+
+    /// Signed distance (m) from the ground point `(x, y)` to the boundary of the support polygon at `inst`,
+    /// positive inside: the ZMP stability margin.
+    pub fn support_margin(&self, inst: &Instant, x: f64, y: f64) -> f64 {
+        let hull = convex_hull(&self.contact_points(inst));
+        polygon_margin(&hull, x, y)
+    }
+
+    /// Sole outline (closed polygon, world x-y) of a foot frame, for plots.
+    pub fn sole_outline(&self, f: &FrameState) -> Vec<(f64, f64)> {
+        let (_hw, toe, heel, w) = self.geometry;
+        [
+            (-heel, -0.5 * w),
+            (toe, -0.5 * w),
+            (toe, 0.5 * w),
+            (-heel, 0.5 * w),
+            (-heel, -0.5 * w),
+        ]
+        .iter()
+        .map(|&(x, y)| {
+            let p = f.pose * Point3::new(x, y, 0.0);
+            (p.x, p.y)
+        })
+        .collect()
+    }
+
+    /// Orientation of a frame at rest on flat ground with heading `yaw` (helper for callers).
+    pub fn yaw_rotation(yaw: f64) -> Matrix3<f64> {
+        *Rotation3::from_axis_angle(&Vector3::z_axis(), yaw).matrix()
+    }
+}
+
+/// Height (m) below which a sole corner counts as touching the ground.
+pub const CONTACT_TOLERANCE: f64 = 1e-3;
+
+/// Convex hull (counter-clockwise, Andrew's monotone chain) of points in the x-y plane.
+pub fn convex_hull(points: &[Point3<f64>]) -> Vec<(f64, f64)> {
+    let mut p: Vec<(f64, f64)> = points.iter().map(|q| (q.x, q.y)).collect();
+    p.sort_by(|a, b| a.partial_cmp(b).expect("finite contact points"));
+    p.dedup();
+    if p.len() < 3 {
+        return p;
+    }
+    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
+    let mut h: Vec<(f64, f64)> = Vec::with_capacity(2 * p.len());
+    for pass in 0..2 {
+        let start = h.len();
+        let iter: Box<dyn Iterator<Item = &(f64, f64)>> = if pass == 0 {
+            Box::new(p.iter())
+        } else {
+            Box::new(p.iter().rev())
+        };
+        for &q in iter {
+            while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
+                h.pop();
+            }
+            h.push(q);
+        }
+        h.pop();
+    }
+    h
+}
+
+/// Signed distance from `(x, y)` to the boundary of a counter-clockwise convex polygon, positive inside.
+pub fn polygon_margin(hull: &[(f64, f64)], x: f64, y: f64) -> f64 {
+    if hull.len() < 3 {
+        return f64::NEG_INFINITY;
+    }
+    let mut m = f64::INFINITY;
+    for i in 0..hull.len() {
+        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+        let (ex, ey) = (b.0 - a.0, b.1 - a.1);
+        let len = (ex * ex + ey * ey).sqrt();
+        if len < 1e-15 {
+            continue;
+        }
+        // left normal points inside for a counter-clockwise polygon
+        m = m.min((ex * (y - a.1) - ey * (x - a.0)) / len);
+    }
+    m
+}
