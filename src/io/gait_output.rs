@@ -57,7 +57,9 @@ fn support_name(s: Option<Side>, phase: Phase) -> &'static str {
     }
 }
 
-/// `gait.csv`: one row per sample; the hip pose is that of the URDF root link (R = Rz(yaw)·Ry(pitch)·Rx(roll)).
+/// `gait.csv`: one row per sample; the hip pose is that of the URDF root link (R = Rz(yaw)·Ry(pitch)·Rx(roll));
+/// foot forces and moments (about each foot base origin) and the hip's velocity and acceleration (origin,
+/// world frame) close the row, so that a floating-base inverse dynamics can be rerun from the file alone.
 pub fn csv(result: &GaitResult) -> String {
     let names = BipedRobot::joint_names();
     let mut header: Vec<String> = [
@@ -72,7 +74,12 @@ pub fn csv(result: &GaitResult) -> String {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    for (prefix, unit) in [("q", "rad"), ("qd", "rad/s"), ("tau", "N*m")] {
+    for (prefix, unit) in [
+        ("q", "rad"),
+        ("qd", "rad/s"),
+        ("qdd", "rad/s^2"),
+        ("tau", "N*m"),
+    ] {
         header.extend(names.iter().map(|n| format!("{prefix}_{n} [{unit}]")));
     }
     header.extend(
@@ -95,6 +102,21 @@ pub fn csv(result: &GaitResult) -> String {
             header.push(format!("{foot}_{c} [N*m]"));
         }
     }
+    for foot in ["left_foot", "right_foot"] {
+        for c in ["x", "y", "z"] {
+            header.push(format!("{foot}_{c} [m]"));
+        }
+    }
+    for (name, unit) in [
+        ("hip_v", "m/s"),
+        ("hip_w", "rad/s"),
+        ("hip_a", "m/s^2"),
+        ("hip_dw", "rad/s^2"),
+    ] {
+        for c in ["x", "y", "z"] {
+            header.push(format!("{name}{c} [{unit}]"));
+        }
+    }
     let mut t = Table::new(header);
     for s in &result.samples {
         let p = s.hip.pose.translation.vector;
@@ -111,6 +133,7 @@ pub fn csv(result: &GaitResult) -> String {
         row.extend(
             s.q.iter()
                 .chain(s.qd.iter())
+                .chain(s.qdd.iter())
                 .chain(s.tau.iter())
                 .map(|v| Cell::Num(*v)),
         );
@@ -118,6 +141,12 @@ pub fn csv(result: &GaitResult) -> String {
         row.push(support_name(s.support, s.phase).into());
         for w in [&s.left_wrench, &s.right_wrench] {
             row.extend(w.0.iter().chain(w.1.iter()).map(|v| Cell::Num(*v)));
+        }
+        for f in [&s.left_foot, &s.right_foot] {
+            row.extend(f.pose.translation.vector.iter().map(|x| Cell::Num(*x)));
+        }
+        for v in [&s.hip.v, &s.hip.w, &s.hip.a, &s.hip.dw] {
+            row.extend(v.iter().map(|x| Cell::Num(*x)));
         }
         t.push(row);
     }
