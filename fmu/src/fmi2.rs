@@ -223,7 +223,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             if !startTime.is_finite() {
                 return inst.error(F, &format!("startTime = {startTime} is not finite"));
             }
-            if stopTimeDefined != 0 && !(stopTime >= startTime) {
+            if stopTimeDefined != 0 && (stopTime.is_nan() || stopTime < startTime) {
                 return inst.error(
                     F,
                     &format!("stopTime = {stopTime} s is before startTime = {startTime} s"),

@@ -254,7 +254,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
             if !startTime.is_finite() {
                 return inst.error(F, &format!("startTime = {startTime} is not finite"));
             }
-            if stopTimeDefined && !(stopTime >= startTime) {
+            if stopTimeDefined && (stopTime.is_nan() || stopTime < startTime) {
                 return inst.error(
                     F,
                     &format!("stopTime = {stopTime} s is before startTime = {startTime} s"),

@@ -7,7 +7,7 @@ use biped_cosim::cosim::{biped_gait, kubir_arm, FmiVersion, ModelKind};
 use biped_cosim_fmu::core::{self as fcore, st};
 use biped_cosim_fmu::fmi2::*;
 use common::*;
-use std::ffi::{c_void, CString};
+use std::ffi::CString;
 use std::path::Path;
 
 const OK: i32 = 0;
@@ -451,7 +451,7 @@ fn a_panic_becomes_fatal_and_only_free_remains() {
     f.init();
     // SAFETY: live instance; the closure panics inside the guard used by every export.
     let s = unsafe {
-        fcore::with_instance(f.c as *mut c_void, "fmi2Test", st::ALIVE, |_| {
+        fcore::with_instance(f.c, "fmi2Test", st::ALIVE, |_| {
             panic!("injected failure 42")
         })
     };
