@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: builds the FMUs and reproduces the seeds' studies into out/ (see README).
+# The main job: builds the CLI and the FMUs, reproduces the seeds' studies into out/ and writes out/report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out}
@@ -9,4 +9,9 @@ mkdir -p "$OUT"
 for n in 1 2 3; do
     "$BIN" gait --experiment "$n" --out "$OUT/gait/experiment$n"
 done
-echo "reproduce: results in $OUT/"
+"$BIN" arm load-torque --out "$OUT/arm/load_torque"
+"$BIN" arm servo --out "$OUT/arm/servo"
+"$BIN" deflection --out "$OUT/deflection"
+"$BIN" fmu --out "$OUT/fmus"
+python3 scripts/report.py "$OUT"
+echo "reproduce: results in $OUT/ (start with $OUT/report.md)"
