@@ -1,7 +1,6 @@
 //! Seed 000 end to end: the three experiments of Table 4 and the identities the issue asks for.
 #![allow(clippy::needless_range_loop)] // joint loops index several parallel arrays
 use approx::assert_relative_eq;
-use biped_cosim::dynamics::tree::RootState;
 use biped_cosim::dynamics::Wrench;
 use biped_cosim::gait::ik::leg_ik;
 use biped_cosim::gait::{
@@ -29,16 +28,6 @@ fn foot_ext(robot: &BipedRobot, s: &biped_cosim::gait::GaitSample) -> Vec<Wrench
         ext[tree.body_index(name).unwrap()] = Wrench::at_point(w.0, &p, w.1);
     }
     ext
-}
-
-fn root(s: &biped_cosim::gait::GaitSample) -> RootState {
-    RootState {
-        pose: s.hip.pose,
-        v: s.hip.v,
-        w: s.hip.w,
-        a: s.hip.a,
-        dw: s.hip.dw,
-    }
 }
 
 #[test]
@@ -83,7 +72,7 @@ fn experiments_follow_the_planned_zmp_with_a_periodic_trunk_inside_the_support_p
                 }
             }
             let f = tree.inverse_dynamics(
-                &root(&s[i]),
+                &s[i].hip,
                 &BipedRobot::tree_q(&s[i].q),
                 &BipedRobot::tree_q(&s[i].qd),
                 &BipedRobot::tree_q(&qdd_arr),
@@ -128,7 +117,7 @@ fn ground_reactions_balance_momentum_and_torques_equal_floating_base_inverse_dyn
             let mut qdd = [0.0; 14];
             qdd.copy_from_slice(&s.qdd);
             let f = tree.inverse_dynamics(
-                &root(s),
+                &s.hip,
                 &BipedRobot::tree_q(&s.q),
                 &BipedRobot::tree_q(&s.qd),
                 &BipedRobot::tree_q(&qdd),

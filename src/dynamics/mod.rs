@@ -17,6 +17,7 @@ pub use chain::{
     body_inertial_wrench, chain_body_motion, BaseMotion, BodyMotion, ChainDynamics, ChainMotion,
 };
 
+use crate::kinematics::Pose;
 use nalgebra::{Matrix3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -116,6 +117,56 @@ impl std::ops::Neg for Wrench {
         Wrench {
             force: -self.force,
             moment: -self.moment,
+        }
+    }
+}
+
+/// Position, orientation and their first two derivatives of a frame, world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameState {
+    /// Pose.
+    pub pose: Pose,
+    /// Origin velocity (m/s).
+    pub v: Vector3<f64>,
+    /// Angular velocity (rad/s).
+    pub w: Vector3<f64>,
+    /// Origin acceleration (m/s²).
+    pub a: Vector3<f64>,
+    /// Angular acceleration (rad/s²).
+    pub dw: Vector3<f64>,
+}
+
+impl FrameState {
+    /// A frame at rest at `pose`.
+    pub fn at_rest(pose: Pose) -> Self {
+        Self {
+            pose,
+            v: Vector3::zeros(),
+            w: Vector3::zeros(),
+            a: Vector3::zeros(),
+            dw: Vector3::zeros(),
+        }
+    }
+
+    /// Motion of the frame `self · offset` (rigidly attached).
+    pub fn then(&self, offset: &Pose) -> FrameState {
+        let r = self.pose.rotation * offset.translation.vector;
+        FrameState {
+            pose: self.pose * offset,
+            v: self.v + self.w.cross(&r),
+            w: self.w,
+            a: self.a + self.dw.cross(&r) + self.w.cross(&self.w.cross(&r)),
+            dw: self.dw,
+        }
+    }
+
+    /// As a chain base motion.
+    pub fn base_motion(&self) -> BaseMotion {
+        BaseMotion {
+            v: self.v,
+            a: self.a,
+            w: self.w,
+            dw: self.dw,
         }
     }
 }

@@ -47,20 +47,9 @@ pub struct Tree {
     pub bodies: Vec<TreeBody>,
 }
 
-/// Classical motion of the floating root frame, world frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RootState {
-    /// Pose of the root frame.
-    pub pose: Pose,
-    /// Velocity of the root-frame origin (m/s).
-    pub v: Vector3<f64>,
-    /// Angular velocity (rad/s).
-    pub w: Vector3<f64>,
-    /// Acceleration of the root-frame origin (m/s²).
-    pub a: Vector3<f64>,
-    /// Angular acceleration (rad/s²).
-    pub dw: Vector3<f64>,
-}
+/// Classical motion of the floating root frame (pose, origin velocity and acceleration, angular velocity and
+/// acceleration), world frame.
+pub type RootState = super::FrameState;
 
 /// Result of [`Tree::inverse_dynamics`].
 #[derive(Clone, Debug, PartialEq)]
