@@ -230,7 +230,7 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         let k = &grid[2 * i];
         let x = sol.states[i];
         let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
-        for (j, a) in qt.iter().enumerate() {
+        for a in qt.iter() {
             if a.abs() > TRUNK_LIMIT {
                 return Err(GaitError::TrunkRange {
                     angle: *a,
@@ -238,7 +238,6 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
                     limit: TRUNK_LIMIT,
                 });
             }
-            let _ = j;
         }
         let qddt = trunk::trunk_qdd(&robot.trunk, &k.ctx, &gravity, &qt, &qdt)?;
         samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt));

@@ -32,7 +32,7 @@ use super::params::WalkingParams;
 use super::robot::{BipedRobot, Side};
 pub use crate::dynamics::FrameState;
 use crate::kinematics::Pose;
-use nalgebra::{Matrix3, Point3, Rotation3, Translation3, Vector3};
+use nalgebra::{Point3, Rotation3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// A foot pose on the ground: base-frame origin (x, y) and heading (yaw), world frame.
@@ -690,11 +690,6 @@ impl GaitPlan {
             (p.x, p.y)
         })
         .collect()
-    }
-
-    /// Orientation of a frame at rest on flat ground with heading `yaw` (helper for callers).
-    pub fn yaw_rotation(yaw: f64) -> Matrix3<f64> {
-        *Rotation3::from_axis_angle(&Vector3::z_axis(), yaw).matrix()
     }
 }
 

@@ -335,12 +335,6 @@ impl BipedRobot {
             + self.hip.mass
     }
 
-    /// Largest distance from the first ankle axis ({L0} origin) to the hip-joint centre the leg can reach (m).
-    pub fn leg_reach(&self) -> f64 {
-        let j = &self.left.dynamics.chain.joints;
-        j[0].a + j[1].a + j[3].d
-    }
-
     /// Joint names in the order of the CSV and the tree: `L1`…`L6`, `R1`…`R6`, `T1`, `T2`.
     pub fn joint_names() -> [String; 14] {
         std::array::from_fn(|k| match k {
