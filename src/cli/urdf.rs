@@ -4,7 +4,7 @@ use biped_cosim::gait::BipedRobot;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Which robot: `biped` or `arm`.
+    /// Which robot: `biped`, `leg` (one leg, fixed at the foot) or `arm`.
     pub robot: String,
 }
 
@@ -25,7 +25,24 @@ pub fn run(a: Args) -> CliResult {
             );
             Ok(())
         }
+        "leg" => {
+            // one leg as a fixed-base chain from the foot ({L0} = root), joints L1..L6 in DH order: the
+            // model of the RNEA / mass-matrix benchmarks against Pinocchio
+            let robot = BipedRobot::default_robot();
+            let tree = biped_cosim::dynamics::tree::Tree::from_chain(&robot.left.dynamics, "L");
+            print!(
+                "{}",
+                biped_cosim::io::urdf::to_urdf(
+                    &tree,
+                    "seed000_leg",
+                    2.0 * std::f64::consts::PI,
+                    2000.0,
+                    50.0
+                )
+            );
+            Ok(())
+        }
         "arm" => super::arm::print_urdf(),
-        other => Err(format!("unknown robot `{other}`: expected `biped` or `arm`").into()),
+        other => Err(format!("unknown robot `{other}`: expected `biped`, `leg` or `arm`").into()),
     }
 }

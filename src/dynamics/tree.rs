@@ -111,6 +111,44 @@ impl Tree {
         }
     }
 
+    /// A serial DH chain as a tree whose root is the base body on frame 0 (give `chain.base` as the root
+    /// pose; bodies `{prefix}link{i}`, joints `{prefix}{i}`): body `i` has the frame `{i-1}·R_z(q+θ₀)`, the DH constant part `T_z(d)T_x(a)R_x(α)` moves into the next
+    /// placement and into the body's inertia, so the joint angles equal the chain's q.
+    pub fn from_chain<const N: usize>(c: &super::ChainDynamics<N>, prefix: &str) -> Tree {
+        let mut t = Tree::new(&format!("{prefix}base"), c.base_body);
+        let mut prev_const = Pose::identity();
+        for (i, j) in c.chain.joints.iter().enumerate() {
+            let cst = Pose::translation(0.0, 0.0, j.d)
+                * Pose::from_parts(
+                    nalgebra::Translation3::new(j.a, 0.0, 0.0),
+                    Rotation3::from_axis_angle(&Vector3::x_axis(), j.alpha),
+                );
+            let offs = Pose::from_parts(
+                nalgebra::Translation3::identity(),
+                Rotation3::from_axis_angle(&Vector3::z_axis(), j.theta_offset),
+            );
+            let b = c.bodies[i];
+            let r = cst.rotation.matrix();
+            let body = Body {
+                mass: b.mass,
+                com: (cst * nalgebra::Point3::from(b.com)).coords,
+                inertia: r * b.inertia * r.transpose(),
+            };
+            t.add(
+                &format!("{prefix}link{}", i + 1),
+                &format!("{prefix}{}", i + 1),
+                i,
+                prev_const * offs,
+                TreeJoint::Revolute {
+                    axis: Vector3::z_axis(),
+                },
+                body,
+            );
+            prev_const = cst;
+        }
+        t
+    }
+
     /// Appends a body and returns its index.
     pub fn add(
         &mut self,
@@ -280,43 +318,19 @@ mod tests {
     /// `Tz(d)Tx(a)Rx(α)` moves into the next placement and into the body's inertia.
     fn tree_of_sample() -> (Tree, Vec<Pose>) {
         let c = sample_chain();
-        let mut t = Tree::new("base", c.base_body);
-        let mut consts = Vec::new();
-        let mut prev_const = Pose::identity();
-        for (i, j) in c.chain.joints.iter().enumerate() {
-            let cst = Pose::from_parts(
-                nalgebra::Translation3::new(0.0, 0.0, j.d),
-                Rotation3::identity(),
-            ) * Pose::from_parts(
-                nalgebra::Translation3::new(j.a, 0.0, 0.0),
-                Rotation3::from_axis_angle(&Vector3::x_axis(), j.alpha),
-            );
-            let offs = Pose::from_parts(
-                nalgebra::Translation3::identity(),
-                Rotation3::from_axis_angle(&Vector3::z_axis(), j.theta_offset),
-            );
-            let b = c.bodies[i];
-            let r = cst.rotation.matrix();
-            let body = Body {
-                mass: b.mass,
-                com: (cst * nalgebra::Point3::from(b.com)).coords,
-                inertia: r * b.inertia * r.transpose(),
-            };
-            let placement = prev_const * offs;
-            t.add(
-                &format!("l{i}"),
-                &format!("j{i}"),
-                i,
-                placement,
-                TreeJoint::Revolute {
-                    axis: Vector3::z_axis(),
-                },
-                body,
-            );
-            prev_const = cst;
-            consts.push(cst);
-        }
-        (t, consts)
+        let consts = c
+            .chain
+            .joints
+            .iter()
+            .map(|j| {
+                Pose::translation(0.0, 0.0, j.d)
+                    * Pose::from_parts(
+                        nalgebra::Translation3::new(j.a, 0.0, 0.0),
+                        Rotation3::from_axis_angle(&Vector3::x_axis(), j.alpha),
+                    )
+            })
+            .collect();
+        (Tree::from_chain(&c, ""), consts)
     }
 
     #[test]
