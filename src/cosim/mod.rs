@@ -1,5 +1,5 @@
 //! The safe co-simulation layer: what an FMU is, independent of the FMI C ABI (which lives in the `fmu/` crate,
-//! the only unsafe code of the workspace).
+//! the only code of the workspace outside safe Rust).
 //!
 //! Owned here:
 //! - [`model`]: the [`model::CosimModel`] trait a model adapter fills (variables declared once, start values,
