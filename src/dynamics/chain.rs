@@ -268,8 +268,8 @@ impl<const N: usize> ChainDynamics<N> {
     }
 
     /// Joint-space mass matrix $M(q)$ by the composite-rigid-body algorithm (world frame, composites about the
-    /// world origin): $M_{ij} = z_i\cdot n^{(j)}_{C_i}(o_i)$ for $j\le i$, where $n^{(j)}_{C_i}$ is the moment
-    /// that the composite body $i..N$ needs for a unit acceleration of joint $j$.
+    /// world origin): $M_{ji} = z_j\cdot n_{C_i}(o_j)$ for $j\le i$, where $n_{C_i}$ is the wrench that the
+    /// composite body $i..N$ needs for a unit acceleration of joint $i$ (transmitted by every joint $j \le i$).
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
         let frames = self.chain.forward(q);
         let mut axes = [(Vector3::zeros(), Point3::origin()); N];
@@ -287,14 +287,16 @@ impl<const N: usize> ChainDynamics<N> {
             h += b.mass * c;
             jo += r * b.inertia * r.transpose()
                 + b.mass * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
+            // wrench (force, moment about the world origin) that the composite i..N needs for a unit
+            // acceleration of joint i; every joint j ≤ i transmits it, so M_ji = z_j · its moment about o_j
             let (zi, oi) = axes[i];
+            let f = zi.cross(&(h - mc * oi.coords));
+            let n_origin = jo * zi - h.cross(&zi.cross(&oi.coords));
             for j in 0..=i {
                 let (zj, oj) = axes[j];
-                let f = zj.cross(&(h - mc * oj.coords));
-                let n_origin = jo * zj - h.cross(&zj.cross(&oj.coords));
-                let mij = zi.dot(&(n_origin - oi.coords.cross(&f)));
-                m[(i, j)] = mij;
-                m[(j, i)] = mij;
+                let mji = zj.dot(&(n_origin - oj.coords.cross(&f)));
+                m[(i, j)] = mji;
+                m[(j, i)] = mji;
             }
         }
         m
