@@ -112,21 +112,29 @@ impl Tree {
     }
 
     /// A serial DH chain as a tree whose root is the base body on frame 0 (give `chain.base` as the root
-    /// pose; bodies `{prefix}link{i}`, joints `{prefix}{i}`): body `i` has the frame `{i-1}·R_z(q+θ₀)`, the DH constant part `T_z(d)T_x(a)R_x(α)` moves into the next
-    /// placement and into the body's inertia, so the joint angles equal the chain's q.
+    /// pose; bodies `{prefix}link{i}`, joints `{prefix}{i}`); see [`Tree::add_chain`].
     pub fn from_chain<const N: usize>(c: &super::ChainDynamics<N>, prefix: &str) -> Tree {
         let mut t = Tree::new(&format!("{prefix}base"), c.base_body);
-        let mut prev_const = Pose::identity();
+        t.add_chain(0, &Pose::identity(), c, &format!("{prefix}link"), prefix);
+        t
+    }
+
+    /// Grafts the links of a DH chain (not its base body) onto body `parent`, with frame 0 at `frame0` in the
+    /// parent's frame; bodies `{link}{i}`, joints `{joint}{i}`, i = 1..N. Body `i` has the frame
+    /// `{i-1}·R_z(q+θ₀)`; the DH constant part `T_z(d)T_x(a)R_x(α)` moves into the next placement and into the
+    /// body's inertia, so the joint angles equal the chain's q. Returns the index of the last body.
+    pub fn add_chain<const N: usize>(
+        &mut self,
+        parent: usize,
+        frame0: &Pose,
+        c: &super::ChainDynamics<N>,
+        link: &str,
+        joint: &str,
+    ) -> usize {
+        let mut parent = parent;
+        let mut placement = *frame0;
         for (i, j) in c.chain.joints.iter().enumerate() {
-            let cst = Pose::translation(0.0, 0.0, j.d)
-                * Pose::from_parts(
-                    nalgebra::Translation3::new(j.a, 0.0, 0.0),
-                    Rotation3::from_axis_angle(&Vector3::x_axis(), j.alpha),
-                );
-            let offs = Pose::from_parts(
-                nalgebra::Translation3::identity(),
-                Rotation3::from_axis_angle(&Vector3::z_axis(), j.theta_offset),
-            );
+            let cst = j.fixed_part();
             let b = c.bodies[i];
             let r = cst.rotation.matrix();
             let body = Body {
@@ -134,19 +142,23 @@ impl Tree {
                 com: (cst * nalgebra::Point3::from(b.com)).coords,
                 inertia: r * b.inertia * r.transpose(),
             };
-            t.add(
-                &format!("{prefix}link{}", i + 1),
-                &format!("{prefix}{}", i + 1),
-                i,
-                prev_const * offs,
+            let offs = Pose::from_parts(
+                nalgebra::Translation3::identity(),
+                Rotation3::from_axis_angle(&Vector3::z_axis(), j.theta_offset),
+            );
+            parent = self.add(
+                &format!("{link}{}", i + 1),
+                &format!("{joint}{}", i + 1),
+                parent,
+                placement * offs,
                 TreeJoint::Revolute {
                     axis: Vector3::z_axis(),
                 },
                 body,
             );
-            prev_const = cst;
+            placement = cst;
         }
-        t
+        parent
     }
 
     /// Appends a body and returns its index.
@@ -318,18 +330,7 @@ mod tests {
     /// `Tz(d)Tx(a)Rx(α)` moves into the next placement and into the body's inertia.
     fn tree_of_sample() -> (Tree, Vec<Pose>) {
         let c = sample_chain();
-        let consts = c
-            .chain
-            .joints
-            .iter()
-            .map(|j| {
-                Pose::translation(0.0, 0.0, j.d)
-                    * Pose::from_parts(
-                        nalgebra::Translation3::new(j.a, 0.0, 0.0),
-                        Rotation3::from_axis_angle(&Vector3::x_axis(), j.alpha),
-                    )
-            })
-            .collect();
+        let consts = c.chain.joints.iter().map(|j| j.fixed_part()).collect();
         (Tree::from_chain(&c, ""), consts)
     }
 

@@ -7,7 +7,7 @@ use super::error::{check_positive, check_range, GaitError, Result};
 use crate::dynamics::tree::{Tree, TreeJoint};
 use crate::dynamics::{Body, ChainDynamics};
 use crate::kinematics::{Chain, DhParam, Pose};
-use nalgebra::{Matrix3, Point3, Rotation3, SVector, Translation3, Vector3};
+use nalgebra::{Matrix3, Rotation3, SVector, Translation3, Vector3};
 use serde::Deserialize;
 
 /// Robot data file as written in TOML.
@@ -397,39 +397,8 @@ impl BipedRobot {
                 );
             }
         }
-        // trunk: body k frame = {T(k-1)} Rz(q); the DH constant part moves into the next placement / inertia
-        let mut parent = 0;
-        let mut placement = self.trunk.chain.base;
-        for k in 0..2 {
-            let j = self.trunk.chain.joints[k];
-            let cst = Pose::translation(0.0, 0.0, j.d)
-                * Pose::from_parts(
-                    Translation3::new(j.a, 0.0, 0.0),
-                    Rotation3::from_axis_angle(&Vector3::x_axis(), j.alpha),
-                );
-            let b = self.trunk.bodies[k];
-            let rc = cst.rotation.matrix();
-            let body = Body {
-                mass: b.mass,
-                com: (cst * Point3::from(b.com)).coords,
-                inertia: rc * b.inertia * rc.transpose(),
-            };
-            let off = Pose::from_parts(
-                Translation3::identity(),
-                Rotation3::from_axis_angle(&Vector3::z_axis(), j.theta_offset),
-            );
-            parent = t.add(
-                &format!("trunk{}", k + 1),
-                &format!("T{}", k + 1),
-                parent,
-                placement * off,
-                TreeJoint::Revolute {
-                    axis: Vector3::z_axis(),
-                },
-                body,
-            );
-            placement = cst;
-        }
+        // trunk: grafted on the hip with {T0} at its chain base; bodies trunk1, trunk2, joints T1, T2
+        t.add_chain(0, &self.trunk.chain.base, &self.trunk, "trunk", "T");
         t
     }
 

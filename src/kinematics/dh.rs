@@ -29,6 +29,17 @@ impl DhParam {
         }
     }
 
+    /// The joint-independent part $T_z(d)\,T_x(a)\,R_x(\alpha)$ of $A$ (so $A = R_z(q+\theta_0)\cdot$ this).
+    pub fn fixed_part(&self) -> Pose {
+        let (sa, ca) = self.alpha.sin_cos();
+        Pose::from_parts(
+            Translation3::new(self.a, 0.0, self.d),
+            Rotation3::from_matrix_unchecked(Matrix3::new(
+                1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca,
+            )),
+        )
+    }
+
     /// ${}^{i-1}A_i(q)$: pose of frame $i$ in frame $i-1$.
     #[inline]
     pub fn transform(&self, q: f64) -> Pose {
