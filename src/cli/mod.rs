@@ -4,9 +4,13 @@
 use clap::{Parser, Subcommand};
 
 pub mod arm;
+pub mod cosim;
+pub mod cosim_payload;
+pub mod cosim_system;
 pub mod fea;
 pub mod fmu;
 pub mod gait;
+pub mod ssp;
 pub mod urdf;
 
 /// Error type of the CLI: every library error converts into it.
@@ -39,6 +43,10 @@ pub enum Command {
     Deflection(fea::DeflectionArgs),
     /// Package the FMI 2 and FMI 3 Co-Simulation FMUs.
     Fmu(fmu::Args),
+    /// Co-simulations through the packaged FMUs (payload study, walking system).
+    Cosim(cosim::Args),
+    /// Write the SSP 1.0 system of the walking biped carrying a payload with two arms.
+    Ssp(ssp::Args),
 }
 
 pub fn run(cli: Cli) -> CliResult {
@@ -49,11 +57,12 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Fea(a) => fea::run_fea(a),
         Command::Deflection(a) => fea::run_deflection(a),
         Command::Fmu(a) => fmu::run(a),
+        Command::Cosim(a) => cosim::run(a),
+        Command::Ssp(a) => ssp::run(a),
     }
 }
 
 /// Error for a subcommand whose issue has not landed yet.
-#[allow(dead_code)]
 pub fn not_yet(what: &str) -> CliError {
     format!("`{what}` is not implemented yet").into()
 }

@@ -1,0 +1,14 @@
+//! `biped-cosim cosim payload --out DIR` (issue 6, item 1). Not implemented yet.
+use super::CliResult;
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+pub fn run(_a: Args) -> CliResult {
+    Err(super::not_yet("cosim payload"))
+}
