@@ -46,6 +46,46 @@ md += ["## Seed 001: servo error (Table 5.5)", "", table(out / "arm" / "servo" /
        "Table 5.4 − 5.5 − 5.3 residuals as printed:", "", table(out / "arm" / "servo" / "table5_4_minus_5_5_minus_5_3.csv"), ""]
 md += ["## Seed 001: deflection versus payload (Tables 5.3–5.5, Fig. 5.3)", "", table(out / "deflection" / "deflection.csv"), "",
        "![Fig 5.3](deflection/fig5_3.svg)", ""]
+# --- cosim payload (issue 6 item 1): the payload study through the packaged KubirArm FMU ---
+cp = out / "cosim_payload"
+if (cp / "payload.csv").exists():
+    rows = list(csv.DictReader(open(cp / "payload.csv")))
+    f = lambda r, k: float(r[k]) if r[k] else float("nan")
+    t55 = [(abs(f(r, "servo_sag_mm") / f(r, "table5_5_servo_mm") - 1), r["payload_kg"]) for r in rows
+           if r["table5_5_servo_mm"]]
+    worst55 = max(t55) if t55 else (float("nan"), "-")
+    libdev = [abs(f(r, "drop_mm") - f(r, "library_drop_mm")) / f(r, "servo_sag_mm") for r in rows]
+    md += ["## Seed 001: the payload study as a co-simulation (KubirArm FMU, Tables 5.3–5.5)", "",
+           "`biped-cosim cosim payload` loads the packaged FMI 2 KubirArm FMU from disk with the crate's own FMI 2 "
+           "host, holds the ch. 5 load-test pose (arm stretched forward) with each payload until the arm is at rest "
+           "(over the last 50 ms the gripper moved < 0.1 µm and every servo error < 0.01 pulse, 1 ms steps) and "
+           "reports the drop the payload adds to the unloaded arm's: servo sag (the position loops yield) + "
+           "structural deflection (the fea compliance in the FMU).", "",
+           "| payload (kg) | drop (mm) | servo sag (mm) | structural (mm) | library static (mm) | Table 5.3 FEM (mm) | "
+           "Table 5.4 measured (mm) | Table 5.5 servo (mm) | at rest after (s) |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        md.append(f"| {r['payload_kg']} | {f(r, 'drop_mm'):.3f} | {f(r, 'servo_sag_mm'):.3f} | "
+                  f"{f(r, 'structural_mm'):.3f} | {f(r, 'library_drop_mm'):.3f} | {r['table5_3_fem_mm']} | "
+                  f"{r['table5_4_measured_mm']} | {r['table5_5_servo_mm']} | {f(r, 'settle_time_s'):.3f} |")
+    md += ["", "```", (cp / "summary.txt").read_text().strip(), "```", "",
+           "Each difference explained:", "",
+           "- **structural vs Table 5.3**: one parameter (the link tubes' wall) is calibrated to Table 5.3's slope "
+           "(README, \"Calibration\"); the FE model is linear, the table is not exactly (its last step is 1.36 mm).",
+           "- **servo sag vs Table 5.5**: the FMU predicts the sag forward, payload → static motor torque → encoder "
+           "error through one proportional gain per motor (identified from Table 5.5 by least squares through the "
+           "origin) → joint droop → gripper. That is proportional to the payload; Table 5.5's counts are not "
+           "(1 → 2 kg doubles them, 2 → 3 kg adds 12 %), so the rows differ by up to "
+           f"{100 * worst55[0]:.0f} % ({worst55[1]} kg).",
+           "- **drop vs Table 5.4**: the sum of both. The library-side deflection study above reaches 0.231 mm "
+           "because it uses Table 5.5's *recorded* counts for the servo part; the co-simulation cannot (it must "
+           "predict them), hence its larger RMS, within the 1 mm target.",
+           "- **co-simulation vs library static computation** (`cosim::payload::library_case`: the same forward "
+           "model evaluated statically at the pose, plus C_zz·m·g): "
+           f"{100 * min(libdev):.2f} % to {100 * max(libdev):.2f} % of the servo sag, second order in the droop (the library linearises the slider-crank stroke–angle relation and the "
+           "gravity torque at the undrooped pose). The structural parts are equal to rounding.", "",
+           "![payload drop](cosim_payload/payload.svg)", ""]
+# --- end cosim payload ---
 fmus = sorted(str(p.relative_to(out)) for p in (out / "fmus").rglob("*.fmu"))
 md += ["## FMUs", ""] + [f"- `{f}`" for f in fmus] + [""]
 (out / "report.md").write_text("\n".join(md))

@@ -13,5 +13,8 @@ done
 "$BIN" arm servo --out "$OUT/arm/servo"
 "$BIN" deflection --out "$OUT/deflection"
 "$BIN" fmu --out "$OUT/fmus"
+# --- cosim payload (issue 6 item 1): the payload study through the packaged KubirArm FMU ---
+"$BIN" cosim payload --out "$OUT/cosim_payload"
+# --- end cosim payload ---
 python3 scripts/report.py "$OUT"
 echo "reproduce: results in $OUT/ (start with $OUT/report.md)"

@@ -1,5 +1,6 @@
 //! biped-cosim: the models of seed 000 (biped gait, ZMP trunk motion, joint torques) and seed 001 (KUBIR-2 arm,
-//! ball-screw slider-crank joints, load torque, servo error), in SI units, with no FMI types (the crate denies unsafe_code).
+//! ball-screw slider-crank joints, load torque, servo error), in SI units, with no FMI types (the crate denies
+//! unsafe_code; the one exception is the FMI 2 importer `cosim::host`, which loads FMU binaries).
 //!
 //! Module map (see `../shared/design.md`):
 //! - [`kinematics`]: DH links and chains, forward kinematics, Jacobians;

@@ -10,18 +10,25 @@
 //!   with the GUID / instantiationToken as a hash of the description;
 //! - [`package`]: the `.fmu` zip files (binaries, resources with the robot TOML, documentation);
 //! - [`state`]: the versioned byte format of a saved FMU state;
-//! - [`biped_gait`], [`kubir_arm`]: the two model adapters (BipedGait of seed 000, KubirArm of seed 001).
+//! - [`biped_gait`], [`kubir_arm`]: the two model adapters (BipedGait of seed 000, KubirArm of seed 001);
+//! - [`host`]: the other side of the ABI, a small FMI 2.0 Co-Simulation *importer* that loads any packaged
+//!   `.fmu` from disk (the crate's only `unsafe` code, allowed for that module alone);
+//! - [`payload`]: the payload study of seed 001 ch. 5 run through the packaged KubirArm FMU with [`host`].
 //!
-//! No FMI type appears here: the FMI layer maps the standard's calls onto [`model::CosimModel`].
+//! No FMI type appears in the models: the FMI layer maps the standard's calls onto [`model::CosimModel`].
 
 // Index loops mirror the component equations; `!(x > 0.0)` is meant to reject NaN as well.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod biped_gait;
 pub mod error;
+// Loads and calls foreign FMU binaries: cannot be safe Rust. Every block says why it holds.
+#[allow(unsafe_code)]
+pub mod host;
 pub mod kubir_arm;
 pub mod model;
 pub mod package;
+pub mod payload;
 pub mod reference;
 pub mod state;
 pub mod vars;
