@@ -72,6 +72,13 @@ fn bench(c: &mut Criterion) {
             let inst = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), loc.as_ptr(), &cbs, 0, 0);
             assert!(!inst.is_null());
             assert_eq!(fmi2SetupExperiment(inst, 0, 0.0, 0.0, 0, 0.0), 0);
+            if kind == ModelKind::BipedGait {
+                // walk for ever, so that every step evaluates the walking gait (not the standing end)
+                let vr = [info
+                    .vr_of("continuous")
+                    .expect("BipedGait has `continuous`")];
+                assert_eq!(fmi2SetBoolean(inst, vr.as_ptr(), 1, [1].as_ptr()), 0);
+            }
             assert_eq!(fmi2EnterInitializationMode(inst), 0);
             assert_eq!(fmi2ExitInitializationMode(inst), 0);
             let h = 1e-3;

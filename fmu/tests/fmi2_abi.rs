@@ -508,33 +508,52 @@ fn logging_uses_the_percent_s_format_and_honours_categories() {
 }
 
 #[test]
-fn a_step_that_cannot_complete_is_discarded_with_the_last_successful_time() {
+fn an_unreachable_walk_is_refused_at_initialisation() {
+    // BipedGait solves its walk when initialisation ends: S_x = 0.8 m makes the legs too short, so
+    // ExitInitializationMode fails with the reason instead of a later step.
     let v = biped_gait::vrs();
     let f = Fmu::new(ModelKind::BipedGait);
-    // S_x = 0.8 m makes the legs too short during the second step.
     assert_eq!(f.set(&[v.walk[0]], &[0.8]), OK);
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
+        assert_eq!(fmi2ExitInitializationMode(f.c), ERROR);
+    }
+    assert!(contains(&f.log, "unreachable"), "{}", dump(&f.log));
+    assert!(contains(&f.log, "leg"), "{}", dump(&f.log));
+}
+
+#[test]
+fn a_step_that_cannot_complete_is_discarded_with_the_last_successful_time() {
+    // A KubirArm set-point outside the joint range cannot be followed: the step is discarded and the arm stays
+    // at its start.
+    let v = kubir_arm::vrs();
+    let f = Fmu::new(ModelKind::KubirArm);
     f.init();
-    let h = 0.01;
-    let mut k = 0;
-    let status = loop {
-        let s = f.step(k as f64 * h, h);
-        if s != OK || k > 1000 {
-            break s;
-        }
-        k += 1;
-    };
-    assert_eq!(status, DISCARD, "{}", dump(&f.log));
-    assert!(contains(&f.log, "IK unreachable"), "{}", dump(&f.log));
+    let h = 1e-3;
+    for k in 0..5 {
+        assert_eq!(f.step(k as f64 * h, h), OK);
+    }
+    let before = f.get(&v.q);
+    assert_eq!(f.set(&[v.q_set[1]], &[10.0]), OK);
+    let t = 5.0 * h;
+    assert_eq!(f.step(t, h), DISCARD, "{}", dump(&f.log));
+    assert!(
+        contains(&f.log, "q_set") || contains(&f.log, "range"),
+        "{}",
+        dump(&f.log)
+    );
     let mut lst = 0.0;
     // SAFETY: live instance.
     unsafe {
         assert_eq!(fmi2GetRealStatus(f.c, 2, &mut lst), OK);
-        let t = k as f64 * h;
         assert!(
             lst >= t && lst < t + h,
             "last successful time {lst} in [{t}, {})",
             t + h
         );
+        assert_eq!(f.get(&v.q), before, "nothing of the discarded step is kept");
         assert_eq!(f.state(), st::STEP_FAILED);
         assert_eq!(
             f.step(lst, h),

@@ -319,28 +319,27 @@ fn variable_dependencies_are_the_declared_ones() {
 }
 
 #[test]
-fn gait_discards_with_last_successful_time_and_state_round_trip() {
-    let vg = biped_gait::vrs();
-    let f = Fmu::new(ModelKind::BipedGait, false);
-    // SAFETY: live instance.
-    unsafe {
-        assert_eq!(
-            fmi3SetFloat64(f.c, [vg.walk[0]].as_ptr(), 1, [0.8].as_ptr(), 1),
-            OK
-        )
-    };
-    f.init();
-    let h = 0.01;
-    let mut k = 0;
-    let (s, lst) = loop {
-        let r = f.step(k as f64 * h, h);
-        if r.0 != OK || k > 1000 {
-            break r;
+fn arm_discards_with_last_successful_time_and_state_round_trip() {
+    let v = kubir_arm::vrs();
+    {
+        // A set-point outside the joint range cannot be followed: Discard, lastSuccessfulTime = t.
+        let f = Fmu::new(ModelKind::KubirArm, false);
+        f.init();
+        let h = 1e-3;
+        for k in 0..5 {
+            assert_eq!(f.step(k as f64 * h, h).0, OK);
         }
-        k += 1;
-    };
-    assert_eq!(s, DISCARD, "{}", dump(&f.log));
-    assert!(lst >= k as f64 * h && lst < (k + 1) as f64 * h);
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(
+                fmi3SetFloat64(f.c, [v.q_set[1]].as_ptr(), 1, [10.0].as_ptr(), 1),
+                OK
+            )
+        };
+        let (s, lst) = f.step(5.0 * h, h);
+        assert_eq!(s, DISCARD, "{}", dump(&f.log));
+        assert!(lst >= 5.0 * h && lst < 6.0 * h, "{lst}");
+    }
 
     let v = kubir_arm::vrs();
     let a = Fmu::new(ModelKind::KubirArm, false);

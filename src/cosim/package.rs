@@ -130,17 +130,25 @@ fn esc(s: &str) -> String {
 fn equations(kind: ModelKind) -> &'static str {
     match kind {
         ModelKind::BipedGait => {
-            "<p><b>Interim kinematics</b> (until the seed 000 gait model of <code>src/gait</code> is wired in):</p>
+            "<p>The seed 000 gait model of <code>biped_cosim::gait</code> (Kim &amp; Kim), solved once when
+initialisation ends and evaluated at every communication point:</p>
 <ul>
-<li>Steps of T1 = T_d + T_s + T_p, left support first; the supporting foot stays fixed; the swinging foot travels
-from max(0, (n&minus;1) S_x) to (n+1) S_x on the cycloid c(&sigma;) = &sigma; &minus; sin(2&pi;&sigma;)/(2&pi;)
-during the swing phase and rises S_h sin(&pi;&sigma;).</li>
-<li>Hip (TB): feet midpoint on c(t/T1) minus H_a, sway H_b sin(&pi;t/T1) and yaw H_&theta; sin(&pi;t/T1) toward the
-supporting foot, height H_h.</li>
-<li>Leg joints by geometric IK of thigh a2 and shank d4 (Table 2); trunk joints 0.</li>
-<li>Actual ZMP: moment balance of the total mass M lumped at TB and the shoulder wrenches (f, m):
-p_x = [c_x W_z &minus; c_z W_x + &Sigma;(r_x f_z &minus; r_z f_x) &minus; m_y] / (W_z + &Sigma; f_z), W = M (g &minus; a_c).</li>
-<li>Ground reaction F = &minus;(W + &Sigma; f) on the supporting foot; joint torques quasi-static.</li>
+<li>Plan: foot and hip trajectories of eqs. (2.4)&ndash;(2.10) from the ten walking parameters and T_d, T_s, T_p;
+<code>continuous</code>: the periodic two-step cycle (3.6), repeated with its displacement (turning walks go
+round); otherwise <code>n_steps</code> steps (left support first) between two standing phases of T_stand, trunk at
+rest at both ends, then standing still. Desired ZMP 25 mm ahead of and 40 mm inward of each foot base origin,
+moved by a C&sup2; cycloid between the feet.</li>
+<li>Legs: closed-form 6-DOF IK of Table 2 with rates and accelerations from the geometric Jacobian.</li>
+<li>Trunk: the ZMP equation (3.5), K<sub>1</sub>(q<sub>T</sub>) q&#776;<sub>T</sub> + K<sub>2</sub> = &phi;,
+solved without linearisation by RK4 + multiple shooting + Newton on a 1 ms grid, for the robot carrying
+<code>payload_expected</code> (half at each shoulder, at <code>payload_offset</code>); between grid points the angles
+and rates are quintic Hermite interpolants and the accelerations come from (3.5) itself.</li>
+<li>Loads: the shoulder wrench inputs act on the trunk; ground reaction = &Sigma; m (r&#776; &minus; g) (+ the
+rate of angular momentum) &minus; shoulder wrenches; actual ZMP where its horizontal moment vanishes; shared by the
+feet by (4.2); joint torques by Newton&ndash;Euler (4.3)&ndash;(4.4); ZMP margin = signed distance of the actual
+ZMP to the support polygon.</li>
+<li>Shoulder outputs, shoulder frame: acc = R<sup>T</sup>(r&#776; &minus; g) + (0, 0, &minus;|g|) (gravity tilt
+folded in for an arm that applies |g| along its own &minus;z), &omega;, &alpha;.</li>
 </ul>"
         }
         ModelKind::KubirArm => {
@@ -186,7 +194,7 @@ pub fn documentation(kind: ModelKind, info: &ModelInfo, version: FmiVersion) -> 
     let id = kind.identifier();
     let dir = version.dir_name();
     let example = match kind {
-        ModelKind::BipedGait => "import numpy as np\nfrom fmpy import simulate_fmu\nres = simulate_fmu('BipedGait.fmu', stop_time=2.4, output_interval=1e-3,\n                   start_values={'S_x': 0.3},\n                   output=['hip.x', 'zmp.actual.x', 'tau_L3', 'shoulder_L.acc.x'])\nprint(res['zmp.actual.x'][-1])",
+        ModelKind::BipedGait => "import numpy as np\nfrom fmpy import simulate_fmu\nres = simulate_fmu('BipedGait.fmu', stop_time=3.4, output_interval=1e-3,\n                   start_values={'S_x': 0.3, 'n_steps': 4, 'payload_expected': 10.0},\n                   output=['hip.x', 'zmp.actual.x', 'tau_L3', 'shoulder_L.acc.x'])\nprint(res['zmp.actual.x'][-1])",
         ModelKind::KubirArm => "import numpy as np\nfrom fmpy import simulate_fmu\nsig = np.array([(0.0, 0.0, 0.0), (2.0, 0.3, 2.0)],\n               dtype=[('time', float), ('q_set[2]', float), ('payload.mass', float)])\nres = simulate_fmu('KubirArm.fmu', stop_time=2.0, output_interval=1e-3, input=sig,\n                   output=['q[2]', 'ballscrew.shoulder.servo_error', 'gripper.total.z', 'shoulder.force.z'])\nprint(res['q[2]'][-1])",
     };
     format!(

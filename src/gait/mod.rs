@@ -18,6 +18,7 @@
 
 pub mod config;
 pub mod error;
+pub mod eval;
 pub mod ik;
 pub mod jet;
 pub mod params;
@@ -101,13 +102,18 @@ pub const CONTINUATION_STEPS: usize = 10;
 /// Longest shooting segment of the trunk boundary-value problem (s).
 pub const SHOOTING_SPAN: f64 = 0.1;
 
-struct Known {
+pub(crate) struct Known {
     legs: [LegState; 2],
     ctx: TrunkContext,
     inst: plan::Instant,
 }
 
-fn known_at(robot: &BipedRobot, plan: &GaitPlan, gravity: &Vector3<f64>, t: f64) -> Result<Known> {
+pub(crate) fn known_at(
+    robot: &BipedRobot,
+    plan: &GaitPlan,
+    gravity: &Vector3<f64>,
+    t: f64,
+) -> Result<Known> {
     let inst = plan.at(t);
     let l = ik::leg_state(&robot.left, &inst.left, &inst.hip, Side::Left, t)?;
     let r = ik::leg_state(&robot.right, &inst.right, &inst.hip, Side::Right, t)?;
@@ -301,13 +307,28 @@ fn sample(
     qdt: Vector2<f64>,
     qddt: Vector2<f64>,
 ) -> GaitSample {
+    sample_with(robot, plan, gravity, k, [qt, qdt, qddt], &[Wrench::ZERO; 2])
+}
+
+/// Stage 4 at one instant for the trunk motion `tm`, with external wrenches `ext` (world frame, about the
+/// world origin) acting on the trunk links T1 and T2 (e.g. what arms exert at the shoulders): the ground
+/// reaction is then the robot's inertial wrench minus the external ones, and its ZMP (not the plan's) is
+/// distributed to the feet.
+pub(crate) fn sample_with(
+    robot: &BipedRobot,
+    plan: &GaitPlan,
+    gravity: &Vector3<f64>,
+    k: &Known,
+    [qt, qdt, qddt]: [Vector2<f64>; 3],
+    ext: &[Wrench; 2],
+) -> GaitSample {
     let inst = &k.inst;
     let tm = trunk::trunk_motion(&robot.trunk, &inst.hip, &qt, &qdt, &qddt);
-    let ground = k.ctx.known + robot.trunk.total_inertial_wrench(&tm, gravity);
+    let ground = k.ctx.known + robot.trunk.total_inertial_wrench(&tm, gravity) - ext[0] - ext[1];
     let zmp = zmp_of(&ground);
     let pl = Point3::from(inst.left.pose.translation.vector);
     let pr = Point3::from(inst.right.pose.translation.vector);
-    let (wl, wr) = distribute(&ground, k.ctx.zmp, &pl, &pr, inst.contact);
+    let (wl, wr) = distribute(&ground, zmp, &pl, &pr, inst.contact);
     let mut q = [0.0; 14];
     let mut qd = [0.0; 14];
     let mut qdd = [0.0; 14];
@@ -328,7 +349,7 @@ fn sample(
             tau[6 * s + j] = t[j];
         }
     }
-    let (tt, _) = robot.trunk.rnea_motion(&tm, gravity, &[Wrench::ZERO; 2]);
+    let (tt, _) = robot.trunk.rnea_motion(&tm, gravity, ext);
     for j in 0..2 {
         q[12 + j] = qt[j];
         qd[12 + j] = qdt[j];

@@ -98,6 +98,14 @@ pub struct TrunkConfig {
     pub mass: f64,
     /// Principal moments along {T2} (kg·m²).
     pub inertia: [f64; 3],
+    /// Left shoulder (arm mount) relative to the trunk centre of mass {T2}, in the trunk's upright axes
+    /// (x forward, y left, z up when T1 = T2 = 0) (m); the right shoulder is mirrored in y.
+    #[serde(default = "default_shoulder")]
+    pub shoulder: [f64; 3],
+}
+
+fn default_shoulder() -> [f64; 3] {
+    [0.0, 0.22, 0.15]
 }
 
 /// Which leg.
@@ -168,6 +176,9 @@ pub struct BipedRobot {
     pub gravity: f64,
     /// Geometry as configured.
     pub geometry: GeometryConfig,
+    /// Pose of the shoulder frames [left, right] in {T2}: origin at the shoulder, axes those of TB when the
+    /// trunk is upright (x forward, y left, z up). The arms' base frames.
+    pub shoulders: [Pose; 2],
 }
 
 /// Built-in robot data (`data/biped.toml`).
@@ -309,6 +320,15 @@ impl BipedRobot {
             bodies: [Body::ZERO, trunk_body],
         };
         let hip = body_of(cfg.hip.mass, cfg.hip.com, cfg.hip.inertia, "hip")?;
+        for (k, v) in t.shoulder.iter().enumerate() {
+            check_range(&format!("trunk.shoulder[{k}]"), *v, -5.0, 5.0)?;
+        }
+        // {T2} in TB with the trunk upright; the shoulder frames keep TB's axes in that pose
+        let t2_up = trunk.chain.forward(&nalgebra::Vector2::zeros())[1].rotation;
+        let shoulders = [1.0, -1.0].map(|sign: f64| {
+            let p = Vector3::new(t.shoulder[0], sign * t.shoulder[1], t.shoulder[2]);
+            Pose::from_parts(Translation3::from(t2_up.inverse() * p), t2_up.inverse())
+        });
         Ok(Self {
             left: make_leg(Side::Left),
             right: make_leg(Side::Right),
@@ -316,7 +336,42 @@ impl BipedRobot {
             hip,
             gravity: cfg.gravity,
             geometry: cfg.geometry,
+            shoulders,
         })
+    }
+
+    /// The same robot with a point mass `mass_each` (kg) fixed on the trunk body {T2} at `offset` (m) from each
+    /// shoulder in its shoulder frame (mirrored in y for the right one): what a trunk plan sees of an expected
+    /// load carried by the arms, taken as rigid.
+    pub fn with_shoulder_loads(&self, mass_each: f64, offset: Vector3<f64>) -> Result<BipedRobot> {
+        check_range("shoulder load", mass_each, 0.0, 1e3)?;
+        for (k, v) in offset.iter().enumerate() {
+            check_range(&format!("shoulder load offset[{k}]"), *v, -5.0, 5.0)?;
+        }
+        let mut r = self.clone();
+        let b = &mut r.trunk.bodies[1];
+        let points = [1.0, -1.0].map(|sign| {
+            let o = Vector3::new(offset.x, sign * offset.y, offset.z);
+            let k = if sign > 0.0 { 0 } else { 1 };
+            (self.shoulders[k] * nalgebra::Point3::from(o)).coords
+        });
+        let m = b.mass + 2.0 * mass_each;
+        if m <= 0.0 {
+            return Ok(r);
+        }
+        let c = (b.mass * b.com + mass_each * (points[0] + points[1])) / m;
+        // parallel axes: I_c' = I_c + Σ m (|d|² 1 − d dᵀ) for every mass moved to the new centre
+        let shift = |mass: f64, d: Vector3<f64>| {
+            mass * (Matrix3::identity() * d.norm_squared() - d * d.transpose())
+        };
+        let mut inertia = b.inertia + shift(b.mass, b.com - c);
+        for p in points {
+            inertia += shift(mass_each, p - c);
+        }
+        b.mass = m;
+        b.com = c;
+        b.inertia = inertia;
+        Ok(r)
     }
 
     /// The leg on `side`.
