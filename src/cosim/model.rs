@@ -388,14 +388,18 @@ impl Session {
 
     /// One communication step from `t` (already checked with [`Session::check_step`]).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, CosimError> {
-        self.refresh();
+        // The step reads the inputs itself and writes the outputs at its end, so outputs made stale by inputs set
+        // at t are not evaluated at t first (a host that sets, steps and gets pays for one evaluation, not two).
         match self.model.do_step(t, h) {
             Ok(o) => {
+                self.dirty = false;
                 self.time = t + h;
                 self.last_successful_time = self.time;
                 Ok(o)
             }
             Err(e) => {
+                // the outputs are those before the step: bring them up to the current inputs on the next get
+                self.dirty = true;
                 if let CosimError::StepFailed {
                     last_successful_time,
                     ..

@@ -282,19 +282,11 @@ impl SolvedGait {
         let actual_margin = self
             .plan
             .support_margin(&known.inst, sample.zmp.0, sample.zmp.1);
-        let mut snap = Snapshot {
-            sample: GaitSample {
-                t,
-                ..sample.clone()
-            },
-            actual_margin,
-            shoulders,
-            gravity: self.gravity,
-        };
+        sample.t = t;
+        let mut shoulders = shoulders;
         if let Some(d) = moved {
             let r = d.rotation;
             let s = &mut sample;
-            s.t = t;
             s.hip = move_frame(&d, &s.hip);
             s.left_foot = move_frame(&d, &s.left_foot);
             s.right_foot = move_frame(&d, &s.right_foot);
@@ -308,9 +300,14 @@ impl SolvedGait {
                 force: f,
                 moment: r * s.ground.moment + d.translation.vector.cross(&f),
             };
-            snap.sample = sample;
-            snap.shoulders = snap.shoulders.map(|f| move_frame(&d, &f));
+            shoulders = shoulders.map(|f| move_frame(&d, &f));
         }
+        let snap = Snapshot {
+            sample,
+            actual_margin,
+            shoulders,
+            gravity: self.gravity,
+        };
         Ok(snap)
     }
 }
