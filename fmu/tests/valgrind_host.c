@@ -1,6 +1,9 @@
 /* A minimal FMI 2 / FMI 3 Co-Simulation host for the leak check (scripts/valgrind_fmu.sh): each cycle loads
- * the shared library with dlopen, instantiates, initialises, steps, saves/serialises/frees an FMU state,
- * provokes one illegal call (Error + log), terminates, frees the instance and unloads the library.
+ * the shared library with dlopen, instantiates, provokes one illegal call (Error + log), frees the instance and
+ * unloads the library. Every FULL_EVERY-th round over the FMUs (env VALGRIND_FULL_EVERY, default 10; 1 = every
+ * cycle) the cycle also initialises, steps and saves/serialises/restores/frees an FMU state before the illegal
+ * call: BipedGait solves its walk when initialisation ends (≈ 0.2 s natively, ≈ 10 s under valgrind), which
+ * would otherwise dominate a 1,000-cycle run.
  * Usage: valgrind_host CYCLES (SO GUID RESOURCE_LOCATION VERSION)...   (VERSION 2 or 3) */
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -45,7 +48,7 @@ struct callbacks2 { void *logger, *alloc, *free, *step_finished, *env; };
 
 #define SYM(T, name) T name = (T)dlsym(lib, #name); if (!name) { fprintf(stderr, "missing %s\n", #name); return 1; }
 
-static int cycle2(const char *so, const char *guid, const char *res) {
+static int cycle2(const char *so, const char *guid, const char *res, int full) {
     void *lib = dlopen(so, RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "dlopen %s: %s\n", so, dlerror()); return 1; }
     SYM(inst2_t, fmi2Instantiate) SYM(free_t, fmi2FreeInstance) SYM(setup_t, fmi2SetupExperiment)
@@ -56,6 +59,16 @@ static int cycle2(const char *so, const char *guid, const char *res) {
     struct callbacks2 cb = {(void *)logger2, NULL, NULL, NULL, NULL};
     void *c = fmi2Instantiate("leak", 1, guid, res, &cb, 0, 0);
     if (!c) { fprintf(stderr, "instantiate failed\n"); return 1; }
+    if (!full) {
+        /* a step before initialisation is illegal */
+        if (fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) != 0 || fmi2DoStep(c, 0.0, 1e-3, 1) != 3) {
+            fprintf(stderr, "misuse before initialisation not rejected\n");
+            return 1;
+        }
+        fmi2FreeInstance(c);
+        dlclose(lib);
+        return 0;
+    }
     int s = fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) | fmi2EnterInitializationMode(c) | fmi2ExitInitializationMode(c);
     for (int k = 0; k < 10; k++) s |= fmi2DoStep(c, k * 1e-3, 1e-3, 1);
     void *st = NULL, *st2 = NULL;
@@ -73,7 +86,7 @@ static int cycle2(const char *so, const char *guid, const char *res) {
     return 0;
 }
 
-static int cycle3(const char *so, const char *token, const char *res) {
+static int cycle3(const char *so, const char *token, const char *res, int full) {
     void *lib = dlopen(so, RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "dlopen %s: %s\n", so, dlerror()); return 1; }
     SYM(inst3_t, fmi3InstantiateCoSimulation) SYM(free_t, fmi3FreeInstance) SYM(enter3_t, fmi3EnterInitializationMode)
@@ -84,6 +97,15 @@ static int cycle3(const char *so, const char *token, const char *res) {
     if (!c) { fprintf(stderr, "instantiate failed\n"); return 1; }
     bool ev, term, early;
     double lst;
+    if (!full) {
+        if (fmi3DoStep(c, 0.0, 1e-3, true, &ev, &term, &early, &lst) != 3) {
+            fprintf(stderr, "misuse before initialisation not rejected\n");
+            return 1;
+        }
+        fmi3FreeInstance(c);
+        dlclose(lib);
+        return 0;
+    }
     int s = fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) | fmi3ExitInitializationMode(c);
     for (int k = 0; k < 10; k++) s |= fmi3DoStep(c, k * 1e-3, 1e-3, true, &ev, &term, &early, &lst);
     void *st = NULL;
@@ -102,11 +124,18 @@ int main(int argc, char **argv) {
     }
     int cycles = atoi(argv[1]);
     int n_fmus = (argc - 2) / 4;
+    const char *fe = getenv("VALGRIND_FULL_EVERY");
+    int full_every = fe ? atoi(fe) : 10;
+    if (full_every < 1) full_every = 1;
+    int n_full = 0;
     for (int i = 0; i < cycles; i++) {
         char **f = argv + 2 + 4 * (i % n_fmus);
-        int r = strcmp(f[3], "2") == 0 ? cycle2(f[0], f[1], f[2]) : cycle3(f[0], f[1], f[2]);
+        int full = (i / n_fmus) % full_every == 0;
+        n_full += full;
+        int r = strcmp(f[3], "2") == 0 ? cycle2(f[0], f[1], f[2], full) : cycle3(f[0], f[1], f[2], full);
         if (r) return r;
     }
-    printf("%d load/instantiate/free cycles over %d FMUs, %d log messages\n", cycles, n_fmus, n_messages);
+    printf("%d load/instantiate/free cycles over %d FMUs (%d with initialise/step/state), %d log messages\n",
+           cycles, n_fmus, n_full, n_messages);
     return 0;
 }

@@ -2,7 +2,9 @@
 
 The acceptance count is 1,000 cycles (`scripts/valgrind_fmu.sh 1000`, about 18 minutes on the 2-core CI
 machine: each cycle dlopens a 16 MB library under valgrind). The test command runs FMU_VALGRIND_CYCLES cycles,
-100 by default, to stay inside the CI time budget; every cycle covers the same code paths."""
+100 by default, to stay inside the CI time budget. Every cycle loads, instantiates, provokes an illegal call
+and frees; every 10th round over the four FMUs (VALGRIND_FULL_EVERY) also initialises, steps and round-trips an
+FMU state — BipedGait solves its walk at initialisation, about 10 s per cycle under valgrind."""
 import os
 import shutil
 import subprocess
