@@ -115,24 +115,36 @@ fn cosimulated_table_equals_library_computation_and_meets_table_5_4() {
     assert!(rms3 < 0.05, "RMS structural vs Table 5.3 = {rms3} mm");
 }
 
-#[test]
-fn host_run_equals_the_library_session_bit_for_bit() {
-    // The same case (10 kg, 0.3 s, 1 ms) through the FMU and the host, and through the library's own Session
-    // (cosim::reference, no FMI call), with reference::run's communication points.
-    let (_guard, path) = packaged();
+/// Runs `kind` packaged as FMI 2 through the host with the real start values `starts` for `steps` steps of
+/// 1 ms (reference::run's communication points) and compares every Real output with the library's own Session
+/// (cosim::reference, no FMI call): they must be equal bit for bit.
+fn host_equals_library(kind: ModelKind, starts: &[(&str, f64)], steps: usize) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(format!("{}.fmu", kind.identifier()));
+    let lib = std::fs::read(cdylib()).unwrap();
+    package::write_fmu(kind, FmiVersion::Fmi2, &lib, &path).unwrap();
     let fmu = Fmu::load(&path).unwrap();
-    let names = ["gripper.total.z", "ballscrew.shoulder.servo_error", "q[2]"];
-    let vrs: Vec<u32> = names.iter().map(|n| fmu.real_vr(n).unwrap()).collect();
-    let mut inst = fmu.instantiate("arm", true).unwrap();
-    inst.set_real(&[fmu.real_vr("payload.mass").unwrap()], &[10.0])
-        .unwrap();
+    let outputs: Vec<(String, u32)> = fmu
+        .description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == "output" && v.ty == "Real")
+        .map(|v| (v.name.clone(), v.value_reference))
+        .collect();
+    assert!(outputs.len() > 10, "{kind:?}: {} outputs", outputs.len());
+    let vrs: Vec<u32> = outputs.iter().map(|o| o.1).collect();
+    let mut inst = fmu.instantiate("inst", true).unwrap();
+    for (name, value) in starts {
+        inst.set_real(&[fmu.real_vr(name).unwrap()], &[*value])
+            .unwrap();
+    }
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
-    let (stop, dt) = (0.3, 1e-3);
+    let dt = 1e-3;
     let mut host_rows = vec![inst.get_real(&vrs).unwrap()];
     let mut t = 0.0;
-    for n in 0..300usize {
+    for n in 0..steps {
         let next = (n + 1) as f64 * dt;
         inst.do_step(t, next - t).unwrap();
         t = next;
@@ -143,26 +155,41 @@ fn host_run_equals_the_library_session_bit_for_bit() {
         !inst.log().is_empty(),
         "logging on: the FMU's messages reach the host"
     );
+    let starts: Vec<(String, f64)> = starts.iter().map(|(n, v)| (n.to_string(), *v)).collect();
     let res = fmu.unpacked_dir().join("resources");
     let traj = reference::run(
-        ModelKind::KubirArm,
+        kind,
         &res,
-        &[("payload.mass".into(), 10.0)],
+        &starts,
         &reference::Signals::default(),
-        stop,
+        steps as f64 * dt,
         dt,
     )
     .unwrap();
     assert_eq!(traj.rows.len(), host_rows.len());
-    let cols: Vec<usize> = names
+    let cols: Vec<usize> = outputs
         .iter()
-        .map(|n| 1 + traj.names.iter().position(|m| m == n).unwrap())
+        .map(|(n, _)| 1 + traj.names.iter().position(|m| m == n).unwrap())
         .collect();
     for (lib, host) in traj.rows.iter().zip(&host_rows) {
         for (j, c) in cols.iter().enumerate() {
-            assert_eq!(lib[*c], host[j], "{} at t = {} s", names[j], lib[0]);
+            assert_eq!(
+                lib[*c].to_bits(),
+                host[j].to_bits(),
+                "{kind:?} {} at t = {} s",
+                outputs[j].0,
+                lib[0]
+            );
         }
     }
+}
+
+#[test]
+fn host_run_equals_the_library_session_bit_for_bit() {
+    // KubirArm with 10 kg for 0.3 s, and the other FMU of the crate, BipedGait, over a whole walk: the host is
+    // not specific to one model.
+    host_equals_library(ModelKind::KubirArm, &[("payload.mass", 10.0)], 300);
+    host_equals_library(ModelKind::BipedGait, &[("S_x", 0.3)], 3400);
 }
 
 #[test]

@@ -72,11 +72,26 @@ def test_script_writes_the_csv_and_rejects_bad_input(fmus, tmp_path):
     out = tmp_path / "sweep.csv"
     run = lambda *a: subprocess.run([sys.executable, str(EXAMPLE / "sweep.py"), *a], capture_output=True,
                                     text=True, timeout=600)
-    r = run("--fmus", str(d), "--payload", "2", "--step-length", "0.3", "--workers", "1", "--out", str(out))
+    case = ("--fmus", str(d), "--payload", "2", "--step-length", "0.3", "--n-steps", "1")
+    # Its own LocalCluster ...
+    r = run(*case, "--workers", "1", "--out", str(out))
     assert r.returncode == 0, r.stderr
-    assert "[1/1] case 0" in r.stderr
+    assert "on 1 workers (LocalCluster)" in r.stderr and "[1/1] case 0" in r.stderr
     rows = list(csv.DictReader(open(out)))
     assert list(rows[0]) == sweep.COLUMNS and len(rows) == 1 and rows[0]["status"] == "ok"
+    # ... and a running cluster, reached by its scheduler's address (here on the loopback interface), that has
+    # neither the FMUs nor sweep.py: both are shipped by the client.
+    from distributed import LocalCluster
+
+    out2 = tmp_path / "sweep2.csv"
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,
+                      host="127.0.0.1") as cluster:
+        r = run(*case, "--scheduler", cluster.scheduler_address, "--out", str(out2))
+    assert r.returncode == 0, r.stderr
+    assert cluster.scheduler_address in r.stderr
+    rows2 = list(csv.DictReader(open(out2)))
+    assert [{k: v for k, v in x.items() if k != "wall_time_s"} for x in rows2] == \
+        [{k: v for k, v in x.items() if k != "wall_time_s"} for x in rows]
     r = run("--fmus", str(tmp_path / "nowhere"), "--out", str(tmp_path / "x.csv"))
     assert r.returncode == 2 and "BipedGait.fmu not found" in r.stderr
     r = run("--fmus", str(d), "--payload", "1,abc", "--out", str(tmp_path / "x.csv"))
