@@ -421,6 +421,8 @@ struct Api {
     get_real: unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int,
     set_integer: unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int,
     get_integer: unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
+    set_boolean: unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int,
+    get_boolean: unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
     do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
     /// Kept last: dropped after the function pointers above are no longer reachable.
     _lib: libloading::Library,
@@ -459,6 +461,8 @@ impl Api {
             get_real: sym!(b"fmi2GetReal\0"),
             set_integer: sym!(b"fmi2SetInteger\0"),
             get_integer: sym!(b"fmi2GetInteger\0"),
+            set_boolean: sym!(b"fmi2SetBoolean\0"),
+            get_boolean: sym!(b"fmi2GetBoolean\0"),
             do_step: sym!(b"fmi2DoStep\0"),
             _lib: lib,
         })
@@ -657,6 +661,11 @@ impl Fmu {
     /// Value reference of the Integer variable `name`.
     pub fn integer_vr(&self, name: &str) -> Result<u32, HostError> {
         self.typed_vr(name, "Integer")
+    }
+
+    /// Value reference of the Boolean variable `name`.
+    pub fn boolean_vr(&self, name: &str) -> Result<u32, HostError> {
+        self.typed_vr(name, "Boolean")
     }
 
     fn typed_vr(&self, name: &str, ty: &'static str) -> Result<u32, HostError> {
@@ -869,6 +878,28 @@ impl Instance<'_> {
         };
         self.check("fmi2GetInteger", s)?;
         Ok(out)
+    }
+
+    /// `fmi2SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<Status, HostError> {
+        Self::same_len("fmi2SetBoolean", vrs.len(), values.len())?;
+        let raw: Vec<c_int> = values.iter().map(|&b| c_int::from(b)).collect();
+        // SAFETY: both arrays hold `vrs.len()` elements and outlive the call; the component is live.
+        let s = unsafe {
+            (self.fmu.api.set_boolean)(self.component, vrs.as_ptr(), vrs.len(), raw.as_ptr())
+        };
+        self.check("fmi2SetBoolean", s)
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32]) -> Result<Vec<bool>, HostError> {
+        let mut raw: Vec<c_int> = vec![0; vrs.len()];
+        // SAFETY: both arrays hold `vrs.len()` elements and outlive the call; the component is live.
+        let s = unsafe {
+            (self.fmu.api.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
+        };
+        self.check("fmi2GetBoolean", s)?;
+        Ok(raw.into_iter().map(|b| b != 0).collect())
     }
 
     /// `fmi2DoStep` from communication point `t` over `h` (a new step: `noSetFMUStatePriorToCurrentPoint`
