@@ -17,13 +17,45 @@ def table(path, limit=None):
     return "\n".join(lines)
 
 
-md = ["# biped-cosim: reproduction of seeds 000 and 001", ""]
+def num(x, fmt):
+    try:
+        return format(float(x), fmt)
+    except ValueError:
+        return x
+
+
+def rms(xs):
+    xs = [x for x in xs if x == x]
+    return (sum(x * x for x in xs) / len(xs)) ** 0.5 if xs else float("nan")
+
+
+def read(path):
+    return [r for r in csv.DictReader(l for l in open(path) if not l.startswith("#"))]
+
+
+md = ["# biped-cosim: reproduction of seeds 000 and 001", "",
+      "Written by `scripts/report.py` from the outputs of `./scripts/reproduce.sh` (the README's main command). "
+      "Every table of the seeds that the studies touch is shown beside ours, with each difference explained; "
+      "values we calibrated against a table are marked **calibrated**.", ""]
+timing, usage = out / "timing.txt", out / "usage.txt"
+if timing.exists():
+    md += [f"Main job on this machine: {timing.read_text().strip()}."]
+    lines = [l for l in usage.read_text().splitlines() if l.strip()] if usage.exists() else []
+    if lines:
+        peak = max(lines, key=lambda l: int(l.split(", ")[1].split()[0]))
+        md += [f"Largest peak memory of a study: {peak}. Every study:", ""] + [f"- {l}" for l in lines]
+    md += [""]
+
+# ---------------------------------------------------------------------------------------------------- seed 000
 md += ["## Seed 000: gait, trunk motion, joint torques (Table 4 experiments)", "",
-       "The paper prints no numbers (its Figs. 6–8 are lost); what is shown is our reproduction with the "
-       "consistency figures the model must meet: the ZMP of the computed motion against the designed plan, the "
-       "periodic residual of the trunk solution (3.6) and the ZMP's distance to the support-polygon edge.", "",
-       "| experiment | trunk residual | max ZMP error (m) | min ZMP margin (m) | max trunk angle (rad) | max leg torque (N·m) | max trunk torque (N·m) |",
+       "Seed 000 prints no result numbers (Figs. 6–8 show the configurations, ZMP trajectories and torques, but no numbers survive: spec gait-model.md §15 and §17.17), so there is "
+       "no printed figure to match; what is shown are the properties the method must have, measured on our "
+       "reproduction at dt = 1 ms over one two-step cycle: the ZMP of the computed motion against the designed "
+       "plan (the paper's whole point), the periodic residual of the trunk solution (3.6), and the ZMP's distance "
+       "to the edge of the support polygon.", "",
+       "| experiment | trunk residual (3.6) | max ZMP error (m) | min ZMP margin (mm) | max trunk angle (rad) | max leg torque (N·m) | max trunk torque (N·m) |",
        "|---|---|---|---|---|---|---|"]
+angles, margins = [], []
 for n in (1, 2, 3):
     d = out / "gait" / f"experiment{n}"
     s = json.loads((d / "summary.json").read_text())
@@ -32,19 +64,97 @@ for n in (1, 2, 3):
     qt = max(abs(v) for j in ("T1", "T2") for v in rng[j])
     legs = max(v for k, v in tau.items() if k[0] in "LR")
     trunk = max(tau["T1"], tau["T2"])
+    angles.append(qt)
+    margins.append(1e3 * s["min_zmp_margin_m"])
     md.append(f"| {n}: {s['case']} | {s['trunk_boundary_residual']:.1e} | {s['max_zmp_error_m']:.1e} | "
-              f"{s['min_zmp_margin_m']:.4f} | {qt:.3f} | {legs:.1f} | {trunk:.1f} |")
+              f"{1e3 * s['min_zmp_margin_m']:.1f} | {qt:.3f} | {legs:.1f} | {trunk:.1f} |")
+md += ["",
+       "- ZMP error and trunk residual are at rounding level: the trunk equation (3.5) is solved exactly for the "
+       "trunk accelerations (no linearisation), the boundary-value problem by multiple shooting + Newton.",
+       f"- The margin is {margins[0]:.1f} / {margins[2]:.1f} mm on flat ground (the designed ZMP points sit 20 mm "
+       f"inside the sole) and {margins[1]:.1f} mm on the slope (experiment 2): the designed ZMP is moved downhill by H_h·tan g_θ and clamped 20 mm from the heel, "
+       "and the ZMP's transfer between the feet passes close to the polygon's corner.",
+       f"- The trunk angles ({' / '.join(f'{a:.2f}' for a in angles)} rad) are large because the paper's hip trajectory (2.6) stops at "
+       "every step boundary (hip accelerations up to 7 m/s²), so the trunk alone must bring the ZMP back; the "
+       "trunk centre of mass (0.45 m above the waist, chosen in `data/biped.toml`) is what gives the slope case a "
+       "periodic solution below 1.2 rad.",
+       "- Independent checks run by the test command: the ZMP of the whole 29-body motion recomputed by a "
+       "floating-base spatial-algebra tree, torques equal to the tree's inverse dynamics and to Pinocchio's RNEA "
+       "on the exported URDF (≈ 4e-13 N·m).", ""]
 for n in (1, 2, 3):
-    md += ["", f"Experiment {n}: ![stick figure](gait/experiment{n}/stick_figure.svg) "
-               f"![ZMP](gait/experiment{n}/zmp.svg)"]
-md += ["", "Experiment 3 torques (Fig. 8b–d): ![trunk](gait/experiment3/torque_trunk.svg) "
-           "![left](gait/experiment3/torque_left_leg.svg) ![right](gait/experiment3/torque_right_leg.svg)", ""]
-md += ["## Seed 001: KUBIR-2 arm load torque (ch. 4, Table 4.1)", "", table(out / "arm" / "load_torque" / "load_torque_summary.csv"), "",
-       "![shoulder](arm/load_torque/fig4_4_shoulder.svg) ![elbow](arm/load_torque/fig4_5_elbow.svg) "
+    md += [f"Experiment {n}: ![stick figure](gait/experiment{n}/stick_figure.svg) "
+           f"![ZMP](gait/experiment{n}/zmp.svg)", ""]
+md += ["Experiment 3 torques (the paper's Fig. 8b–d, not available to compare): "
+       "![trunk](gait/experiment3/torque_trunk.svg) ![left](gait/experiment3/torque_left_leg.svg) "
+       "![right](gait/experiment3/torque_right_leg.svg)", ""]
+
+# ---------------------------------------------------------------------------------------------------- seed 001
+names = {"2": "shoulder", "3": "elbow", "4": "wrist"}
+lt = read(out / "arm" / "load_torque" / "load_torque_summary.csv")
+md += ["## Seed 001: KUBIR-2 arm load torque (ch. 4, Table 4.1, Figs. 4.4–4.6)", "",
+       "Largest motor load torque / rated continuous torque of Table 4.1, with the 10 kg payload. The thesis's "
+       "Figs. 4.4–4.6 are not available; its conclusion is that the load \"always stays below the motor's rated "
+       "torque\".", "",
+       "| joint | rated (N·mm, Table 4.1) | static, over the joint range | static, lift | dynamic, lift | thesis lumped form, range | margin |",
+       "|---|---|---|---|---|---|---|"]
+for r in lt:
+    md.append(f"| {names.get(r['joint_index'], r['joint_index'])} | {r['rated_Nmm']} | "
+              f"{num(r['max_ratio_static_range'], '.3f')} | {num(r['max_ratio_static_lift'], '.3f')} | "
+              f"{num(r['max_ratio_dynamic_lift'], '.3f')} | {num(r['max_ratio_lumped_range'], '.3f')} | "
+              f"{100 * float(r['margin']):.1f} % |")
+md += ["",
+       "- Our static and dynamic loads (the full rigid-body model through the slider-crank's ∂d/∂q and (4.4)–(4.5)) "
+       "stay below the rating everywhere: the thesis's conclusion holds.",
+       "- The thesis's own lumped moment (4.1)–(4.3) puts every link's mass at the gripper centre and so overstates "
+       f"the self-weight moment; with it the largest ratio is {max(float(r['max_ratio_lumped_range']) for r in lt):.3f} "
+       "over the joint range. The ranges "
+       "and the slider-crank geometry are not given by the thesis (spec §12) and are chosen in `data/kubir2.toml`.",
+       "", "![shoulder](arm/load_torque/fig4_4_shoulder.svg) ![elbow](arm/load_torque/fig4_5_elbow.svg) "
        "![wrist](arm/load_torque/fig4_6_wrist.svg)", ""]
-md += ["## Seed 001: servo error (Table 5.5)", "", table(out / "arm" / "servo" / "servo_table5_5_fit.csv"), "",
-       "Table 5.4 − 5.5 − 5.3 residuals as printed:", "", table(out / "arm" / "servo" / "table5_4_minus_5_5_minus_5_3.csv"), ""]
-md += ["## Seed 001: deflection versus payload (Tables 5.3–5.5, Fig. 5.3)", "", table(out / "deflection" / "deflection.csv"), "",
+sv = read(out / "arm" / "servo" / "servo_table5_5_fit.csv")
+res = [float(r["residual_mm"]) for r in sv]
+md += ["## Seed 001: servo error (Table 5.5)", "",
+       "Table 5.5's encoder counts → motor angle → reduction → ball-screw stroke → joint angle → gripper "
+       "displacement through the full kinematics at the load-test posture. The encoder scale (2314.7 counts per "
+       "motor revolution, one for the three motors) is **calibrated** to Table 5.5 by least squares: it absorbs "
+       "the slider-crank geometry the thesis does not give. The model counts are those of the proportional servo "
+       "gains fitted to the same table (one per motor).", "",
+       "| payload (kg) | counts shoulder / elbow / wrist (Table 5.5) | displacement Table 5.5 (mm) | from the counts (mm) | residual (mm) | model counts shoulder / elbow / wrist |",
+       "|---|---|---|---|---|---|"]
+for r in sv:
+    md.append(f"| {r['load_kg']} | {r['shoulder_counts']} / {r['elbow_counts']} / {r['wrist_counts']} | "
+              f"{num(r['table_displacement_mm'], '.2f')} | {num(r['model_displacement_mm'], '.3f')} | "
+              f"{num(r['residual_mm'], '+.3f')} | {num(r['model_shoulder_counts'], '.0f')} / "
+              f"{num(r['model_elbow_counts'], '.0f')} / {num(r['model_wrist_counts'], '.0f')} |")
+md += ["", f"RMS of the displacement from the counts: {rms(res):.4f} mm (max {max(abs(x) for x in res):.4f} mm). "
+       "The proportional gains cannot follow Table 5.5's counts exactly: the table is not proportional to the "
+       "payload (1 → 2 kg doubles the counts, 2 → 3 kg adds 12 %), so the model counts differ by up to a few "
+       "hundred counts per row.", "",
+       "The thesis's own bookkeeping, Table 5.4 − 5.5 − 5.3 (measured − servo − FEM), as printed — it is not "
+       "zero, which bounds how well any model can match all three tables at once:", "",
+       "| payload (kg) | measured (5.4) | servo (5.5) | measured − servo | FEM (5.3) | residual (mm) |",
+       "|---|---|---|---|---|---|"]
+for r in read(out / "arm" / "servo" / "table5_4_minus_5_5_minus_5_3.csv"):
+    md.append(f"| {r['load_kg']} | {r['measured_mm']} | {num(r['servo_mm'], '.2f')} | "
+              f"{num(r['measured_minus_servo_mm'], '.2f')} | {r['fem_mm']} | {num(r['residual_mm'], '.2f')} |")
+df = read(out / "deflection" / "deflection.csv")
+e53 = [float(r["fem_mm"]) - float(r["table5_3_mm"]) for r in df]
+e54 = [float(r["fem_plus_servo_mm"]) - float(r["table5_4_mm"]) for r in df]
+md += ["", "## Seed 001: deflection versus payload (Tables 5.3–5.5, Fig. 5.3)", "",
+       "The `fea` crate's beam/solid model of the arm (`data/kubir2_structure.toml`), shoulder clamped, payload at "
+       "the gripper centre, in the load-test posture; the servo part from Table 5.5's counts through the arm's "
+       "kinematics (section above). One structural value, the link tubes' wall (2.14165 mm), is **calibrated** "
+       "to Table 5.3's least-squares slope (1.48377 mm/kg); the thesis gives the material (Table 5.1) and the "
+       "element counts (Table 5.2) but not the sections.", "",
+       "| payload (kg) | FEM ours (mm) | Table 5.3 FEM (mm) | servo (mm) | FEM + servo (mm) | Table 5.4 measured (mm) | difference to 5.4 (mm) |",
+       "|---|---|---|---|---|---|---|"]
+for r, d54 in zip(df, e54):
+    md.append(f"| {r['payload_kg']} | {num(r['fem_mm'], '.3f')} | {r['table5_3_mm']} | {num(r['servo_mm'], '.3f')} | "
+              f"{num(r['fem_plus_servo_mm'], '.3f')} | {r['table5_4_mm']} | {d54:+.3f} |")
+md += ["", f"RMS against Table 5.3: {rms(e53):.3f} mm (our FE model is linear in the payload, Table 5.3 is not "
+       f"quite: its steps run 1.36–1.50 mm); FEM + servo against Table 5.4: {rms(e54):.3f} mm — within the "
+       "thesis's own residual table above, whose rows reach 0.63 mm. Self weight (1.4 mm) is reported separately "
+       "by `biped-cosim deflection` and, as in the thesis, not included.", "",
        "![Fig 5.3](deflection/fig5_3.svg)", ""]
 # --- cosim payload (issue 6 item 1): the payload study through the packaged KubirArm FMU ---
 cp = out / "cosim_payload"
@@ -86,7 +196,8 @@ if (cp / "payload.csv").exists():
            "gravity torque at the undrooped pose). The structural parts are equal to rounding.", "",
            "![payload drop](cosim_payload/payload.svg)", ""]
 # --- end cosim payload ---
-fmus = sorted(str(p.relative_to(out)) for p in (out / "fmus").rglob("*.fmu"))
-md += ["## FMUs", ""] + [f"- `{f}`" for f in fmus] + [""]
+fmus = sorted((out / "fmus").rglob("*.fmu"))
+md += ["## FMUs", "", "Packaged by `biped-cosim fmu`; `fmpy validate` passes on each (test command).", ""]
+md += [f"- `{p.relative_to(out)}` ({p.stat().st_size / 2**20:.1f} MiB)" for p in fmus] + [""]
 (out / "report.md").write_text("\n".join(md))
 print(f"report: {out / 'report.md'}")

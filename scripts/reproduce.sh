@@ -1,20 +1,31 @@
 #!/usr/bin/env bash
 # The main job: builds the CLI and the FMUs, reproduces the seeds' studies into out/ and writes out/report.md.
+# Each study's wall time and peak resident memory go to OUT/usage.txt (when /usr/bin/time exists).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out}
 cargo build --release --workspace
 BIN=target/release/biped-cosim
 mkdir -p "$OUT"
+: > "$OUT/usage.txt"
+START=$(date +%s)
+run() {
+    if [ -x /usr/bin/time ]; then
+        /usr/bin/time -f "%e s, %M KiB peak: ${*#"$BIN" }" -a -o "$OUT/usage.txt" "$@"
+    else
+        "$@"
+    fi
+}
 for n in 1 2 3; do
-    "$BIN" gait --experiment "$n" --out "$OUT/gait/experiment$n"
+    run "$BIN" gait --experiment "$n" --out "$OUT/gait/experiment$n"
 done
-"$BIN" arm load-torque --out "$OUT/arm/load_torque"
-"$BIN" arm servo --out "$OUT/arm/servo"
-"$BIN" deflection --out "$OUT/deflection"
-"$BIN" fmu --out "$OUT/fmus"
+run "$BIN" arm load-torque --out "$OUT/arm/load_torque"
+run "$BIN" arm servo --out "$OUT/arm/servo"
+run "$BIN" deflection --out "$OUT/deflection"
+run "$BIN" fmu --out "$OUT/fmus"
 # --- cosim payload (issue 6 item 1): the payload study through the packaged KubirArm FMU ---
-"$BIN" cosim payload --out "$OUT/cosim_payload"
+run "$BIN" cosim payload --out "$OUT/cosim_payload"
 # --- end cosim payload ---
+echo "$(( $(date +%s) - START )) s after the build" > "$OUT/timing.txt"
 python3 scripts/report.py "$OUT"
 echo "reproduce: results in $OUT/ (start with $OUT/report.md)"
