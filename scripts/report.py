@@ -165,12 +165,27 @@ if (cp / "payload.csv").exists():
            if r["table5_5_servo_mm"]]
     worst55 = max(t55) if t55 else (float("nan"), "-")
     libdev = [abs(f(r, "drop_mm") - f(r, "library_drop_mm")) / f(r, "servo_sag_mm") for r in rows]
+    rms = lambda a, b: (sum((x - y) ** 2 for x, y in zip(a, b)) / len(a)) ** 0.5
+    tab = [r for r in rows if r["table5_4_measured_mm"]]
+    rms54 = rms([f(r, "drop_mm") for r in tab], [f(r, "table5_4_measured_mm") for r in tab]) if tab else float("nan")
+    # Table 5.3's last step and Table 5.5's first steps, from the table columns of payload.csv.
+    by_kg = {float(r["payload_kg"]): r for r in rows}
+    step = lambda k, a, b: f(by_kg[b], k) - f(by_kg[a], k) if a in by_kg and b in by_kg else float("nan")
+    ratio = lambda k, a, b: f(by_kg[b], k) / f(by_kg[a], k) if a in by_kg and b in by_kg else float("nan")
+    lib_rms = float("nan")
+    defl_summary = out / "deflection" / "summary.txt"
+    if defl_summary.exists():
+        for line in defl_summary.read_text().splitlines():
+            if line.startswith("rms_fem_plus_servo_vs_table5_4_mm"):
+                lib_rms = float(line.split()[1])
     md += ["## Seed 001: the payload study as a co-simulation (KubirArm FMU, Tables 5.3–5.5)", "",
            "`biped-cosim cosim payload` loads the packaged FMI 2 KubirArm FMU from disk with the crate's own FMI 2 "
            "host, holds the ch. 5 load-test pose (arm stretched forward) with each payload until the arm is at rest "
            "(over the last 50 ms the gripper moved < 0.1 µm and every servo error < 0.01 pulse, 1 ms steps) and "
            "reports the drop the payload adds to the unloaded arm's: servo sag (the position loops yield) + "
-           "structural deflection (the fea compliance in the FMU).", "",
+           "structural deflection (the fea compliance in the FMU). Calibrated values it rests on: the link wall "
+           "(fitted to Table 5.3's slope), the encoder resolution and the three servo gains (fitted to Table 5.5).",
+           "",
            "| payload (kg) | drop (mm) | servo sag (mm) | structural (mm) | library static (mm) | Table 5.3 FEM (mm) | "
            "Table 5.4 measured (mm) | Table 5.5 servo (mm) | at rest after (s) |",
            "|---|---|---|---|---|---|---|---|---|"]
@@ -178,22 +193,26 @@ if (cp / "payload.csv").exists():
         md.append(f"| {r['payload_kg']} | {f(r, 'drop_mm'):.3f} | {f(r, 'servo_sag_mm'):.3f} | "
                   f"{f(r, 'structural_mm'):.3f} | {f(r, 'library_drop_mm'):.3f} | {r['table5_3_fem_mm']} | "
                   f"{r['table5_4_measured_mm']} | {r['table5_5_servo_mm']} | {f(r, 'settle_time_s'):.3f} |")
-    md += ["", "```", (cp / "summary.txt").read_text().strip(), "```", "",
+    md += ["", f"**RMS of the co-simulated drop against Table 5.4: {rms54:.3f} mm** (target ≤ 1 mm).", "",
+           "```", (cp / "summary.txt").read_text().strip(), "```", "",
            "Each difference explained:", "",
            "- **structural vs Table 5.3**: one parameter (the link tubes' wall) is calibrated to Table 5.3's slope "
-           "(README, \"Calibration\"); the FE model is linear, the table is not exactly (its last step is 1.36 mm).",
+           "(README, \"Calibration\"); the FE model is linear, the table is not exactly (its last step is "
+           f"{step('table5_3_fem_mm', 9.0, 10.0):.2f} mm, the others about 1.5 mm).",
            "- **servo sag vs Table 5.5**: the FMU predicts the sag forward, payload → static motor torque → encoder "
            "error through one proportional gain per motor (identified from Table 5.5 by least squares through the "
-           "origin) → joint droop → gripper. That is proportional to the payload; Table 5.5's counts are not "
-           "(1 → 2 kg doubles them, 2 → 3 kg adds 12 %), so the rows differ by up to "
+           "origin) → joint droop → gripper. That is proportional to the payload; Table 5.5 is not (from 1 to 2 kg "
+           f"its displacement grows ×{ratio('table5_5_servo_mm', 1.0, 2.0):.2f}, from 2 to 3 kg "
+           f"×{ratio('table5_5_servo_mm', 2.0, 3.0):.2f}), so the rows differ by up to "
            f"{100 * worst55[0]:.0f} % ({worst55[1]} kg).",
-           "- **drop vs Table 5.4**: the sum of both. The library-side deflection study above reaches 0.231 mm "
+           f"- **drop vs Table 5.4**: the sum of both. The library-side deflection study above reaches {lib_rms:.3f} mm "
            "because it uses Table 5.5's *recorded* counts for the servo part; the co-simulation cannot (it must "
            "predict them), hence its larger RMS, within the 1 mm target.",
            "- **co-simulation vs library static computation** (`cosim::payload::library_case`: the same forward "
            "model evaluated statically at the pose, plus C_zz·m·g): "
-           f"{100 * min(libdev):.2f} % to {100 * max(libdev):.2f} % of the servo sag, second order in the droop (the library linearises the slider-crank stroke–angle relation and the "
-           "gravity torque at the undrooped pose). The structural parts are equal to rounding.", "",
+           f"{100 * min(libdev):.2f} % to {100 * max(libdev):.2f} % of the servo sag, second order in the droop "
+           "(the library linearises the slider-crank stroke–angle relation and the gravity torque at the undrooped "
+           "pose). The structural parts are equal to rounding.", "",
            "![payload drop](cosim_payload/payload.svg)", ""]
 # --- end cosim payload ---
 fmus = sorted((out / "fmus").rglob("*.fmu"))
