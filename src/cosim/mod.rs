@@ -30,6 +30,7 @@ pub mod model;
 pub mod package;
 pub mod payload;
 pub mod reference;
+pub mod ssp;
 pub mod state;
 pub mod vars;
 pub mod xml;

@@ -1,0 +1,921 @@
+//! The walking system as an SSP 1.0 file (System Structure and Parameterization, Modelica Association 2019):
+//! BipedGait with two KubirArm instances (`left`, `right`) carrying a payload while walking an experiment of
+//! seed 000 Table 4.
+//!
+//! `CarryPayload.ssp` is a zip with
+//! - `SystemStructure.ssd`: one system `CarryPayload` with the components `gait` (`resources/BipedGait.fmu`),
+//!   `left` and `right` (both `resources/KubirArm.fmu`); every component lists all inputs, outputs and
+//!   parameters of its FMU as connectors (names, kinds, types and units from the one declaration of
+//!   [`super::vars`]); the component-to-component connections (gait shoulder motion → arm base motion, arm
+//!   shoulder wrench → gait wrench input, both frames aligned with the trunk frame TB, so no transformation);
+//!   the units used; `DefaultExperiment` with the walk's duration and, as an OSP annotation, the fixed step
+//!   that libcosim reads;
+//! - `resources/{gait,left,right}.ssv`: the parameter values, one ParameterSet (one name, e.g.
+//!   `experiment1`) over the three components. Each component binds its own `.ssv`: both masters that read
+//!   SSP (ecos, libcosim) take parameter bindings only from components and ignore the binding's `prefix`, so a
+//!   single system-level `.ssv` with hierarchical names would be silently dropped by them.
+//! - `resources/BipedGait.fmu`, `resources/KubirArm.fmu`: the FMUs of [`super::package`], FMI 2.0 (or FMI 3.0
+//!   for the `_fmi3` variant).
+//!
+//! The XML is generated with quick-xml + serde from the model declarations, so a renamed variable changes the
+//! SSD with it; [`Scenario::check`] rejects connections or parameters the FMUs do not declare.
+use super::error::CosimError;
+use super::model::ModelKind;
+use super::vars::{Causality, ModelInfo, VarType, Variable};
+use super::{package, xml, FmiVersion};
+use crate::gait::params::{experiment, WalkingParams};
+use serde::Serialize;
+use std::io::Write;
+use std::path::Path;
+
+/// Name of the system and of the `.ssp` file (FMI 3 variant: `CarryPayload_fmi3.ssp`).
+pub const SYSTEM_NAME: &str = "CarryPayload";
+/// Component name of the gait.
+pub const GAIT: &str = "gait";
+/// Component names of the arms, [left, right].
+pub const ARMS: [&str; 2] = ["left", "right"];
+/// Default communication step of the system (s): the FMUs' default experiment step.
+pub const DEFAULT_STEP: f64 = 1e-3;
+
+const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
+/// FMU parameter names of the Table 4 walking parameters, with the value of each in a [`WalkingParams`].
+const WALK_PARAMS: [(&str, fn(&WalkingParams) -> f64); 13] = [
+    ("S_x", |p| p.s_x),
+    ("S_theta", |p| p.s_theta),
+    ("H_a", |p| p.h_a),
+    ("H_b", |p| p.h_b),
+    ("H_theta", |p| p.h_theta),
+    ("H_h", |p| p.h_h),
+    ("alpha_d", |p| p.alpha_d),
+    ("alpha_p", |p| p.alpha_p),
+    ("g_theta", |p| p.g_theta),
+    ("S_h", |p| p.s_h),
+    ("T_d", |p| p.t_d),
+    ("T_s", |p| p.t_s),
+    ("T_p", |p| p.t_p),
+];
+
+/// A parameter value of the ParameterSet.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(x) => x,
+            Value::Integer(i) => i as f64,
+            Value::Boolean(b) => b as i32 as f64,
+        }
+    }
+}
+
+/// What the SSP describes: the experiment, the payload and any further parameter values.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    /// Experiment of seed 000 Table 4 (1 flat, 2 slope, 3 turning).
+    pub experiment: u32,
+    /// Total payload carried by the two arms (kg), split equally (`payload.mass` of each arm).
+    pub payload: f64,
+    /// What the gait's trunk plan compensates (`payload_expected`, kg); `None`: the payload carried.
+    pub payload_expected: Option<f64>,
+    /// Number of steps of the walk (`n_steps`).
+    pub n_steps: i32,
+    /// Communication step written into the SSD's DefaultExperiment annotation (s).
+    pub step: f64,
+    /// Further values `(component, variable, value)`, applied last (they override the above).
+    pub overrides: Vec<(String, String, f64)>,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario {
+            experiment: 1,
+            payload: 10.0,
+            payload_expected: None,
+            n_steps: 4,
+            step: DEFAULT_STEP,
+            overrides: Vec::new(),
+        }
+    }
+}
+
+/// One component of the system.
+pub struct ComponentSpec {
+    /// Instance name in the SSD.
+    pub name: &'static str,
+    /// The model.
+    pub kind: ModelKind,
+    /// Its declarations.
+    pub info: ModelInfo,
+    /// Its ParameterSet entries (FMU variable name, value), in file order.
+    pub parameters: Vec<(String, Value)>,
+}
+
+/// One connection `start_element.start_connector → end_element.end_connector`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ConnectionSpec {
+    pub start_element: &'static str,
+    pub start_connector: String,
+    pub end_element: &'static str,
+    pub end_connector: String,
+}
+
+/// The system: components with their parameter values, connections, duration.
+pub struct SystemSpec {
+    pub components: Vec<ComponentSpec>,
+    pub connections: Vec<ConnectionSpec>,
+    /// ParameterSet name (`experimentN`).
+    pub parameter_set: String,
+    /// Stop time of the DefaultExperiment (s): standing before, `n_steps` steps, standing after.
+    pub stop_time: f64,
+    /// Communication step (s).
+    pub step: f64,
+    /// Description of the system (experiment and payload).
+    pub description: String,
+}
+
+const XYZ: [&str; 3] = ["x", "y", "z"];
+
+/// The connections of the walking system: for each side S (L, R) and arm A (left, right)
+/// `gait.shoulder_S.{acc,omega,alpha}.{x,y,z} → A.base.{acc,omega,alpha}.{x,y,z}` and
+/// `A.shoulder.{force,moment}.{x,y,z} → gait.wrench_S.{force,moment}.{x,y,z}`.
+pub fn connections() -> Vec<ConnectionSpec> {
+    let mut c = Vec::new();
+    for (side, arm) in ["L", "R"].iter().zip(ARMS) {
+        for what in ["acc", "omega", "alpha"] {
+            for a in XYZ {
+                c.push(ConnectionSpec {
+                    start_element: GAIT,
+                    start_connector: format!("shoulder_{side}.{what}.{a}"),
+                    end_element: arm,
+                    end_connector: format!("base.{what}.{a}"),
+                });
+            }
+        }
+        for what in ["force", "moment"] {
+            for a in XYZ {
+                c.push(ConnectionSpec {
+                    start_element: arm,
+                    start_connector: format!("shoulder.{what}.{a}"),
+                    end_element: GAIT,
+                    end_connector: format!("wrench_{side}.{what}.{a}"),
+                });
+            }
+        }
+    }
+    c
+}
+
+fn bad(name: &str, value: f64, limit: String) -> CosimError {
+    CosimError::InvalidParameters(format!("{name} = {value}: {limit}"))
+}
+
+fn value_for(v: &Variable, x: f64) -> Value {
+    match v.ty {
+        VarType::Real => Value::Real(x),
+        VarType::Integer => Value::Integer(x as i32),
+        VarType::Boolean => Value::Boolean(x != 0.0),
+    }
+}
+
+fn check_value(component: &str, v: &Variable, x: f64) -> Result<(), CosimError> {
+    let name = format!("{component}.{}", v.name);
+    if !x.is_finite() {
+        return Err(bad(&name, x, "must be finite".into()));
+    }
+    if v.ty != VarType::Real && x.fract() != 0.0 {
+        return Err(bad(
+            &name,
+            x,
+            format!("{} must be a whole number", v.ty.name()),
+        ));
+    }
+    let (lo, hi) = (
+        v.min.unwrap_or(f64::NEG_INFINITY),
+        v.max.unwrap_or(f64::INFINITY),
+    );
+    if x < lo || x > hi {
+        return Err(bad(
+            &name,
+            x,
+            format!("outside the range [{lo}, {hi}] the FMU declares"),
+        ));
+    }
+    Ok(())
+}
+
+impl Scenario {
+    /// The ParameterSet name.
+    pub fn parameter_set_name(&self) -> String {
+        format!("experiment{}", self.experiment)
+    }
+
+    /// Checks the scenario and builds the system: parameter values, connections, duration. Values are checked
+    /// against the ranges the FMUs declare; what only the models can judge (a step the legs cannot reach) is
+    /// left to the FMUs, which report it through the master's log.
+    pub fn check(&self) -> Result<SystemSpec, CosimError> {
+        let exp = experiment(self.experiment)
+            .map_err(|e| CosimError::InvalidParameters(e.to_string()))?;
+        let walk = exp.params;
+        if !(self.payload >= 0.0) || !self.payload.is_finite() {
+            return Err(bad(
+                "payload",
+                self.payload,
+                "total payload must be >= 0 kg and finite".into(),
+            ));
+        }
+        if !(self.step > 0.0) || !self.step.is_finite() {
+            return Err(bad("step", self.step, "must be > 0 s and finite".into()));
+        }
+        if self.n_steps < 0 {
+            return Err(bad("n_steps", self.n_steps as f64, "must be >= 0".into()));
+        }
+        let expected = self.payload_expected.unwrap_or(self.payload);
+
+        let gait_info = ModelKind::BipedGait.info();
+        let arm_info = ModelKind::KubirArm.info();
+        let mut gait_params: Vec<(String, f64)> = WALK_PARAMS
+            .iter()
+            .map(|(n, f)| (n.to_string(), f(&walk)))
+            .collect();
+        gait_params.push(("n_steps".into(), self.n_steps as f64));
+        gait_params.push(("payload_expected".into(), expected));
+        let arm_params = vec![("payload.mass".to_string(), self.payload / 2.0)];
+
+        let mut components = vec![(GAIT, ModelKind::BipedGait, gait_info, gait_params)];
+        for arm in ARMS {
+            components.push((
+                arm,
+                ModelKind::KubirArm,
+                arm_info.clone(),
+                arm_params.clone(),
+            ));
+        }
+        for (comp, var, x) in &self.overrides {
+            let Some(c) = components.iter_mut().find(|c| c.0 == comp.as_str()) else {
+                return Err(CosimError::InvalidParameters(format!(
+                    "unknown component {comp:?} in {comp}.{var}: the system has {GAIT}, {}, {}",
+                    ARMS[0], ARMS[1]
+                )));
+            };
+            match c.3.iter_mut().find(|p| p.0 == *var) {
+                Some(p) => p.1 = *x,
+                None => c.3.push((var.clone(), *x)),
+            }
+        }
+
+        let mut specs = Vec::new();
+        for (name, kind, info, params) in components {
+            let mut parameters = Vec::new();
+            for (var, x) in params {
+                let v = info
+                    .variables
+                    .iter()
+                    .find(|v| v.name == var)
+                    .ok_or_else(|| {
+                        CosimError::InvalidParameters(format!(
+                            "{name}.{var}: {} declares no variable {var:?}",
+                            kind.identifier()
+                        ))
+                    })?;
+                if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+                    return Err(CosimError::InvalidParameters(format!(
+                        "{name}.{var} is an {} of {}: only parameters and inputs take values",
+                        v.causality.as_str(),
+                        kind.identifier()
+                    )));
+                }
+                check_value(name, v, x)?;
+                parameters.push((var, value_for(v, x)));
+            }
+            specs.push(ComponentSpec {
+                name,
+                kind,
+                info,
+                parameters,
+            });
+        }
+
+        let connections = connections();
+        for c in &connections {
+            for (elem, conn, want) in [
+                (c.start_element, &c.start_connector, Causality::Output),
+                (c.end_element, &c.end_connector, Causality::Input),
+            ] {
+                let comp = specs.iter().find(|s| s.name == elem).expect("own names");
+                let ok = comp
+                    .info
+                    .variables
+                    .iter()
+                    .any(|v| v.name == *conn && v.causality == want);
+                if !ok {
+                    return Err(CosimError::InvalidParameters(format!(
+                        "connection {}.{} -> {}.{}: {} declares no {} {conn:?}",
+                        c.start_element,
+                        c.start_connector,
+                        c.end_element,
+                        c.end_connector,
+                        comp.kind.identifier(),
+                        want.as_str()
+                    )));
+                }
+            }
+        }
+
+        // Duration: the gait's standing time before and after the walk (parameter `T_stand` where the gait
+        // declares it), n_steps steps of T_d + T_s + T_p.
+        let gait = &specs[0];
+        let gval = |n: &str| -> Option<f64> {
+            gait.parameters
+                .iter()
+                .find(|p| p.0 == n)
+                .map(|p| p.1.as_f64())
+                .or_else(|| {
+                    gait.info
+                        .variables
+                        .iter()
+                        .find(|v| v.name == n)
+                        .and_then(|v| v.start)
+                })
+        };
+        let t_step = ["T_d", "T_s", "T_p"]
+            .iter()
+            .map(|n| gval(n).unwrap_or(0.0))
+            .sum::<f64>();
+        let n = gval("n_steps").unwrap_or(self.n_steps as f64);
+        let t_stand = gval("T_stand").unwrap_or(0.0);
+        // Rounded to the ns, so `t += h` hosts and integer-time hosts (libcosim) agree on the last step.
+        let mut stop_time = ((n * t_step + 2.0 * t_stand) * 1e9).round() / 1e9;
+        if !(stop_time > 0.0) {
+            stop_time = t_step.max(self.step);
+        }
+        let arm_mass = specs[1]
+            .parameters
+            .iter()
+            .chain(specs[2].parameters.iter())
+            .filter(|p| p.0 == "payload.mass")
+            .map(|p| p.1.as_f64())
+            .sum::<f64>();
+        let description = format!(
+            "BipedGait walking seed 000 Table 4 experiment {} ({}), {n} steps, with two KubirArm arms \
+             holding {arm_mass} kg in the ch. 5 load-test posture; the trunk plan compensates {} kg",
+            self.experiment,
+            exp.description,
+            gval("payload_expected").unwrap_or(expected)
+        );
+        Ok(SystemSpec {
+            components: specs,
+            connections,
+            parameter_set: self.parameter_set_name(),
+            stop_time,
+            step: self.step,
+            description,
+        })
+    }
+}
+
+// ---------------------------------------------------------------- XML: SystemStructure.ssd
+
+#[derive(Serialize)]
+#[serde(rename = "ssd:SystemStructureDescription")]
+struct XSsd {
+    #[serde(rename = "@xmlns:ssd")]
+    ns_ssd: &'static str,
+    #[serde(rename = "@xmlns:ssc")]
+    ns_ssc: &'static str,
+    #[serde(rename = "@xmlns:ssv")]
+    ns_ssv: &'static str,
+    #[serde(rename = "@xmlns:osp")]
+    ns_osp: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@generationTool")]
+    generation_tool: &'static str,
+    #[serde(rename = "ssd:System")]
+    system: XSystem,
+    #[serde(rename = "ssd:Units")]
+    units: XUnits,
+    #[serde(rename = "ssd:DefaultExperiment")]
+    default_experiment: XDefaultExperiment,
+}
+
+#[derive(Serialize)]
+struct XSystem {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "ssd:Elements")]
+    elements: XElements,
+    #[serde(rename = "ssd:Connections")]
+    connections: XConnections,
+}
+
+#[derive(Serialize)]
+struct XElements {
+    #[serde(rename = "ssd:Component")]
+    components: Vec<XComponent>,
+}
+
+#[derive(Serialize)]
+struct XComponent {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@type")]
+    ty: &'static str,
+    #[serde(rename = "@source")]
+    source: String,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "ssd:Connectors")]
+    connectors: XConnectors,
+    #[serde(rename = "ssd:ParameterBindings")]
+    bindings: XParameterBindings,
+}
+
+#[derive(Serialize)]
+struct XConnectors {
+    #[serde(rename = "ssd:Connector")]
+    connectors: Vec<XConnector>,
+}
+
+#[derive(Serialize)]
+struct XConnector {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@kind")]
+    kind: &'static str,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "$value")]
+    ty: XConnectorType,
+}
+
+#[derive(Serialize)]
+struct XUnitRef {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+struct XEmpty {}
+
+#[derive(Serialize)]
+enum XConnectorType {
+    #[serde(rename = "ssc:Real")]
+    Real(XUnitRef),
+    #[serde(rename = "ssc:Integer")]
+    Integer(XEmpty),
+    #[serde(rename = "ssc:Boolean")]
+    Boolean(XEmpty),
+}
+
+#[derive(Serialize)]
+struct XParameterBindings {
+    #[serde(rename = "ssd:ParameterBinding")]
+    bindings: Vec<XParameterBinding>,
+}
+
+#[derive(Serialize)]
+struct XParameterBinding {
+    #[serde(rename = "@type")]
+    ty: &'static str,
+    #[serde(rename = "@source")]
+    source: String,
+}
+
+#[derive(Serialize)]
+struct XConnections {
+    #[serde(rename = "ssd:Connection")]
+    connections: Vec<XConnection>,
+}
+
+#[derive(Serialize)]
+struct XConnection {
+    #[serde(rename = "@startElement")]
+    start_element: &'static str,
+    #[serde(rename = "@startConnector")]
+    start_connector: String,
+    #[serde(rename = "@endElement")]
+    end_element: &'static str,
+    #[serde(rename = "@endConnector")]
+    end_connector: String,
+}
+
+#[derive(Serialize)]
+struct XUnits {
+    #[serde(rename = "ssc:Unit")]
+    units: Vec<XUnit>,
+}
+
+#[derive(Serialize)]
+struct XUnit {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "ssc:BaseUnit")]
+    base: XBaseUnit,
+}
+
+#[derive(Serialize)]
+struct XBaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct XDefaultExperiment {
+    #[serde(rename = "@startTime")]
+    start_time: f64,
+    #[serde(rename = "@stopTime")]
+    stop_time: f64,
+    #[serde(rename = "ssd:Annotations")]
+    annotations: XAnnotations,
+}
+
+#[derive(Serialize)]
+struct XAnnotations {
+    #[serde(rename = "ssc:Annotation")]
+    annotation: XOspAnnotation,
+}
+
+/// libcosim's fixed-step annotation (`com.opensimulationplatform`), the step every master is told to use.
+#[derive(Serialize)]
+struct XOspAnnotation {
+    #[serde(rename = "@type")]
+    ty: &'static str,
+    #[serde(rename = "osp:Algorithm")]
+    algorithm: XOspAlgorithm,
+}
+
+#[derive(Serialize)]
+struct XOspAlgorithm {
+    #[serde(rename = "osp:FixedStepAlgorithm")]
+    fixed: XOspFixedStep,
+}
+
+#[derive(Serialize)]
+struct XOspFixedStep {
+    #[serde(rename = "@baseStepSize")]
+    base_step_size: f64,
+}
+
+// ---------------------------------------------------------------- XML: .ssv
+
+#[derive(Serialize)]
+#[serde(rename = "ssv:ParameterSet")]
+struct XParameterSet {
+    #[serde(rename = "@xmlns:ssv")]
+    ns_ssv: &'static str,
+    #[serde(rename = "@xmlns:ssc")]
+    ns_ssc: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "ssv:Parameters")]
+    parameters: XParameters,
+    #[serde(rename = "ssv:Units", skip_serializing_if = "Option::is_none")]
+    units: Option<XUnits>,
+}
+
+#[derive(Serialize)]
+struct XParameters {
+    #[serde(rename = "ssv:Parameter")]
+    parameters: Vec<XParameter>,
+}
+
+#[derive(Serialize)]
+struct XParameter {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "$value")]
+    value: XParameterValue,
+}
+
+#[derive(Serialize)]
+struct XRealValue {
+    #[serde(rename = "@value")]
+    value: f64,
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+struct XIntValue {
+    #[serde(rename = "@value")]
+    value: i32,
+}
+
+#[derive(Serialize)]
+struct XBoolValue {
+    #[serde(rename = "@value")]
+    value: bool,
+}
+
+#[derive(Serialize)]
+enum XParameterValue {
+    #[serde(rename = "ssv:Real")]
+    Real(XRealValue),
+    #[serde(rename = "ssv:Integer")]
+    Integer(XIntValue),
+    #[serde(rename = "ssv:Boolean")]
+    Boolean(XBoolValue),
+}
+
+fn to_xml<T: Serialize>(doc: &T) -> Result<String, CosimError> {
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::new(&mut body);
+    ser.indent(' ', 2);
+    doc.serialize(ser)
+        .map_err(|e| CosimError::Xml(e.to_string()))?;
+    Ok(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+    ))
+}
+
+/// The variables of a component that become connectors: everything but the independent time.
+fn connector_vars(info: &ModelInfo) -> impl Iterator<Item = &Variable> {
+    info.variables.iter().filter(|v| {
+        matches!(
+            v.causality,
+            Causality::Input | Causality::Output | Causality::Parameter
+        )
+    })
+}
+
+fn units_of<'a>(infos: impl Iterator<Item = &'a ModelInfo>, used: &[&str]) -> XUnits {
+    let mut out: Vec<XUnit> = Vec::new();
+    for info in infos {
+        for u in &info.units {
+            if used.contains(&u.name) && !out.iter().any(|x| x.name == u.name) {
+                out.push(XUnit {
+                    name: u.name,
+                    base: XBaseUnit {
+                        kg: u.kg,
+                        m: u.m,
+                        s: u.s,
+                        rad: u.rad,
+                    },
+                });
+            }
+        }
+    }
+    XUnits { units: out }
+}
+
+/// The `.ssv` path of a component inside the `.ssp`.
+pub fn ssv_path(component: &str) -> String {
+    format!("resources/{component}.ssv")
+}
+
+/// The `.fmu` path of a model inside the `.ssp`.
+pub fn fmu_path(kind: ModelKind) -> String {
+    format!("resources/{}.fmu", kind.identifier())
+}
+
+impl SystemSpec {
+    /// `SystemStructure.ssd`.
+    pub fn ssd(&self, version: FmiVersion) -> Result<String, CosimError> {
+        let mut used: Vec<&str> = Vec::new();
+        let components = self
+            .components
+            .iter()
+            .map(|c| XComponent {
+                name: c.name,
+                ty: "application/x-fmu-sharedlibrary",
+                source: fmu_path(c.kind),
+                description: format!(
+                    "{} ({}): {}",
+                    c.kind.identifier(),
+                    match version {
+                        FmiVersion::Fmi2 => "FMI 2.0 Co-Simulation",
+                        FmiVersion::Fmi3 => "FMI 3.0 Co-Simulation",
+                    },
+                    c.info.description
+                ),
+                connectors: XConnectors {
+                    connectors: connector_vars(&c.info)
+                        .map(|v| {
+                            if let Some(u) = v.unit {
+                                if v.ty == VarType::Real && !used.contains(&u) {
+                                    used.push(u);
+                                }
+                            }
+                            XConnector {
+                                name: v.name.clone(),
+                                kind: v.causality.as_str(),
+                                description: v.description.clone(),
+                                ty: match v.ty {
+                                    VarType::Real => {
+                                        XConnectorType::Real(XUnitRef { unit: v.unit })
+                                    }
+                                    VarType::Integer => XConnectorType::Integer(XEmpty {}),
+                                    VarType::Boolean => XConnectorType::Boolean(XEmpty {}),
+                                },
+                            }
+                        })
+                        .collect(),
+                },
+                bindings: XParameterBindings {
+                    bindings: vec![XParameterBinding {
+                        ty: "application/x-ssp-parameter-set",
+                        source: ssv_path(c.name),
+                    }],
+                },
+            })
+            .collect();
+        let doc = XSsd {
+            ns_ssd: NS_SSD,
+            ns_ssc: NS_SSC,
+            ns_ssv: NS_SSV,
+            ns_osp: NS_OSP,
+            version: "1.0",
+            name: SYSTEM_NAME,
+            description: self.description.clone(),
+            generation_tool: xml::GENERATION_TOOL,
+            system: XSystem {
+                name: SYSTEM_NAME,
+                description: self.description.clone(),
+                elements: XElements { components },
+                connections: XConnections {
+                    connections: self
+                        .connections
+                        .iter()
+                        .map(|c| XConnection {
+                            start_element: c.start_element,
+                            start_connector: c.start_connector.clone(),
+                            end_element: c.end_element,
+                            end_connector: c.end_connector.clone(),
+                        })
+                        .collect(),
+                },
+            },
+            units: units_of(self.components.iter().map(|c| &c.info), &used),
+            default_experiment: XDefaultExperiment {
+                start_time: 0.0,
+                stop_time: self.stop_time,
+                annotations: XAnnotations {
+                    annotation: XOspAnnotation {
+                        ty: "com.opensimulationplatform",
+                        algorithm: XOspAlgorithm {
+                            fixed: XOspFixedStep {
+                                base_step_size: self.step,
+                            },
+                        },
+                    },
+                },
+            },
+        };
+        to_xml(&doc)
+    }
+
+    /// The `.ssv` of one component (its part of the ParameterSet).
+    pub fn ssv(&self, component: &str) -> Result<String, CosimError> {
+        let c = self
+            .components
+            .iter()
+            .find(|c| c.name == component)
+            .ok_or_else(|| CosimError::InvalidParameters(format!("no component {component:?}")))?;
+        let mut used: Vec<&str> = Vec::new();
+        let parameters = c
+            .parameters
+            .iter()
+            .map(|(name, value)| {
+                let v = c
+                    .info
+                    .variables
+                    .iter()
+                    .find(|v| v.name == *name)
+                    .expect("checked in Scenario::check");
+                XParameter {
+                    name: name.clone(),
+                    description: v.description.clone(),
+                    value: match *value {
+                        Value::Real(x) => {
+                            if let Some(u) = v.unit {
+                                if !used.contains(&u) {
+                                    used.push(u);
+                                }
+                            }
+                            XParameterValue::Real(XRealValue {
+                                value: x,
+                                unit: v.unit,
+                            })
+                        }
+                        Value::Integer(i) => XParameterValue::Integer(XIntValue { value: i }),
+                        Value::Boolean(b) => XParameterValue::Boolean(XBoolValue { value: b }),
+                    },
+                }
+            })
+            .collect();
+        let units = units_of(std::iter::once(&c.info), &used);
+        to_xml(&XParameterSet {
+            ns_ssv: NS_SSV,
+            ns_ssc: NS_SSC,
+            version: "1.0",
+            name: self.parameter_set.clone(),
+            description: format!(
+                "Parameter values of component {} ({}) in {SYSTEM_NAME}: {}",
+                c.name,
+                c.kind.identifier(),
+                self.description
+            ),
+            parameters: XParameters { parameters },
+            units: (!units.units.is_empty()).then_some(units),
+        })
+    }
+
+    /// Writes the `.ssp` zip to `path` (through a temporary file renamed at the end, so a failure leaves no
+    /// partial file), with the FMUs built from the cdylib bytes `lib`.
+    pub fn write_ssp(
+        &self,
+        version: FmiVersion,
+        lib: &[u8],
+        path: &Path,
+    ) -> Result<(), CosimError> {
+        let io = |p: &Path| {
+            let p = p.to_path_buf();
+            move |source: std::io::Error| CosimError::Io { path: p, source }
+        };
+        let dir = path.parent().unwrap_or(Path::new("."));
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let file_name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or("system.ssp");
+        let tmp = dir.join(format!(".{file_name}.tmp-{}", std::process::id()));
+        let fmu_tmp = dir.join(format!(".{file_name}.fmus-{}", std::process::id()));
+        let result = (|| {
+            let file = std::fs::File::create(&tmp).map_err(io(&tmp))?;
+            let mut z = zip::ZipWriter::new(file);
+            let opts = zip::write::SimpleFileOptions::default()
+                .compression_method(zip::CompressionMethod::Deflated)
+                .unix_permissions(0o644);
+            let zerr = |e: zip::result::ZipError| CosimError::Zip {
+                path: path.into(),
+                message: e.to_string(),
+            };
+            let mut add = |name: &str, bytes: &[u8]| -> Result<(), CosimError> {
+                z.start_file(name, opts).map_err(zerr)?;
+                z.write_all(bytes).map_err(io(path))
+            };
+            add("SystemStructure.ssd", self.ssd(version)?.as_bytes())?;
+            for c in &self.components {
+                add(&ssv_path(c.name), self.ssv(c.name)?.as_bytes())?;
+            }
+            let mut kinds: Vec<ModelKind> = Vec::new();
+            for c in &self.components {
+                if !kinds.contains(&c.kind) {
+                    kinds.push(c.kind);
+                }
+            }
+            for kind in kinds {
+                let p = fmu_tmp.join(format!("{}.fmu", kind.identifier()));
+                package::write_fmu(kind, version, lib, &p)?;
+                let bytes = std::fs::read(&p).map_err(io(&p))?;
+                add(&fmu_path(kind), &bytes)?;
+            }
+            z.finish().map_err(zerr)?;
+            std::fs::rename(&tmp, path).map_err(io(path))
+        })();
+        let _ = std::fs::remove_dir_all(&fmu_tmp);
+        if result.is_err() {
+            let _ = std::fs::remove_file(&tmp);
+        }
+        result
+    }
+}
+
+/// File name of the `.ssp` of a standard: `CarryPayload.ssp` (FMI 2), `CarryPayload_fmi3.ssp` (FMI 3).
+pub fn ssp_file_name(version: FmiVersion) -> String {
+    match version {
+        FmiVersion::Fmi2 => format!("{SYSTEM_NAME}.ssp"),
+        FmiVersion::Fmi3 => format!("{SYSTEM_NAME}_fmi3.ssp"),
+    }
+}
