@@ -43,7 +43,8 @@ const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValue
 const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 
 /// FMU parameter names of the Table 4 walking parameters, with the value of each in a [`WalkingParams`].
-const WALK_PARAMS: [(&str, fn(&WalkingParams) -> f64); 13] = [
+type WalkField = fn(&WalkingParams) -> f64;
+const WALK_PARAMS: [(&str, WalkField); 13] = [
     ("S_x", |p| p.s_x),
     ("S_theta", |p| p.s_theta),
     ("H_a", |p| p.h_a),
