@@ -46,10 +46,11 @@ NS = {
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
 }
 # FMU messages in the masters' logs:
-#   ecos:     "[...] [ecos] [debug] [/tmp/.../resources/KubirArm.fmu] fmi2Error fmi2SetReal: variable ..."
-#   libcosim: "[...] [error]   [FMI status=error, category=logStatusError] fmi2SetReal: variable ..."
+#   ecos FMI 2: "[...] [ecos] [debug] [/tmp/.../resources/KubirArm.fmu] fmi2Error fmi2SetReal: variable ..."
+#   ecos FMI 3: "[...] [ecos] [debug] [left] Error fmi3SetFloat64: variable ..."
+#   libcosim:   "[...] [error]   [FMI status=error, category=logStatusError] fmi2SetReal: variable ..."
 FMU_MESSAGE = [
-    re.compile(r"\[(?P<src>[^\]]*?([^/\]]+)\.fmu)\] fmi[23](?P<status>Error|Fatal|Discard) (?P<msg>.*)$"),
+    re.compile(r"\[ecos\] \[\w+\] \[(?P<src>[^\]]+)\] (?:fmi[23])?(?P<status>Error|Fatal|Discard) (?P<msg>.*)$"),
     re.compile(r"\[FMI status=(?P<status>error|fatal|discard)[^\]]*\] (?P<msg>.*)$"),
 ]
 MASTER_ERROR = re.compile(r"\[(error|critical|fatal)\]\s*(?P<msg>.*)$|what\(\):\s*(?P<what>.*)$")
@@ -137,6 +138,8 @@ def header(vars_):
 
 
 def fmt(x):
+    if isinstance(x, bool):
+        return "1" if x else "0"
     return repr(float(x)) if isinstance(x, float) else str(x)
 
 

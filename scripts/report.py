@@ -215,6 +215,31 @@ if (cp / "payload.csv").exists():
            "pose). The structural parts are equal to rounding.", "",
            "![payload drop](cosim_payload/payload.svg)", ""]
 # --- end cosim payload ---
+# --- begin: walking system as SSP in existing masters (issue 6 item 2) ---
+md += ["## The walking system as SSP: BipedGait + two KubirArm carrying 10 kg, in ecospy and libcosim", "",
+       "`ssp/CarryPayload.ssp` (FMI 2) and `ssp/CarryPayload_fmi3.ssp` (FMI 3), run by existing masters "
+       "(`biped-cosim cosim system`), once with the payload (5 kg per arm, compensated by the trunk plan) and "
+       "once without. No figure of the seeds exists for the coupled system; the two masters are compared "
+       "against each other and a ten times finer step in `tests/python/test_ssp_masters.py`.", "",
+       "| run | master | min ZMP margin, payload (mm) | min ZMP margin, none (mm) | max leg torque, payload (N·m) | "
+       "max trunk torque, payload (N·m) | max arm motor torque / rating (left, right) | wall time (s) |",
+       "|---|---|---|---|---|---|---|---|"]
+for d in sorted((out / "cosim_system").glob("experiment*")):
+    s = json.loads((d / "summary.json").read_text())
+    tau = s["tau_max_abs_Nm"]
+    legs = max(v["payload"] for k, v in tau.items() if k[0] in "LR")
+    trunk = max(tau["T1"]["payload"], tau["T2"]["payload"])
+    ratio = s["arm_torque_ratio_max"]
+    md.append(f"| {d.name} | {s['master']} | {1e3 * s['zmp_margin_min_m']['payload']:.1f} | "
+              f"{1e3 * s['zmp_margin_min_m']['no_payload']:.1f} | {legs:.1f} | {trunk:.1f} | "
+              f"{max(ratio['left']):.3f}, {max(ratio['right']):.3f} | "
+              f"{s['wall_time_s']['payload']:.1f} + {s['wall_time_s']['no_payload']:.1f} |")
+for d in sorted((out / "cosim_system").glob("experiment*")):
+    r = d.relative_to(out)
+    md += ["", f"{d.name}: ![ZMP margin]({r}/zmp_margin.svg) ![legs]({r}/leg_torques.svg) "
+               f"![trunk]({r}/trunk_torques.svg) ![arm torque ratio]({r}/arm_torque_ratio.svg)"]
+md += [""]
+# --- end: walking system as SSP ---
 fmus = sorted((out / "fmus").rglob("*.fmu"))
 md += ["## FMUs", "", "Packaged by `biped-cosim fmu`; `fmpy validate` passes on each (test command).", ""]
 md += [f"- `{p.relative_to(out)}` ({p.stat().st_size / 2**20:.1f} MiB)" for p in fmus] + [""]

@@ -26,6 +26,14 @@ run "$BIN" fmu --out "$OUT/fmus"
 # --- cosim payload (issue 6 item 1): the payload study through the packaged KubirArm FMU ---
 run "$BIN" cosim payload --out "$OUT/cosim_payload"
 # --- end cosim payload ---
+# --- begin: walking system as SSP in existing masters (issue 6 item 2) ---
+./scripts/setup.sh  # the masters (ecospy, libcosimpy) live in .venv; idempotent
+run "$BIN" ssp --out "$OUT/ssp"
+for n in 1 2 3; do
+    run "$BIN" cosim system --experiment "$n" --master ecospy --out "$OUT/cosim_system/experiment$n"
+done
+run "$BIN" cosim system --experiment 1 --master libcosim --out "$OUT/cosim_system/experiment1_libcosim"
+# --- end: walking system as SSP ---
 echo "$(( $(date +%s) - START )) s after the build" > "$OUT/timing.txt"
 python3 scripts/report.py "$OUT"
 echo "reproduce: results in $OUT/ (start with $OUT/report.md)"
