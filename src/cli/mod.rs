@@ -61,8 +61,3 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Ssp(a) => ssp::run(a),
     }
 }
-
-/// Error for a subcommand whose issue has not landed yet.
-pub fn not_yet(what: &str) -> CliError {
-    format!("`{what}` is not implemented yet").into()
-}
