@@ -263,8 +263,10 @@ fn ssv_values_are_table4_and_the_payload() {
             ("T_d", p.t_d),
             ("T_s", p.t_s),
             ("T_p", p.t_p),
-            ("payload_expected", 10.0),
         ];
+        // the trunk plan balances both arms and the payload, at their centre of mass in the start posture
+        let arm = biped_cosim::arm::io::builtin_model().unwrap();
+        let arm_mass: f64 = arm.links.iter().map(|l| l.mass).sum();
         let mut set_names = BTreeSet::new();
         for comp in ["gait", "left", "right"] {
             let root = parse(&spec.ssv(comp).unwrap());
@@ -307,6 +309,29 @@ fn ssv_values_are_table4_and_the_payload() {
                     assert_eq!(values[name], x, "experiment {n}: {name}");
                 }
                 assert_eq!(values["n_steps"], 4.0);
+                approx::assert_relative_eq!(
+                    values["payload_expected"],
+                    2.0 * arm_mass + 10.0,
+                    max_relative = 1e-12
+                );
+                // stretched forward (load-test posture): the centre lies between shoulder and gripper, and the
+                // payload at the gripper moves it forward
+                let q0 =
+                    biped_cosim::arm::Vector5::new(0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0);
+                let grip = arm.gripper_position(&q0);
+                let x = values["payload_offset.x"];
+                assert!(
+                    x > 0.0 && x < grip.x,
+                    "payload_offset.x {x} outside (0, {})",
+                    grip.x
+                );
+                let (_, empty) = ssp::arm_load(&ModelKind::KubirArm.info(), 0.0).unwrap();
+                assert!(
+                    x > empty[0],
+                    "payload does not move the centre forward: {x} <= {}",
+                    empty[0]
+                );
+                assert!(values.contains_key("T_stand"));
             } else {
                 assert_eq!(values["payload.mass"], 5.0);
             }
@@ -334,6 +359,7 @@ fn overrides_reach_the_parameter_set() {
     let gait = spec.ssv("gait").unwrap();
     assert!(gait.contains(r#"name="S_x""#));
     assert!(gait.contains(r#"<ssv:Real value="0.3" unit="m"/>"#));
+    assert!(gait.contains(r#"name="payload_expected""#));
     assert!(gait.contains(r#"<ssv:Real value="0" unit="kg"/>"#));
     let right = spec.ssv("right").unwrap();
     assert!(right.contains(r#"<ssv:Real value="3" unit="kg"/>"#));

@@ -206,9 +206,9 @@ pub fn run(a: Args) -> CliResult {
         );
     }
     let with = a.scenario.scenario();
+    // Without the payload the trunk plan balances the empty arms (unless the user fixed payload_expected).
     let without = Scenario {
         payload: 0.0,
-        payload_expected: Some(0.0),
         ..with.clone()
     };
     let spec_with = with.check()?;

@@ -14,9 +14,13 @@ pub struct ScenarioArgs {
     /// Total payload held by the two arms (kg), split equally between them.
     #[arg(long, default_value_t = 10.0)]
     pub payload: f64,
-    /// Payload the gait's trunk plan compensates (kg); default: the payload carried.
+    /// Mass the gait's trunk plan balances at the shoulders (kg, both sides); default: both arms plus the
+    /// payload, at their centre of mass in the arms' start posture.
     #[arg(long)]
     pub payload_expected: Option<f64>,
+    /// Standing time before and after the walk (s); default: the BipedGait FMU's.
+    #[arg(long)]
+    pub t_stand: Option<f64>,
     /// Number of steps of the walk.
     #[arg(long, default_value_t = 4)]
     pub n_steps: i32,
@@ -34,6 +38,7 @@ impl ScenarioArgs {
             experiment: self.experiment,
             payload: self.payload,
             payload_expected: self.payload_expected,
+            t_stand: self.t_stand,
             n_steps: self.n_steps,
             step: self.step,
             overrides: self.sets.clone(),

@@ -85,8 +85,12 @@ pub struct Scenario {
     pub experiment: u32,
     /// Total payload carried by the two arms (kg), split equally (`payload.mass` of each arm).
     pub payload: f64,
-    /// What the gait's trunk plan compensates (`payload_expected`, kg); `None`: the payload carried.
+    /// Mass the gait's trunk plan compensates at the shoulders (`payload_expected`, kg, both sides together);
+    /// `None`: what the arms actually hang there, both arms plus the payload (see [`arm_load`]), with
+    /// `payload_offset` at their centre of mass.
     pub payload_expected: Option<f64>,
+    /// Standing time before and after the walk (`T_stand`, s); `None`: the FMU's default.
+    pub t_stand: Option<f64>,
     /// Number of steps of the walk (`n_steps`).
     pub n_steps: i32,
     /// Communication step written into the SSD's DefaultExperiment annotation (s).
@@ -101,6 +105,7 @@ impl Default for Scenario {
             experiment: 1,
             payload: 10.0,
             payload_expected: None,
+            t_stand: None,
             n_steps: 4,
             step: DEFAULT_STEP,
             overrides: Vec::new(),
@@ -175,6 +180,33 @@ pub fn connections() -> Vec<ConnectionSpec> {
     c
 }
 
+/// What one arm hangs at its shoulder in its start posture (`q0[*]` of KubirArm, the ch. 5 load-test posture),
+/// holding `payload` kg at the gripper centre: total mass (kg) and centre of mass (m, shoulder = arm base frame),
+/// from the arm data the FMU ships (`data/kubir2.toml`). This is what BipedGait's trunk plan should balance
+/// (`payload_expected`, `payload_offset`); the actual load reaches the gait through the wrench inputs.
+pub fn arm_load(arm_info: &ModelInfo, payload: f64) -> Result<(f64, [f64; 3]), CosimError> {
+    let model = crate::arm::io::builtin_model()
+        .map_err(|e| CosimError::InvalidParameters(format!("arm data: {e}")))?;
+    let q = crate::arm::Vector5::from_fn(|i, _| {
+        arm_info
+            .variables
+            .iter()
+            .find(|v| v.name == format!("q0[{}]", i + 1))
+            .and_then(|v| v.start)
+            .unwrap_or(0.0)
+    });
+    let frames = model.frames(&q);
+    let mut m = payload;
+    let mut mc = model.gripper_position(&q) * payload;
+    for i in 1..=model.links.len() {
+        let mi = model.links[i - 1].mass;
+        m += mi;
+        mc += model.com_world(&frames, &model.links, i).coords * mi;
+    }
+    let c = if m > 0.0 { mc / m } else { mc };
+    Ok((m, [c.x, c.y, c.z]))
+}
+
 fn bad(name: &str, value: f64, limit: String) -> CosimError {
     CosimError::InvalidParameters(format!("{name} = {value}: {limit}"))
 }
@@ -239,16 +271,27 @@ impl Scenario {
         if self.n_steps < 0 {
             return Err(bad("n_steps", self.n_steps as f64, "must be >= 0".into()));
         }
-        let expected = self.payload_expected.unwrap_or(self.payload);
-
         let gait_info = ModelKind::BipedGait.info();
         let arm_info = ModelKind::KubirArm.info();
+        let (side_mass, side_com) = arm_load(&arm_info, self.payload / 2.0)?;
+        let (expected, offset) = match self.payload_expected {
+            Some(m) => (m, side_com),
+            None => (2.0 * side_mass, side_com),
+        };
         let mut gait_params: Vec<(String, f64)> = WALK_PARAMS
             .iter()
             .map(|(n, f)| (n.to_string(), f(&walk)))
             .collect();
         gait_params.push(("n_steps".into(), self.n_steps as f64));
+        if let Some(t) = self.t_stand {
+            gait_params.push(("T_stand".into(), t));
+        } else if let Some(v) = gait_info.variables.iter().find(|v| v.name == "T_stand") {
+            gait_params.push(("T_stand".into(), v.start.unwrap_or(0.0)));
+        }
         gait_params.push(("payload_expected".into(), expected));
+        for (k, a) in XYZ.iter().enumerate() {
+            gait_params.push((format!("payload_offset.{a}"), offset[k]));
+        }
         let arm_params = vec![("payload.mass".to_string(), self.payload / 2.0)];
 
         let mut components = vec![(GAIT, ModelKind::BipedGait, gait_info, gait_params)];
@@ -366,8 +409,9 @@ impl Scenario {
             .map(|p| p.1.as_f64())
             .sum::<f64>();
         let description = format!(
-            "BipedGait walking seed 000 Table 4 experiment {} ({}), {n} steps, with two KubirArm arms \
-             holding {arm_mass} kg in the ch. 5 load-test posture; the trunk plan compensates {} kg",
+            "BipedGait walking seed 000 Table 4 experiment {} ({}), {n} steps between {t_stand} s of standing, \
+             with two KubirArm arms holding {arm_mass} kg in their start posture; the trunk plan balances {} kg \
+             at the shoulders",
             self.experiment,
             exp.description,
             gval("payload_expected").unwrap_or(expected)
