@@ -160,6 +160,8 @@ def worker_ecospy(args, comps, vars_):
         n_steps = int(round((args.stop - args.start) / args.step))
         with open(args.out, "w") as f:
             f.write(",".join(header(vars_)) + "\n")
+            # the initial values (libcosim's observer has none before its first step)
+            f.write(",".join([fmt(sim.get_time())] + [fmt(g(i)) for g, i in getters]) + "\n")
             for k in range(1, n_steps + 1):
                 t = sim.step(1)
                 if k % args.record_every == 0 or k == n_steps:

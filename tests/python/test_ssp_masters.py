@@ -99,62 +99,111 @@ def test_every_fmu_of_each_variant_has_its_fmi_version(ssps):
                 assert md.get("fmiVersion") == {"fmi2": "2.0", "fmi3": "3.0"}[variant]
 
 
-def compare(names, y, ref_names, ref, h):
-    """Per output column: max |y - y_ref| and the coupling-error scale h·max|dy_ref/dt| (on the fine grid)."""
-    t, tr = y[:, 0], ref[:, 0]
+@pytest.fixture(scope="session")
+def gait_alone(ssps, tmp_path_factory):
+    """BipedGait alone in FMPy (a third host) with the ParameterSet of the SSP and no arms (wrench inputs 0):
+    the part of every gait output that does not come from the arms."""
+    from fmpy import simulate_fmu
+
+    d = tmp_path_factory.mktemp("gait_alone")
+    with zipfile.ZipFile(ssps["fmi2"]) as z:
+        (d / "BipedGait.fmu").write_bytes(z.read("resources/BipedGait.fmu"))
+        ssv = ET.fromstring(z.read("resources/gait.ssv"))
+        stop = float(ET.fromstring(z.read("SystemStructure.ssd")).find(
+            "{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment").get("stopTime"))
+    starts = {}
+    for p in ssv.iter("{http://ssp-standard.org/SSP1/SystemStructureParameterValues}Parameter"):
+        v = p[0]
+        kind = v.tag.split("}")[1]
+        starts[p.get("name")] = {"Real": float, "Integer": int}.get(kind, lambda x: x == "true")(v.get("value"))
+    res = simulate_fmu(str(d / "BipedGait.fmu"), stop_time=stop, step_size=H, output_interval=H,
+                       start_values=starts, fmi_type="CoSimulation")
+    return res
+
+
+# Tolerance. The masters hold every coupled input constant over a step (zero-order hold) and order their steps
+# differently: ecos hands the outputs of step k to the inputs before the gait's direct-feedthrough outputs are
+# read; libcosim's observer reads them before the transfer, so those gait outputs carry the arms' wrench of the
+# previous step. Either way a signal y differs from the converged solution (the reference at h/10) by about one
+# step of its rate. For the gait outputs the rate that counts for the lag is the one of their arm-driven part
+# y_w = y - y_free (y_free: the gait alone, gait_alone), which the total rate can hide: the trunk plan is made to
+# balance the arms' load, so plan and load change fast in opposite directions while y changes slowly. Hence
+#     |y - y_ref| <= C·h·(max|dy/dt| + max|dy_w/dt|) + 1e-9·(1 + max|y|),  C = 2,
+# the rates taken from the reference on the communication grid, separately over two windows: the first
+# SETTLE s, in which the arms, released at rest, catch their load (their servo loops start from zero error, a
+# transient much faster than the walk), and the rest of the run.
+C = 2.0
+SETTLE = 0.1
+
+
+def tolerances(names, y, ref, free, h=H):
+    """Per output column: the tolerance at every sample of y (by its window) and |y - y_ref| there."""
+    tr = ref[:, 0]
+    idx = np.searchsorted(tr, y[:, 0] - 1e-9)
+    assert np.all(np.abs(tr[idx] - y[:, 0]) < 1e-9), "run and reference are not on the same grid"
     out = {}
     for j, n in enumerate(names[1:], start=1):
-        k = ref_names.index(n)
-        yr = np.interp(t, tr, ref[:, k])
-        dt = np.diff(tr)
-        rate = np.max(np.abs(np.diff(ref[:, k]) / dt)) if len(dt) else 0.0
-        err = np.max(np.abs(y[:, j] - yr))
-        scale = np.max(np.abs(ref[:, k]))
-        out[n] = (err, h * rate, scale)
+        yr = ref[:, j]
+        yf = np.interp(tr, free["time"], free[n[5:]]) if n.startswith("gait.") else yr
+        tol = np.zeros(len(y))
+        for lo, hi in ((-1.0, SETTLE), (SETTLE, np.inf)):
+            m = (tr > lo + 1e-9) & (tr <= hi + 1e-9)
+            my = (y[:, 0] > lo + 1e-9) & (y[:, 0] <= hi + 1e-9)
+            rate = np.max(np.abs(np.diff(yr[m]))) / h
+            rate_w = np.max(np.abs(np.diff(yr[m] - yf[m]))) / h
+            tol[my] = C * h * (rate + rate_w) + 1e-9 * (1 + np.max(np.abs(yr[m])))
+        out[n] = (tol, np.abs(y[:, j] - yr[idx]))
     return out
 
 
-# The masters hold every coupled input constant over a step (zero-order hold) and order their steps
-# differently: ecos hands the outputs of step k to the inputs before the gait's direct-feedthrough outputs are
-# read, libcosim's observer reads them before the transfer, so its gait outputs that depend on the arm wrench
-# lag by one step. Either way a coupled signal differs from the converged solution by at most about one step
-# of its own rate: |y - y_ref| <= C·h·max|dy/dt| with C = 2 (one step of lag, plus the reference's own tenth
-# of it and the hold inside the arm's sub-steps), plus 1e-9 of the signal's size for round-off.
-C = 2.0
+def check_against(names, y, ref, free):
+    """Per output column: (worst err / tolerance, that err, its tolerance)."""
+    res = {}
+    for n, (tol, err) in tolerances(names, y, ref, free).items():
+        k = int(np.argmax(err / tol))
+        res[n] = (err[k] / tol[k], err[k], tol[k])
+    return res
 
 
 @pytest.mark.parametrize("run", ["ecospy-fmi2", "libcosim-fmi2", "ecospy-fmi3"])
-def test_master_agrees_with_the_reference_within_the_coupling_error(runs, run):
+def test_master_agrees_with_the_reference_within_the_coupling_error(runs, gait_alone, run):
     names, y = runs[run]
     rnames, ref = runs["reference"]
     assert names == rnames
-    assert abs(y[-1, 0] - ref[-1, 0]) < 1e-9 and len(y) == len(ref), (y[-1, 0], ref[-1, 0], len(y), len(ref))
-    np.testing.assert_allclose(y[:, 0], ref[:, 0], atol=1e-9)
-    res = compare(names, y, rnames, ref, H)
-    worst = max(res.items(), key=lambda kv: kv[1][0] / (kv[1][1] + 1e-300 + 1e-9 * (1 + kv[1][2])))
-    bad = {n: v for n, v in res.items() if v[0] > C * v[1] + 1e-9 * (1 + v[2])}
-    print(f"{run}: worst column {worst[0]}: |err| {worst[1][0]:.3e}, h·max|dy/dt| {worst[1][1]:.3e}")
-    assert not bad, {n: f"err {e:.3e} > {C}·{s:.3e}" for n, (e, s, _) in list(bad.items())[:10]}
+    assert abs(y[-1, 0] - ref[-1, 0]) < 1e-9, (y[-1, 0], ref[-1, 0])
+    assert len(y) >= len(ref) - 1  # libcosim has no row at t = 0
     assert np.all(np.isfinite(y))
+    res = check_against(names, y, ref, gait_alone)
+    worst = max(res.items(), key=lambda kv: kv[1][0])
+    print(f"{run}: worst column {worst[0]}: |err| {worst[1][1]:.3e} = {worst[1][0]:.2f} of the tolerance")
+    bad = {n: v for n, v in res.items() if v[0] > 1.0}
+    assert not bad, {n: f"err {e:.3e} > tol {t:.3e}" for n, (_, e, t) in list(bad.items())[:10]}
     # the coupling is real: each arm holds its 5 kg and its own weight, pulling its shoulder down
     for arm in ("left", "right"):
         fz = y[:, names.index(f"{arm}.shoulder.force.z")]
         assert np.median(fz) < -5 * 9.8 * 0.5, f"{arm} arm does not pull the shoulder down: median {np.median(fz)} N"
+    # and the gait feels it: its torques differ from the gait alone
+    j = names.index("gait.tau_L3")
+    assert np.max(np.abs(y[:, j] - np.interp(y[:, 0], gait_alone["time"], gait_alone["tau_L3"]))) > 1.0
 
 
-def test_the_two_masters_agree_with_each_other(runs):
+def test_the_two_masters_agree_with_each_other(runs, gait_alone):
     names, a = runs["ecospy-fmi2"]
     _, b = runs["libcosim-fmi2"]
     _, ref = runs["reference"]
-    res_a = compare(names, a, names, ref, H)
-    res_b = compare(names, b, names, ref, H)
+    a = a[1:]  # ecos's row at t = 0 (libcosim has none)
+    np.testing.assert_allclose(a[:, 0], b[:, 0], atol=1e-9)
+    ta = tolerances(names, a, ref, gait_alone)
+    tb = tolerances(names, b, ref, gait_alone)
     for j, n in enumerate(names[1:], start=1):
-        tol = C * (res_a[n][1] + res_b[n][1]) + 1e-9 * (1 + res_a[n][2])
-        diff = np.max(np.abs(a[:, j] - b[:, j]))
-        assert diff <= tol, f"{n}: ecospy vs libcosim {diff:.3e} > {tol:.3e}"
-    # and they differ at all: libcosim's observer reads the gait before the transfer (see C above)
-    j = names.index("gait.zmp.actual.x")
-    assert np.max(np.abs(a[:, j] - b[:, j])) > 0.0
+        tol = ta[n][0] + tb[n][0]
+        diff = np.abs(a[:, j] - b[:, j])
+        k = int(np.argmax(diff / tol))
+        assert diff[k] <= tol[k], f"{n}: ecospy vs libcosim {diff[k]:.3e} > {tol[k]:.3e} at t = {a[k, 0]} s"
+    # and they do order their steps differently: the gait's feedthrough outputs differ, its plan does not
+    assert np.max(np.abs(a[:, names.index("gait.zmp.actual.x")] - b[:, names.index("gait.zmp.actual.x")])) > 0.0
+    j = names.index("gait.zmp.planned.x")
+    assert np.max(np.abs(a[:, j] - b[:, j])) < 1e-9
 
 
 def edited(src, dst, member, name, value):
