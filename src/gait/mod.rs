@@ -203,12 +203,12 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     }
     let h = duration / n as f64;
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
-    // stages 1–2 on the half-sample grid
-    let mut grid = Vec::with_capacity(2 * n + 1);
+    // stages 1–2 on the half-sample grid: the trunk needs only the context of each point; stage 4 evaluates
+    // the samples' leg motions again instead of keeping them (6 kB each: 7 MB for one 1.2 s cycle at 1 ms)
+    let mut ctx: Vec<TrunkContext> = Vec::with_capacity(2 * n + 1);
     for k in 0..=2 * n {
-        grid.push(known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?);
+        ctx.push(known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?.ctx);
     }
-    let ctx: Vec<TrunkContext> = grid.iter().map(|k| k.ctx).collect();
     // stage 3
     // shooting segments: every walking segment, split to at most SHOOTING_SPAN so that the unstable trunk
     // equation cannot run away inside one segment from the zero initial guess
@@ -233,7 +233,7 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     // stage 4
     let mut samples = Vec::with_capacity(n + 1);
     for i in 0..=n {
-        let k = &grid[2 * i];
+        let k = &known_at(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
         let x = sol.states[i];
         let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
         for a in qt.iter() {
@@ -245,7 +245,7 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
                 });
             }
         }
-        let qddt = trunk::trunk_qdd(&robot.trunk, &k.ctx, &gravity, &qt, &qdt)?;
+        let qddt = sol.accelerations[i];
         samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt));
     }
     Ok(GaitResult {

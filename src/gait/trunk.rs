@@ -5,17 +5,29 @@
 //! $W_k = \sum_{\text{legs, hip}}\big(m(\ddot r - g),\ r\times m(\ddot r-g) + \dot{(I\omega)}\big)$; the trunk adds
 //! $W_T(q_T,\dot q_T,\ddot q_T)$, affine in $\ddot q_T$. The ZMP condition — zero horizontal moment of
 //! $W_k+W_T$ about the desired ZMP $p(t)$ — is the pair of equations $K_1(q_T)\ddot q_T + K_2(q_T,\dot q_T) = \phi$
-//! of (3.5); $K_1$ and the right side are evaluated exactly from three trunk motions (at $\ddot q_T = 0, e_1, e_2$),
-//! so the ODE keeps all its nonlinear terms.
+//! of (3.5). The trunk is a two-joint chain on the moving frame {T0}, so $K_1$ and the right side are formed
+//! directly (one forward pass in the axes of {T0}, with the columns of $K_1$ the moments of the joint-axis
+//! accelerations), keeping every nonlinear term; [`trunk_motion`] and the chain's Newton–Euler code are the
+//! independent route the tests compare it with.
 //!
 //! The ODE is integrated by classical RK4 on the sampling grid; the boundary-value problem is solved by multiple
-//! shooting (one shooting segment per walking segment, since the trunk equation is unstable forward in time)
-//! with Newton's method and a finite-difference Jacobian of each segment's flow.
+//! shooting (one shooting segment per walking segment, split to at most 0.1 s, since the trunk equation is
+//! unstable forward in time) with a damped Newton method. The Jacobian of each segment's flow is the exact
+//! derivative of the discrete RK4 map: the variational equation $\dot\Phi = A\Phi$ is stepped with the same
+//! stages as the state, with $A = \partial f/\partial x$ at every stage state. $A$'s lower rows
+//! $\partial\ddot q_T/\partial x = -K_1^{-1}\,\partial(\text{residual})/\partial x$ come analytically: a change
+//! of $q_j$ turns every body distal to joint j about its axis, a change of $\dot q_j$ changes the angular
+//! velocities and the velocity-product terms.
 
 use super::error::{GaitError, Result};
-use crate::dynamics::{ChainDynamics, ChainMotion, Wrench};
+use crate::dynamics::{
+    body_inertial_wrench, chain_body_motion, ChainDynamics, ChainMotion, Wrench,
+};
 use crate::gait::plan::FrameState;
-use nalgebra::{DMatrix, DVector, Matrix2, Point3, Vector2, Vector3, Vector4};
+use crate::kinematics::Pose;
+use nalgebra::{
+    DMatrix, DVector, Matrix2, Matrix2x4, Matrix3, Matrix4, Point3, Vector2, Vector3, Vector4,
+};
 
 /// What the trunk equation needs at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -65,6 +77,299 @@ pub fn trunk_motion(
     trunk.motion_from(&t0.pose, q, qd, qdd, &t0.base_motion())
 }
 
+/// One DH joint of the trunk with its twist's sine and cosine.
+#[derive(Clone, Copy, Debug)]
+struct Joint {
+    a: f64,
+    d: f64,
+    sa: f64,
+    ca: f64,
+    offset: f64,
+}
+
+impl Joint {
+    /// Rotation of ${}^{i-1}A_i$ and the origin of frame i in frame i−1.
+    #[inline]
+    fn transform(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        let (s, c) = (q + self.offset).sin_cos();
+        (
+            Matrix3::new(
+                c,
+                -s * self.ca,
+                s * self.sa,
+                s,
+                c * self.ca,
+                -c * self.sa,
+                0.0,
+                self.sa,
+                self.ca,
+            ),
+            Vector3::new(self.a * c, self.a * s, self.d),
+        )
+    }
+}
+
+/// The trunk chain in the form the trunk equation uses (constant).
+#[derive(Clone, Copy, Debug)]
+struct TrunkModel {
+    /// {T0} in TB.
+    base: Pose,
+    joints: [Joint; 2],
+    /// Mass (kg), centre of mass in its link frame (m), inertia about it in the link axes (kg·m²) of links 1, 2.
+    mass: [f64; 2],
+    com: [Vector3<f64>; 2],
+    inertia: [Matrix3<f64>; 2],
+    /// Whether link 1 carries mass or inertia (on the biped it does not).
+    link1_massive: bool,
+    /// The chain's base body (on {T0}); it moves with the hip.
+    base_body: crate::dynamics::Body,
+}
+
+impl TrunkModel {
+    fn new(trunk: &ChainDynamics<2>) -> Self {
+        let joint = |k: usize| {
+            let j = trunk.chain.joints[k];
+            let (sa, ca) = j.alpha.sin_cos();
+            Joint {
+                a: j.a,
+                d: j.d,
+                sa,
+                ca,
+                offset: j.theta_offset,
+            }
+        };
+        let b = &trunk.bodies;
+        Self {
+            base: trunk.chain.base,
+            joints: [joint(0), joint(1)],
+            mass: [b[0].mass, b[1].mass],
+            com: [b[0].com, b[1].com],
+            inertia: [b[0].inertia, b[1].inertia],
+            link1_massive: b[0].mass != 0.0 || b[0].inertia != Matrix3::zeros(),
+            base_body: trunk.base_body,
+        }
+    }
+}
+
+/// The trunk-independent part of the trunk equation at one instant. Vectors are world vectors written in the
+/// axes of {T0}; points are relative to the origin of {T0}.
+#[derive(Clone, Copy, Debug)]
+struct TrunkFrame {
+    /// Time (s), for error messages.
+    t: f64,
+    /// Angular velocity (rad/s) and acceleration (rad/s²) of {T0}.
+    w0: Vector3<f64>,
+    dw0: Vector3<f64>,
+    /// Acceleration of the origin of {T0} minus gravity (m/s²).
+    a0g: Vector3<f64>,
+    /// Origin of {T0} relative to the desired ZMP (m).
+    delta: Vector3<f64>,
+    /// World x and y axes (the horizontal moment components are `ux·M`, `uy·M`).
+    ux: Vector3<f64>,
+    uy: Vector3<f64>,
+    /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
+    rk: Vector2<f64>,
+}
+
+impl TrunkFrame {
+    fn new(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> Self {
+        let t0 = ctx.hip.then(&m.base);
+        let rt = t0.pose.rotation.matrix().transpose();
+        let mut known = ctx.known;
+        if m.base_body.mass != 0.0 || m.base_body.inertia != Matrix3::zeros() {
+            let bm = chain_body_motion(&m.base_body, &t0.pose, &t0.base_motion());
+            known += body_inertial_wrench(&m.base_body, &bm, g);
+        }
+        let zmp = Vector3::new(ctx.zmp.0, ctx.zmp.1, 0.0);
+        Self {
+            t: ctx.t,
+            w0: rt * t0.w,
+            dw0: rt * t0.dw,
+            a0g: rt * (t0.a - g),
+            delta: rt * (t0.pose.translation.vector - zmp),
+            ux: rt.column(0).into_owned(),
+            uy: rt.column(1).into_owned(),
+            rk: zmp_residual(&known, ctx.zmp),
+        }
+    }
+
+    /// Horizontal components of a moment written in the axes of {T0}.
+    #[inline]
+    fn horizontal(&self, m: &Vector3<f64>) -> Vector2<f64> {
+        Vector2::new(self.ux.dot(m), self.uy.dot(m))
+    }
+}
+
+/// Change of one body's moment about the ZMP, $(\Delta+c)\times m\,a_c + I\alpha + \omega\times I\omega$, under a
+/// change of the state: `dc`, `dac` of its centre of mass and its acceleration, `s` the small rotation of its
+/// axes (per unit change), `dal`, `dw` of its angular acceleration and velocity.
+struct BodyState {
+    /// Centre of mass relative to {T0} (m).
+    c: Vector3<f64>,
+    /// Mass times (acceleration of the centre of mass − g) (N).
+    f: Vector3<f64>,
+    mass: f64,
+    /// Inertia in the axes of {T0} (kg·m²).
+    i: Matrix3<f64>,
+    w: Vector3<f64>,
+    iw: Vector3<f64>,
+    ial: Vector3<f64>,
+    al: Vector3<f64>,
+}
+
+impl BodyState {
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn moment_change(
+        &self,
+        delta: &Vector3<f64>,
+        dc: &Vector3<f64>,
+        dac: &Vector3<f64>,
+        s: Option<&Vector3<f64>>,
+        dal: &Vector3<f64>,
+        dw: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        // I(t) = Q J Qᵀ turns with the body: dI v = s × (I v) − I (s × v)
+        let mut dn = self.i * dal + dw.cross(&self.iw) + self.w.cross(&(self.i * dw));
+        if let Some(s) = s {
+            dn += s.cross(&self.ial) - self.i * s.cross(&self.al)
+                + self
+                    .w
+                    .cross(&(s.cross(&self.iw) - self.i * s.cross(&self.w)));
+        }
+        dc.cross(&self.f) + (delta + self.c).cross(&(self.mass * dac)) + dn
+    }
+}
+
+/// Trunk accelerations from (3.5) at state `x` and, when `jac` is given, their derivative
+/// $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4).
+fn accel(
+    m: &TrunkModel,
+    f: &TrunkFrame,
+    x: &TrunkState,
+    jac: Option<&mut Matrix2x4<f64>>,
+) -> Result<Vector2<f64>> {
+    let e3 = Vector3::z();
+    let (qd1, qd2) = (x[2], x[3]);
+    // geometry in the axes of {T0}, points from its origin
+    let (r1, p1) = m.joints[0].transform(x[0]);
+    let (m2, o2) = m.joints[1].transform(x[1]);
+    let r2m = r1 * m2;
+    let z1 = r1.column(2).into_owned();
+    let p2 = p1 + r1 * o2;
+    let c1 = p1 + r1 * m.com[0];
+    let c2 = p2 + r2m * m.com[1];
+    let rr = c2 - p1;
+    let i1 = r1 * m.inertia[0] * r1.transpose();
+    let i2 = r2m * m.inertia[1] * r2m.transpose();
+    // velocities and the accelerations at q̈ = 0
+    let w1 = f.w0 + qd1 * e3;
+    let w2 = w1 + qd2 * z1;
+    let w0z = f.w0.cross(&e3);
+    let w1z1 = w1.cross(&z1);
+    let mut al1 = f.dw0 + qd1 * w0z;
+    let mut al2 = al1 + qd2 * w1z1;
+    let mut ao1 = f.a0g + al1.cross(&p1) + w1.cross(&w1.cross(&p1));
+    let mut ac2 = ao1 + al2.cross(&rr) + w2.cross(&w2.cross(&rr));
+    let (iw1, iw2) = (i1 * w1, i2 * w2);
+    let arm2 = f.delta + c2;
+    // moment about the ZMP at q̈ = 0, and the columns of K1 (joint-axis accelerations)
+    let e3c2 = e3.cross(&c2);
+    let z1r = z1.cross(&rr);
+    let mut mom = arm2.cross(&(m.mass[1] * ac2)) + i2 * al2 + w2.cross(&iw2);
+    let mut col1 = arm2.cross(&(m.mass[1] * e3c2)) + i2 * e3;
+    let col2 = arm2.cross(&(m.mass[1] * z1r)) + i2 * z1;
+    let arm1 = f.delta + c1;
+    let e3c1 = e3.cross(&c1);
+    let mut ac1 = Vector3::zeros();
+    if m.link1_massive {
+        ac1 = f.a0g + al1.cross(&c1) + w1.cross(&w1.cross(&c1));
+        mom += arm1.cross(&(m.mass[0] * ac1)) + i1 * al1 + w1.cross(&iw1);
+        col1 += arm1.cross(&(m.mass[0] * e3c1)) + i1 * e3;
+    }
+    let r0 = f.rk + f.horizontal(&mom);
+    let k1 = Matrix2::from_columns(&[f.horizontal(&col1), f.horizontal(&col2)]);
+    let det = k1.determinant();
+    let scale = k1.norm_squared();
+    if det.is_nan() || det.abs() <= 1e-10 * scale || !det.is_finite() {
+        return Err(GaitError::TrunkSingular { time: f.t, det });
+    }
+    let k1inv = Matrix2::new(k1[(1, 1)], -k1[(0, 1)], -k1[(1, 0)], k1[(0, 0)]) / det;
+    let qdd = -(k1inv * r0);
+    let Some(jac) = jac else {
+        return Ok(qdd);
+    };
+    // the full accelerations at the solution
+    let e3p1 = e3.cross(&p1);
+    al1 += qdd.x * e3;
+    al2 += qdd.x * e3 + qdd.y * z1;
+    ao1 += qdd.x * e3p1;
+    ac2 += qdd.x * e3c2 + qdd.y * z1r;
+    let b2 = BodyState {
+        c: c2,
+        f: m.mass[1] * ac2,
+        mass: m.mass[1],
+        i: i2,
+        w: w2,
+        iw: iw2,
+        ial: i2 * al2,
+        al: al2,
+    };
+    let zero = Vector3::zeros();
+    let w2rr = w2.cross(&rr);
+    // q1: links 1 and 2 turn about z0 through the origin of {T0}
+    let dz1 = e3.cross(&z1);
+    let dw2 = qd2 * dz1;
+    let dal2 = qdd.y * dz1 + qd2 * w1.cross(&dz1);
+    let dao1 = al1.cross(&e3p1) + w1.cross(&w1.cross(&e3p1));
+    let drr = e3.cross(&rr);
+    let dac2 = dao1
+        + dal2.cross(&rr)
+        + al2.cross(&drr)
+        + dw2.cross(&w2rr)
+        + w2.cross(&dw2.cross(&rr))
+        + w2.cross(&w2.cross(&drr));
+    let mut dm_q1 = b2.moment_change(&f.delta, &e3c2, &dac2, Some(&e3), &dal2, &dw2);
+    // q2: link 2 turns about z1 through the origin of {T1}
+    let dac2 = al2.cross(&z1r) + w2.cross(&w2.cross(&z1r));
+    let dm_q2 = b2.moment_change(&f.delta, &z1r, &dac2, Some(&z1), &zero, &zero);
+    // q̇1: ω1 and ω2 gain z0, the velocity products change
+    let dal1 = w0z;
+    let dal2 = w0z + qd2 * dz1;
+    let dao1 = dal1.cross(&p1) + e3.cross(&w1.cross(&p1)) + w1.cross(&e3p1);
+    let dac2 = dao1 + dal2.cross(&rr) + e3.cross(&w2rr) + w2.cross(&drr);
+    let mut dm_qd1 = b2.moment_change(&f.delta, &zero, &dac2, None, &dal2, &e3);
+    // q̇2: ω2 gains z1
+    let dal2 = w1z1;
+    let dac2 = dal2.cross(&rr) + z1.cross(&w2rr) + w2.cross(&z1r);
+    let dm_qd2 = b2.moment_change(&f.delta, &zero, &dac2, None, &dal2, &z1);
+    if m.link1_massive {
+        ac1 += qdd.x * e3c1;
+        let b1 = BodyState {
+            c: c1,
+            f: m.mass[0] * ac1,
+            mass: m.mass[0],
+            i: i1,
+            w: w1,
+            iw: iw1,
+            ial: i1 * al1,
+            al: al1,
+        };
+        let dac1 = al1.cross(&e3c1) + w1.cross(&w1.cross(&e3c1));
+        dm_q1 += b1.moment_change(&f.delta, &e3c1, &dac1, Some(&e3), &zero, &zero);
+        let dac1 = dal1.cross(&c1) + e3.cross(&w1.cross(&c1)) + w1.cross(&e3c1);
+        dm_qd1 += b1.moment_change(&f.delta, &zero, &dac1, None, &dal1, &e3);
+    }
+    let d = Matrix2x4::from_columns(&[
+        f.horizontal(&dm_q1),
+        f.horizontal(&dm_q2),
+        f.horizontal(&dm_qd1),
+        f.horizontal(&dm_qd2),
+    ]);
+    *jac = -(k1inv * d);
+    Ok(qdd)
+}
+
 /// Trunk accelerations that keep the ZMP on plan, from (3.5).
 pub fn trunk_qdd(
     trunk: &ChainDynamics<2>,
@@ -73,39 +378,109 @@ pub fn trunk_qdd(
     q: &Vector2<f64>,
     qd: &Vector2<f64>,
 ) -> Result<Vector2<f64>> {
-    let eval = |qdd: Vector2<f64>| {
-        let m = trunk_motion(trunk, &ctx.hip, q, qd, &qdd);
-        zmp_residual(
-            &(ctx.known + trunk.total_inertial_wrench(&m, gravity)),
-            ctx.zmp,
-        )
-    };
-    let r0 = eval(Vector2::zeros());
-    let k1 = Matrix2::from_columns(&[
-        eval(Vector2::new(1.0, 0.0)) - r0,
-        eval(Vector2::new(0.0, 1.0)) - r0,
-    ]);
-    let det = k1.determinant();
-    let scale = k1.norm_squared();
-    if det.is_nan() || det.abs() <= 1e-10 * scale || !det.is_finite() {
-        return Err(GaitError::TrunkSingular { time: ctx.t, det });
-    }
-    Ok(-(k1.try_inverse().expect("det checked") * r0))
+    let m = TrunkModel::new(trunk);
+    let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
+    accel(&m, &TrunkFrame::new(&m, ctx, gravity), &x, None)
+}
+
+/// [`trunk_qdd`] and its derivative $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4, columns q1, q2, q̇1, q̇2).
+pub fn trunk_qdd_jacobian(
+    trunk: &ChainDynamics<2>,
+    ctx: &TrunkContext,
+    gravity: &Vector3<f64>,
+    q: &Vector2<f64>,
+    qd: &Vector2<f64>,
+) -> Result<(Vector2<f64>, Matrix2x4<f64>)> {
+    let m = TrunkModel::new(trunk);
+    let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
+    let mut jac = Matrix2x4::zeros();
+    let qdd = accel(&m, &TrunkFrame::new(&m, ctx, gravity), &x, Some(&mut jac))?;
+    Ok((qdd, jac))
 }
 
 /// Trunk state (q1, q2, q̇1, q̇2).
 pub type TrunkState = Vector4<f64>;
 
+/// State derivative and, with `jac`, $A\,M$ for $A = \partial f/\partial x$ (upper rows: the rate rows of `mm`).
+#[inline]
 fn deriv(
-    trunk: &ChainDynamics<2>,
-    ctx: &TrunkContext,
-    g: &Vector3<f64>,
+    m: &TrunkModel,
+    f: &TrunkFrame,
     x: &TrunkState,
+    var: Option<&Matrix4<f64>>,
+) -> Result<(TrunkState, Matrix4<f64>)> {
+    match var {
+        None => {
+            let qdd = accel(m, f, x, None)?;
+            Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), Matrix4::zeros()))
+        }
+        Some(mm) => {
+            let mut b = Matrix2x4::zeros();
+            let qdd = accel(m, f, x, Some(&mut b))?;
+            let lower = b * mm;
+            let mut am = Matrix4::zeros();
+            am.fixed_rows_mut::<2>(0).copy_from(&mm.fixed_rows::<2>(2));
+            am.fixed_rows_mut::<2>(2).copy_from(&lower);
+            Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), am))
+        }
+    }
+}
+
+fn runaway() -> GaitError {
+    GaitError::TrunkNoConvergence {
+        residual: f64::INFINITY,
+        iterations: 0,
+    }
+}
+
+/// Where a flow writes the state and the accelerations of every sample it passes.
+struct Record<'a> {
+    states: &'a mut [TrunkState],
+    qdd: &'a mut [Vector2<f64>],
+}
+
+/// RK4 flow over samples `i0..i1` on the half-sample grid `frames` (`frames[2i]` at sample i, `frames[2i+1]`
+/// halfway). With `phi`, also the flow's derivative ∂x(i1)/∂x(i0) of the discrete map (stepped with the same
+/// stages). With `rec`, stores x and q̈ at samples `i0..i1` into `rec[..i1-i0]` and x(i1) into
+/// `rec.states[i1-i0]`.
+#[allow(clippy::too_many_arguments)]
+fn flow(
+    m: &TrunkModel,
+    frames: &[TrunkFrame],
+    h: f64,
+    i0: usize,
+    i1: usize,
+    x0: TrunkState,
+    mut phi: Option<&mut Matrix4<f64>>,
+    mut rec: Option<Record<'_>>,
 ) -> Result<TrunkState> {
-    let q = Vector2::new(x[0], x[1]);
-    let qd = Vector2::new(x[2], x[3]);
-    let qdd = trunk_qdd(trunk, ctx, g, &q, &qd)?;
-    Ok(TrunkState::new(qd.x, qd.y, qdd.x, qdd.y))
+    let mut x = x0;
+    for i in i0..i1 {
+        let (f0, fm, f1) = (&frames[2 * i], &frames[2 * i + 1], &frames[2 * i + 2]);
+        let p = phi.as_deref().copied();
+        let (k1, a1) = deriv(m, f0, &x, p.as_ref())?;
+        if let Some(r) = rec.as_mut() {
+            r.states[i - i0] = x;
+            r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+        }
+        let v2 = p.map(|p| p + 0.5 * h * a1);
+        let (k2, a2) = deriv(m, fm, &(x + 0.5 * h * k1), v2.as_ref())?;
+        let v3 = p.map(|p| p + 0.5 * h * a2);
+        let (k3, a3) = deriv(m, fm, &(x + 0.5 * h * k2), v3.as_ref())?;
+        let v4 = p.map(|p| p + h * a3);
+        let (k4, a4) = deriv(m, f1, &(x + h * k3), v4.as_ref())?;
+        x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        if let Some(p) = phi.as_deref_mut() {
+            *p += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+        }
+        if !x.iter().all(|v| v.is_finite()) || x[0].abs() > 1e3 || x[1].abs() > 1e3 {
+            return Err(runaway());
+        }
+    }
+    if let Some(r) = rec.as_mut() {
+        r.states[i1 - i0] = x;
+    }
+    Ok(x)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -119,30 +494,28 @@ pub fn integrate(
     i0: usize,
     i1: usize,
     x0: TrunkState,
-    mut out: Option<&mut Vec<TrunkState>>,
+    out: Option<&mut Vec<TrunkState>>,
 ) -> Result<TrunkState> {
-    let mut x = x0;
-    if let Some(o) = out.as_deref_mut() {
-        o.push(x);
-    }
-    for i in i0..i1 {
-        let (c0, cm, c1) = (&ctx[2 * i], &ctx[2 * i + 1], &ctx[2 * i + 2]);
-        let k1 = deriv(trunk, c0, g, &x)?;
-        let k2 = deriv(trunk, cm, g, &(x + 0.5 * h * k1))?;
-        let k3 = deriv(trunk, cm, g, &(x + 0.5 * h * k2))?;
-        let k4 = deriv(trunk, c1, g, &(x + h * k3))?;
-        x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-        if !x.iter().all(|v| v.is_finite()) || x[0].abs() > 1e3 || x[1].abs() > 1e3 {
-            return Err(GaitError::TrunkNoConvergence {
-                residual: f64::INFINITY,
-                iterations: 0,
-            });
+    let m = TrunkModel::new(trunk);
+    let frames: Vec<TrunkFrame> = ctx[2 * i0..=2 * i1]
+        .iter()
+        .map(|c| TrunkFrame::new(&m, c, g))
+        .collect();
+    let steps = i1 - i0;
+    match out {
+        None => flow(&m, &frames, h, 0, steps, x0, None, None),
+        Some(o) => {
+            let mut states = vec![TrunkState::zeros(); steps + 1];
+            let mut qdd = vec![Vector2::zeros(); steps];
+            let rec = Record {
+                states: &mut states,
+                qdd: &mut qdd,
+            };
+            let x = flow(&m, &frames, h, 0, steps, x0, None, Some(rec))?;
+            o.extend(states);
+            Ok(x)
         }
-        if let Some(o) = out.as_deref_mut() {
-            o.push(x);
-        }
     }
-    Ok(x)
 }
 
 /// Boundary conditions of the trunk BVP.
@@ -159,12 +532,126 @@ pub enum TrunkBoundary {
 pub struct TrunkSolution {
     /// State at every sample.
     pub states: Vec<TrunkState>,
+    /// Trunk accelerations q̈_T at every sample (rad/s²), from (3.5) at `states`.
+    pub accelerations: Vec<Vector2<f64>>,
     /// Newton iterations.
     pub iterations: usize,
     /// Norm of the boundary residual: |x(T) − x(0)| (periodic) or |(q̇(0), q̇(T))| (rest to rest).
     pub boundary_residual: f64,
     /// Converged shooting-node states (an initial guess for a neighbouring problem).
     pub nodes: DVector<f64>,
+}
+
+/// Below this residual norm a Newton trial point is evaluated without the Jacobian: Newton converges
+/// quadratically here (measured |r₊|/|r|² ≤ 0.06 on the three experiments), so the trial is expected to meet
+/// the 1e-11 tolerance and the Jacobian would be wasted; if it does not, the Jacobian is computed next.
+const PLAIN_TRIAL_BELOW: f64 = 1e-5;
+
+/// Newton tolerance on the norm of the shooting residual.
+const TOLERANCE: f64 = 1e-11;
+
+/// Largest number of Newton iterations.
+const MAX_ITERATIONS: usize = 30;
+
+/// Residual, optional Jacobian and the sample states of one evaluation of the shooting equations.
+struct Shot {
+    r: DVector<f64>,
+    jac: Option<DMatrix<f64>>,
+    states: Vec<TrunkState>,
+    qdd: Vec<Vector2<f64>>,
+}
+
+/// The multiple-shooting equations of one trunk BVP.
+struct Shooting<'a> {
+    model: TrunkModel,
+    frames: Vec<TrunkFrame>,
+    h: f64,
+    starts: &'a [usize],
+    ends: Vec<usize>,
+    n: usize,
+    boundary: TrunkBoundary,
+    dim: usize,
+}
+
+impl Shooting<'_> {
+    fn block(&self, x: &DVector<f64>, k: usize) -> TrunkState {
+        let k = match self.boundary {
+            TrunkBoundary::Periodic => k % self.starts.len(),
+            TrunkBoundary::RestToRest => k,
+        };
+        TrunkState::new(x[4 * k], x[4 * k + 1], x[4 * k + 2], x[4 * k + 3])
+    }
+
+    fn new_shot(&self) -> Shot {
+        Shot {
+            r: DVector::zeros(self.dim),
+            jac: None,
+            states: vec![TrunkState::zeros(); self.n + 1],
+            qdd: vec![Vector2::zeros(); self.n + 1],
+        }
+    }
+
+    /// Evaluates the residual at the nodes `x` into `out` (and its Jacobian when `with_jac`).
+    fn eval(&self, x: &DVector<f64>, with_jac: bool, out: &mut Shot) -> Result<()> {
+        let s = self.starts.len();
+        let dim = self.dim;
+        let mut jac = if with_jac {
+            let mut j = out.jac.take().unwrap_or_else(|| DMatrix::zeros(dim, dim));
+            j.fill(0.0);
+            Some(j)
+        } else {
+            None
+        };
+        for k in 0..s {
+            let (i0, i1) = (self.starts[k], self.ends[k]);
+            let mut phi = Matrix4::identity();
+            // segment k writes samples i0..=i1; the next one overwrites i1 with its node
+            let rec = Record {
+                states: &mut out.states[i0..=i1],
+                qdd: &mut out.qdd[i0..i1],
+            };
+            let end = flow(
+                &self.model,
+                &self.frames,
+                self.h,
+                i0,
+                i1,
+                self.block(x, k),
+                jac.is_some().then_some(&mut phi),
+                Some(rec),
+            )?;
+            let next = self.block(x, k + 1);
+            for c in 0..4 {
+                out.r[4 * k + c] = end[c] - next[c];
+            }
+            if let Some(jm) = jac.as_mut() {
+                let next_col = match self.boundary {
+                    TrunkBoundary::Periodic => 4 * ((k + 1) % s),
+                    TrunkBoundary::RestToRest => 4 * (k + 1),
+                };
+                let mut blk = jm.fixed_view_mut::<4, 4>(4 * k, 4 * k);
+                blk += phi;
+                for c in 0..4 {
+                    jm[(4 * k + c, next_col + c)] -= 1.0;
+                }
+            }
+        }
+        if self.boundary == TrunkBoundary::RestToRest {
+            let (a, b) = (self.block(x, 0), self.block(x, s));
+            out.r[4 * s] = a[2];
+            out.r[4 * s + 1] = a[3];
+            out.r[4 * s + 2] = b[2];
+            out.r[4 * s + 3] = b[3];
+            if let Some(jm) = jac.as_mut() {
+                jm[(4 * s, 2)] = 1.0;
+                jm[(4 * s + 1, 3)] = 1.0;
+                jm[(4 * s + 2, 4 * s + 2)] = 1.0;
+                jm[(4 * s + 3, 4 * s + 3)] = 1.0;
+            }
+        }
+        out.jac = jac;
+        Ok(())
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -181,6 +668,11 @@ pub fn solve_bvp(
     initial: Option<&DVector<f64>>,
 ) -> Result<TrunkSolution> {
     let s = seg_starts.len();
+    assert!(
+        s > 0 && seg_starts[0] == 0 && ctx.len() > 2 * n,
+        "shooting needs segments from sample 0 and 2n+1 contexts (got {s} segments, {} contexts, n = {n})",
+        ctx.len()
+    );
     let mut ends: Vec<usize> = seg_starts[1..].to_vec();
     ends.push(n);
     let blocks = match boundary {
@@ -188,6 +680,20 @@ pub fn solve_bvp(
         TrunkBoundary::RestToRest => s + 1,
     };
     let dim = 4 * blocks;
+    let model = TrunkModel::new(trunk);
+    let shooting = Shooting {
+        model,
+        frames: ctx[..=2 * n]
+            .iter()
+            .map(|c| TrunkFrame::new(&model, c, g))
+            .collect(),
+        h,
+        starts: seg_starts,
+        ends,
+        n,
+        boundary,
+        dim,
+    };
     let mut x = match initial {
         Some(x0) => {
             assert_eq!(
@@ -200,115 +706,54 @@ pub fn solve_bvp(
         }
         None => DVector::<f64>::zeros(dim),
     };
-    let block = |x: &DVector<f64>, k: usize| -> TrunkState {
-        let k = if boundary == TrunkBoundary::Periodic {
-            k % s
-        } else {
-            k
-        };
-        TrunkState::new(x[4 * k], x[4 * k + 1], x[4 * k + 2], x[4 * k + 3])
-    };
-    let residual = |x: &DVector<f64>, jac: Option<&mut DMatrix<f64>>| -> Result<DVector<f64>> {
-        let mut r = DVector::<f64>::zeros(dim);
-        let mut jac = jac;
-        for k in 0..s {
-            let xk = block(x, k);
-            let phi = integrate(trunk, ctx, g, h, seg_starts[k], ends[k], xk, None)?;
-            let next = block(x, k + 1);
-            for c in 0..4 {
-                r[4 * k + c] = phi[c] - next[c];
-            }
-            if let Some(jm) = jac.as_deref_mut() {
-                let col0 = 4 * k;
-                let next_col = if boundary == TrunkBoundary::Periodic {
-                    4 * ((k + 1) % s)
-                } else {
-                    4 * (k + 1)
-                };
-                for c in 0..4 {
-                    let eps = 1e-7 * (1.0 + xk[c].abs());
-                    let mut xp = xk;
-                    xp[c] += eps;
-                    let pp = integrate(trunk, ctx, g, h, seg_starts[k], ends[k], xp, None)?;
-                    for rr in 0..4 {
-                        jm[(4 * k + rr, col0 + c)] += (pp[rr] - phi[rr]) / eps;
-                    }
-                }
-                for c in 0..4 {
-                    jm[(4 * k + c, next_col + c)] -= 1.0;
-                }
-            }
-        }
-        if boundary == TrunkBoundary::RestToRest {
-            let (a, b) = (block(x, 0), block(x, s));
-            r[4 * s] = a[2];
-            r[4 * s + 1] = a[3];
-            r[4 * s + 2] = b[2];
-            r[4 * s + 3] = b[3];
-            if let Some(jm) = jac {
-                jm[(4 * s, 2)] = 1.0;
-                jm[(4 * s + 1, 3)] = 1.0;
-                jm[(4 * s + 2, 4 * s + 2)] = 1.0;
-                jm[(4 * s + 3, 4 * s + 3)] = 1.0;
-            }
-        }
-        Ok(r)
-    };
-    let mut r = residual(&x, None)?;
+    let mut cur = shooting.new_shot();
+    let mut trial = shooting.new_shot();
+    shooting.eval(&x, true, &mut cur)?;
     let mut iterations = 0;
-    let max_iter = 30;
-    while r.norm() > 1e-11 {
-        if iterations == max_iter {
+    while cur.r.norm() > TOLERANCE {
+        let rn = cur.r.norm();
+        if iterations == MAX_ITERATIONS {
             return Err(GaitError::TrunkNoConvergence {
-                residual: r.norm(),
+                residual: rn,
                 iterations,
             });
         }
         iterations += 1;
-        let mut jm = DMatrix::<f64>::zeros(dim, dim);
-        residual(&x, Some(&mut jm))?;
-        let dx = jm.lu().solve(&(-&r)).ok_or(GaitError::TrunkNoConvergence {
-            residual: r.norm(),
-            iterations,
-        })?;
+        if cur.jac.is_none() {
+            shooting.eval(&x, true, &mut cur)?;
+        }
+        let jm = cur.jac.take().expect("Jacobian evaluated");
+        let dx = jm
+            .lu()
+            .solve(&(-&cur.r))
+            .ok_or(GaitError::TrunkNoConvergence {
+                residual: rn,
+                iterations,
+            })?;
         // damped Newton: halve the step until the residual decreases
         let mut lambda = 1.0;
         loop {
             let xt = &x + lambda * &dx;
-            match residual(&xt, None) {
-                Ok(rt) if rt.norm() < r.norm() => {
+            match shooting.eval(&xt, rn >= PLAIN_TRIAL_BELOW, &mut trial) {
+                Ok(()) if trial.r.norm() < rn => {
                     x = xt;
-                    r = rt;
+                    std::mem::swap(&mut cur, &mut trial);
                     break;
                 }
                 _ if lambda > 1e-4 => lambda *= 0.5,
                 _ => {
                     return Err(GaitError::TrunkNoConvergence {
-                        residual: r.norm(),
+                        residual: rn,
                         iterations,
                     })
                 }
             }
         }
     }
-    let mut states = Vec::with_capacity(n + 1);
-    for k in 0..s {
-        let mut part = Vec::new();
-        integrate(
-            trunk,
-            ctx,
-            g,
-            h,
-            seg_starts[k],
-            ends[k],
-            block(&x, k),
-            Some(&mut part),
-        )?;
-        if k + 1 < s {
-            part.pop();
-        }
-        states.extend(part);
-    }
+    let Shot {
+        states, mut qdd, ..
+    } = cur;
+    qdd[n] = accel(&shooting.model, &shooting.frames[2 * n], &states[n], None)?;
     let boundary_residual = match boundary {
         TrunkBoundary::Periodic => (states[n] - states[0]).norm(),
         TrunkBoundary::RestToRest => {
@@ -317,8 +762,176 @@ pub fn solve_bvp(
     };
     Ok(TrunkSolution {
         states,
+        accelerations: qdd,
         iterations,
         boundary_residual,
         nodes: x,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::Body;
+    use crate::gait::BipedRobot;
+    use crate::kinematics::Pose;
+    use approx::assert_relative_eq;
+    use nalgebra::{Rotation3, Translation3};
+
+    /// A moving hip and a known wrench that are not special in any direction.
+    fn context() -> TrunkContext {
+        let pose = Pose::from_parts(
+            Translation3::new(0.31, -0.07, 0.83),
+            Rotation3::from_euler_angles(0.05, -0.08, 0.4),
+        );
+        TrunkContext {
+            t: 0.3,
+            hip: FrameState {
+                pose,
+                v: Vector3::new(0.4, 0.1, -0.05),
+                w: Vector3::new(0.3, -0.6, 0.2),
+                a: Vector3::new(1.5, -2.0, 0.7),
+                dw: Vector3::new(-2.0, 1.0, 3.0),
+            },
+            known: Wrench {
+                force: Vector3::new(15.0, -8.0, 520.0),
+                moment: Vector3::new(-40.0, 170.0, 3.0),
+            },
+            mass: (55.0, Vector3::new(16.0, -3.0, 30.0)),
+            zmp: (0.33, -0.02),
+        }
+    }
+
+    /// The biped's trunk and a variant in which both links carry an off-axis mass with a full inertia tensor.
+    fn trunks() -> Vec<ChainDynamics<2>> {
+        let t = BipedRobot::default_robot().trunk;
+        let mut heavy = t.clone();
+        let full = |m: f64, c: [f64; 3]| Body {
+            mass: m,
+            com: Vector3::from(c),
+            inertia: Matrix3::new(0.9, 0.05, -0.02, 0.05, 0.7, 0.03, -0.02, 0.03, 0.4),
+        };
+        heavy.bodies = [
+            full(3.0, [0.02, -0.05, 0.04]),
+            full(25.0, [-0.03, 0.06, 0.1]),
+        ];
+        heavy.base_body = full(1.5, [0.0, 0.01, -0.02]);
+        heavy.chain.joints[0].theta_offset = 0.2;
+        heavy.chain.joints[1].d = 0.03;
+        vec![t, heavy]
+    }
+
+    /// Residual of the ZMP equation by the chain's own Newton–Euler forward pass (the independent route).
+    fn zmp_moment(
+        trunk: &ChainDynamics<2>,
+        ctx: &TrunkContext,
+        g: &Vector3<f64>,
+        q: &Vector2<f64>,
+        qd: &Vector2<f64>,
+        qdd: &Vector2<f64>,
+    ) -> Vector2<f64> {
+        let m = trunk_motion(trunk, &ctx.hip, q, qd, qdd);
+        zmp_residual(&(ctx.known + trunk.total_inertial_wrench(&m, g)), ctx.zmp)
+    }
+
+    #[test]
+    fn trunk_accelerations_zero_the_horizontal_moment_of_the_newton_euler_wrench() {
+        let g = Vector3::new(-1.7, 0.0, -9.66);
+        let ctx = context();
+        for trunk in trunks() {
+            for (q, qd) in [
+                (Vector2::new(0.0, 0.0), Vector2::new(0.0, 0.0)),
+                (Vector2::new(0.4, -0.3), Vector2::new(1.2, -0.8)),
+                (Vector2::new(-0.7, 0.5), Vector2::new(-2.0, 1.5)),
+            ] {
+                let qdd = trunk_qdd(&trunk, &ctx, &g, &q, &qd).unwrap();
+                let r = zmp_moment(&trunk, &ctx, &g, &q, &qd, &qdd);
+                // the moments are O(100 N·m): 1e-10 is rounding
+                assert!(r.norm() < 1e-10, "residual {r:?} at q {q:?}, qd {qd:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn trunk_acceleration_jacobian_equals_central_differences() {
+        let g = Vector3::new(-1.7, 0.0, -9.66);
+        let ctx = context();
+        for trunk in trunks() {
+            for x in [
+                TrunkState::new(0.0, 0.0, 0.0, 0.0),
+                TrunkState::new(0.4, -0.3, 1.2, -0.8),
+                TrunkState::new(-0.7, 0.5, -2.0, 1.5),
+            ] {
+                let (q, qd) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
+                let (qdd, jac) = trunk_qdd_jacobian(&trunk, &ctx, &g, &q, &qd).unwrap();
+                assert_eq!(qdd, trunk_qdd(&trunk, &ctx, &g, &q, &qd).unwrap());
+                let eps = 1e-6;
+                for c in 0..4 {
+                    let at = |s: f64| {
+                        let mut y = x;
+                        y[c] += s;
+                        trunk_qdd(
+                            &trunk,
+                            &ctx,
+                            &g,
+                            &Vector2::new(y[0], y[1]),
+                            &Vector2::new(y[2], y[3]),
+                        )
+                        .unwrap()
+                    };
+                    let fd = (at(eps) - at(-eps)) / (2.0 * eps);
+                    // central differences are O(eps²) ≈ 1e-12 of second derivatives of O(10–100)
+                    assert_relative_eq!(
+                        fd,
+                        jac.column(c).into_owned(),
+                        epsilon = 1e-6,
+                        max_relative = 1e-7
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rk4_flow_derivative_equals_central_differences_of_the_flow() {
+        let robot = BipedRobot::default_robot();
+        let g = Vector3::new(0.0, 0.0, -9.81);
+        let base = context();
+        let n = 50;
+        let h = 2e-3;
+        let ctx: Vec<TrunkContext> = (0..=2 * n)
+            .map(|k| {
+                let mut c = base;
+                c.t = 0.5 * h * k as f64;
+                c.zmp.0 += 0.1 * c.t;
+                c.hip.a.x += 2.0 * c.t;
+                c
+            })
+            .collect();
+        let m = TrunkModel::new(&robot.trunk);
+        let frames: Vec<TrunkFrame> = ctx.iter().map(|c| TrunkFrame::new(&m, c, &g)).collect();
+        let x0 = TrunkState::new(0.1, -0.05, 0.3, 0.2);
+        let mut phi = Matrix4::identity();
+        let end = flow(&m, &frames, h, 0, n, x0, Some(&mut phi), None).unwrap();
+        assert_eq!(end, flow(&m, &frames, h, 0, n, x0, None, None).unwrap());
+        assert_eq!(
+            end,
+            integrate(&robot.trunk, &ctx, &g, h, 0, n, x0, None).unwrap()
+        );
+        let eps = 1e-6;
+        for c in 0..4 {
+            let at = |s: f64| {
+                let mut y = x0;
+                y[c] += s;
+                flow(&m, &frames, h, 0, n, y, None, None).unwrap()
+            };
+            let fd = (at(eps) - at(-eps)) / (2.0 * eps);
+            assert_relative_eq!(
+                fd,
+                phi.column(c).into_owned(),
+                epsilon = 1e-6,
+                max_relative = 1e-6
+            );
+        }
+    }
 }
