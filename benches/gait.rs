@@ -1,24 +1,70 @@
 //! Criterion benchmarks of the seed 000 gait: one full two-step cycle at 1 ms sampling (plan, IK, trunk BVP,
-//! torques), and the RNEA and mass matrix of one 6-DOF leg (compare with Pinocchio's `rnea`/`crba` on the
-//! exported URDF).
+//! torques); the plan and leg IK alone on the same half-sample grid (the part of stages 1–2 that the trunk
+//! solve does not touch); one evaluation of the trunk equation (3.5) with and without its state derivative
+//! (the right side of the RK4 flow and of its variational equation); and the RNEA and mass matrix of one 6-DOF
+//! leg (compare with Pinocchio's `rnea`/`crba` on the exported URDF).
 use biped_cosim::dynamics::{BaseMotion, Wrench};
-use biped_cosim::gait::{experiment, simulate, BipedRobot, GaitPlan, ZmpDesign};
+use biped_cosim::gait::trunk::{trunk_qdd, trunk_qdd_jacobian, TrunkContext};
+use biped_cosim::gait::{experiment, ik, simulate, BipedRobot, GaitPlan, Side, ZmpDesign};
 use criterion::{criterion_group, criterion_main, Criterion};
-use nalgebra::{SVector, Vector3};
+use nalgebra::{SVector, Vector2, Vector3};
 use std::hint::black_box;
 
 fn cycle(c: &mut Criterion) {
     let robot = BipedRobot::default_robot();
     let e = experiment(1).expect("Table 4");
     let mut g = c.benchmark_group("gait");
-    g.sample_size(10);
+    g.sample_size(20);
     g.bench_function("two_step_cycle_1ms_experiment1", |b| {
         b.iter(|| {
             let plan = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).expect("plan");
             black_box(simulate(&robot, plan, 1e-3).expect("simulate"))
         })
     });
+    let plan = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).expect("plan");
+    let n = (plan.duration() / 1e-3).round() as usize;
+    let h = plan.duration() / n as f64;
+    g.bench_function("plan_and_leg_ik_on_2n+1_points_experiment1", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for k in 0..=2 * n {
+                let t = 0.5 * h * k as f64;
+                let inst = plan.at(t);
+                let l = ik::leg_state(&robot.left, &inst.left, &inst.hip, Side::Left, t).unwrap();
+                let r =
+                    ik::leg_state(&robot.right, &inst.right, &inst.hip, Side::Right, t).unwrap();
+                acc += l.qdd[2] + r.qdd[2];
+            }
+            black_box(acc)
+        })
+    });
     g.finish();
+}
+
+fn trunk_equation(c: &mut Criterion) {
+    let robot = BipedRobot::default_robot();
+    let e = experiment(3).expect("Table 4");
+    let plan = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).expect("plan");
+    let inst = plan.at(0.37);
+    // a known wrench of the size of the robot's weight, off the ZMP
+    let ctx = TrunkContext {
+        t: inst.t,
+        hip: inst.hip,
+        known: Wrench {
+            force: Vector3::new(20.0, -10.0, 600.0),
+            moment: Vector3::new(-30.0, 150.0, 2.0),
+        },
+        mass: (60.0, Vector3::zeros()),
+        zmp: (inst.zmp.0.v, inst.zmp.1.v),
+    };
+    let g = Vector3::new(0.0, 0.0, -9.81);
+    let (q, qd) = (Vector2::new(0.2, -0.1), Vector2::new(0.5, 0.3));
+    c.bench_function("trunk_qdd", |b| {
+        b.iter(|| trunk_qdd(&robot.trunk, black_box(&ctx), &g, black_box(&q), &qd))
+    });
+    c.bench_function("trunk_qdd_jacobian", |b| {
+        b.iter(|| trunk_qdd_jacobian(&robot.trunk, black_box(&ctx), &g, black_box(&q), &qd))
+    });
 }
 
 fn leg(c: &mut Criterion) {
@@ -45,5 +91,5 @@ fn leg(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, cycle, leg);
+criterion_group!(benches, cycle, trunk_equation, leg);
 criterion_main!(benches);

@@ -260,7 +260,11 @@ fn accel(
     let c1 = p1 + r1 * m.com[0];
     let c2 = p2 + r2m * m.com[1];
     let rr = c2 - p1;
-    let i1 = r1 * m.inertia[0] * r1.transpose();
+    let i1 = if m.link1_massive {
+        r1 * m.inertia[0] * r1.transpose()
+    } else {
+        Matrix3::zeros()
+    };
     let i2 = r2m * m.inertia[1] * r2m.transpose();
     // velocities and the accelerations at q̈ = 0
     let w1 = f.w0 + qd1 * e3;
@@ -271,7 +275,7 @@ fn accel(
     let mut al2 = al1 + qd2 * w1z1;
     let mut ao1 = f.a0g + al1.cross(&p1) + w1.cross(&w1.cross(&p1));
     let mut ac2 = ao1 + al2.cross(&rr) + w2.cross(&w2.cross(&rr));
-    let (iw1, iw2) = (i1 * w1, i2 * w2);
+    let iw2 = i2 * w2;
     let arm2 = f.delta + c2;
     // moment about the ZMP at q̈ = 0, and the columns of K1 (joint-axis accelerations)
     let e3c2 = e3.cross(&c2);
@@ -284,7 +288,7 @@ fn accel(
     let mut ac1 = Vector3::zeros();
     if m.link1_massive {
         ac1 = f.a0g + al1.cross(&c1) + w1.cross(&w1.cross(&c1));
-        mom += arm1.cross(&(m.mass[0] * ac1)) + i1 * al1 + w1.cross(&iw1);
+        mom += arm1.cross(&(m.mass[0] * ac1)) + i1 * al1 + w1.cross(&(i1 * w1));
         col1 += arm1.cross(&(m.mass[0] * e3c1)) + i1 * e3;
     }
     let r0 = f.rk + f.horizontal(&mom);
@@ -351,7 +355,7 @@ fn accel(
             mass: m.mass[0],
             i: i1,
             w: w1,
-            iw: iw1,
+            iw: i1 * w1,
             ial: i1 * al1,
             al: al1,
         };
