@@ -314,6 +314,17 @@ fn host_rejects_unknown_and_mistyped_variables() {
     // Mismatched lengths are refused before the call.
     let e = inst.set_real(&[0, 1], &[1.0]).unwrap_err();
     assert!(matches!(e, HostError::Argument { .. }), "{e:?}");
+    // Debug logging switched on for one category reaches the host's log; an unknown category is an error.
+    let mut inst = fmu.instantiate("arm2", false).unwrap();
+    inst.set_debug_logging(true, &["logCalls"]).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    assert!(
+        inst.log().iter().any(|m| m.category == "logCalls"),
+        "{:?}",
+        inst.log()
+    );
+    let e = inst.set_debug_logging(true, &["logNothing"]).unwrap_err();
+    assert!(e.to_string().contains("logNothing"), "{e}");
 }
 
 #[test]

@@ -412,6 +412,8 @@ struct Api {
         c_int,
     ) -> Component,
     free_instance: unsafe extern "C" fn(Component),
+    get_version: unsafe extern "C" fn() -> *const c_char,
+    set_debug_logging: unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int,
     setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
     enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
     exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
@@ -452,6 +454,8 @@ impl Api {
         Ok(Api {
             instantiate: sym!(b"fmi2Instantiate\0"),
             free_instance: sym!(b"fmi2FreeInstance\0"),
+            get_version: sym!(b"fmi2GetVersion\0"),
+            set_debug_logging: sym!(b"fmi2SetDebugLogging\0"),
             setup_experiment: sym!(b"fmi2SetupExperiment\0"),
             enter_initialization_mode: sym!(b"fmi2EnterInitializationMode\0"),
             exit_initialization_mode: sym!(b"fmi2ExitInitializationMode\0"),
@@ -597,6 +601,14 @@ impl Fmu {
             });
         }
         let api = Api::load(&bin)?;
+        // SAFETY: fmi2GetVersion takes no argument and returns a static NUL-terminated string (FMI 2.0 §2.1.4).
+        let version = unsafe { text((api.get_version)()) };
+        if version != "2.0" {
+            return Err(HostError::Unsupported {
+                path: path.into(),
+                message: format!("the binary's fmi2GetVersion() is {version:?}"),
+            });
+        }
         let resources = dir.path().join("resources");
         let resource_uri = CString::new(file_uri(&resources)).map_err(|_| HostError::Invalid {
             path: path.into(),
@@ -771,6 +783,34 @@ impl Instance<'_> {
                 log: self.log(),
             }),
         }
+    }
+
+    /// `fmi2SetDebugLogging`: debug messages on or off, for `categories` (empty: all of them).
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<Status, HostError> {
+        let owned: Vec<CString> = categories
+            .iter()
+            .map(|c| {
+                CString::new(*c).map_err(|_| HostError::Argument {
+                    function: "fmi2SetDebugLogging",
+                    message: format!("category {c:?} contains NUL"),
+                })
+            })
+            .collect::<Result<_, _>>()?;
+        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: `ptrs` holds `ptrs.len()` NUL-terminated strings that outlive the call; the component is live.
+        let s = unsafe {
+            (self.fmu.api.set_debug_logging)(
+                self.component,
+                c_int::from(logging_on),
+                ptrs.len(),
+                ptrs.as_ptr(),
+            )
+        };
+        self.check("fmi2SetDebugLogging", s)
     }
 
     /// `fmi2SetupExperiment`.
