@@ -243,6 +243,63 @@ def write_csv(path: pathlib.Path, rows: list[dict]) -> None:
     os.replace(tmp, path)
 
 
+def svg(rows: list[dict]) -> str:
+    """Two panels against payload, one line per (step length, trunk mass, trunk CoM): min ZMP margin (mm) and
+    peak arm motor-torque ratio. Plain SVG (no plotting dependency); failed cases are left out."""
+    ok = [r for r in rows if r["status"] == "ok"]
+    groups = {}
+    for r in ok:
+        groups.setdefault((r["step_length_m"], r["trunk_mass_kg"], r["trunk_com_distance_m"]), []).append(r)
+    colors = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442"]
+    w, h, ml, mr, mt, mb = 460, 320, 70, 15, 35, 50
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{2 * w}" height="{h + 22 * ((len(groups) + 1) // 2) + 10}" '
+           f'font-family="sans-serif" font-size="12"><rect width="100%" height="100%" fill="white"/>']
+    panels = [("min ZMP margin (mm)", lambda r: 1e3 * r["min_zmp_margin_m"], 0.0),
+              ("peak arm motor torque / rating (-)", lambda r: r["peak_arm_torque_ratio"], 1.0)]
+    xs = [r["payload_kg"] for r in ok] or [0.0, 1.0]
+    x0, x1 = min(xs), max(xs) if max(xs) > min(xs) else min(xs) + 1
+    for p_i, (label, f, ref) in enumerate(panels):
+        ys = [f(r) for r in ok] + [ref]
+        y0, y1 = min(ys), max(ys)
+        pad = 0.08 * (y1 - y0 or 1.0)
+        y0, y1 = y0 - pad, y1 + pad
+        ox = p_i * w
+        X = lambda x: ox + ml + (x - x0) / (x1 - x0) * (w - ml - mr)
+        Y = lambda y: mt + (y1 - y) / (y1 - y0) * (h - mt - mb)
+        out.append(f'<text x="{ox + w / 2}" y="20" text-anchor="middle" font-size="13">{label} vs payload</text>')
+        out.append(f'<rect x="{ox + ml}" y="{mt}" width="{w - ml - mr}" height="{h - mt - mb}" fill="none" '
+                   f'stroke="#444"/>')
+        for k in range(5):
+            yv = y0 + (y1 - y0) * k / 4
+            out.append(f'<text x="{ox + ml - 5}" y="{Y(yv) + 4:.1f}" text-anchor="end">{yv:.3g}</text>')
+            xv = x0 + (x1 - x0) * k / 4
+            out.append(f'<text x="{X(xv):.1f}" y="{h - mb + 16}" text-anchor="middle">{xv:.3g}</text>')
+        out.append(f'<line x1="{X(x0):.1f}" x2="{X(x1):.1f}" y1="{Y(ref):.1f}" y2="{Y(ref):.1f}" stroke="#999" '
+                   f'stroke-dasharray="4,3"/>')
+        out.append(f'<text x="{ox + w / 2}" y="{h - 12}" text-anchor="middle">payload (kg)</text>')
+        for g_i, (key, rs) in enumerate(sorted(groups.items())):
+            rs = sorted(rs, key=lambda r: r["payload_kg"])
+            c = colors[g_i % len(colors)]
+            pts = " ".join(f"{X(r['payload_kg']):.1f},{Y(f(r)):.1f}" for r in rs)
+            out.append(f'<polyline points="{pts}" fill="none" stroke="{c}" stroke-width="1.8"/>')
+            out += [f'<circle cx="{X(r["payload_kg"]):.1f}" cy="{Y(f(r)):.1f}" r="3" fill="{c}"/>' for r in rs]
+    for g_i, key in enumerate(sorted(groups)):
+        c = colors[g_i % len(colors)]
+        lx, ly = 20 + (g_i % 2) * w, h + 10 + 22 * (g_i // 2)
+        out.append(f'<line x1="{lx}" x2="{lx + 25}" y1="{ly}" y2="{ly}" stroke="{c}" stroke-width="2"/>')
+        out.append(f'<text x="{lx + 32}" y="{ly + 4}">S_x {key[0]} m, trunk {key[1]} kg, CoM {key[2]} m</text>')
+    out.append("</svg>")
+    return "\n".join(out) + "\n"
+
+
+def write_text(path: pathlib.Path, text: str) -> None:
+    """Writes `text` atomically (temporary file in the same directory, then rename)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
 def _floats(text: str, what: str) -> list[float]:
     try:
         values = [float(x) for x in text.split(",") if x.strip()]
@@ -273,7 +330,8 @@ def main(argv=None) -> int:
     p.add_argument("--scheduler", default=None,
                    help="address of a running Dask scheduler (tcp://host:8786); default: a LocalCluster")
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
-    p.add_argument("--out", type=pathlib.Path, default=pathlib.Path("sweep.csv"), help="output CSV")
+    p.add_argument("--out", type=pathlib.Path, default=pathlib.Path("sweep.csv"),
+                   help="output CSV; the plot goes beside it with the suffix .svg")
     a = p.parse_args(argv)
     if a.n_steps < 1 or a.workers < 1 or not (a.interval > 0):
         p.error(f"--n-steps {a.n_steps} and --workers {a.workers} must be >= 1, --interval {a.interval} > 0")
@@ -311,8 +369,10 @@ def main(argv=None) -> int:
         if cluster is not None:
             cluster.close()
     write_csv(a.out, rows)
+    plot = a.out.with_suffix(".svg")
+    write_text(plot, svg(rows))
     failed = sum(r["status"] != "ok" for r in rows)
-    print(f"sweep: wrote {a.out} ({len(rows)} rows, {failed} failed) in {time.perf_counter() - t0:.1f} s",
+    print(f"sweep: wrote {a.out} ({len(rows)} rows, {failed} failed) and {plot} in {time.perf_counter() - t0:.1f} s",
           file=sys.stderr)
     return 1 if failed == len(rows) else 0
 

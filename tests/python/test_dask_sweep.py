@@ -79,6 +79,8 @@ def test_script_writes_the_csv_and_rejects_bad_input(fmus, tmp_path):
     assert "on 1 workers (LocalCluster)" in r.stderr and "[1/1] case 0" in r.stderr
     rows = list(csv.DictReader(open(out)))
     assert list(rows[0]) == sweep.COLUMNS and len(rows) == 1 and rows[0]["status"] == "ok"
+    plot = out.with_suffix(".svg").read_text()
+    assert plot.startswith("<svg") and "min ZMP margin (mm)" in plot and "<polyline" in plot
     # ... and a running cluster, reached by its scheduler's address (here on the loopback interface), that has
     # neither the FMUs nor sweep.py: both are shipped by the client.
     from distributed import LocalCluster
