@@ -221,8 +221,9 @@ md += ["## The walking system as SSP: BipedGait + two KubirArm carrying 10 kg, i
        "(`biped-cosim cosim system`), once with the payload (5 kg per arm, compensated by the trunk plan) and "
        "once without. No figure of the seeds exists for the coupled system; the two masters are compared "
        "against each other and a ten times finer step in `tests/python/test_ssp_masters.py`.", "",
-       "| run | master | min ZMP margin, payload (mm) | min ZMP margin, none (mm) | max leg torque, payload (N·m) | "
-       "max trunk torque, payload (N·m) | max arm motor torque / rating (left, right) | wall time (s) |",
+       "| run | master | min ZMP margin during the walk, payload / none (mm) | min ZMP margin overall, payload / none (mm) | "
+       "max leg torque, payload (N·m) | max trunk torque, payload (N·m) | max arm motor torque / rating (left, right) | "
+       "wall time (s) |",
        "|---|---|---|---|---|---|---|---|"]
 for d in sorted((out / "cosim_system").glob("experiment*")):
     s = json.loads((d / "summary.json").read_text())
@@ -230,7 +231,8 @@ for d in sorted((out / "cosim_system").glob("experiment*")):
     legs = max(v["payload"] for k, v in tau.items() if k[0] in "LR")
     trunk = max(tau["T1"]["payload"], tau["T2"]["payload"])
     ratio = s["arm_torque_ratio_max"]
-    md.append(f"| {d.name} | {s['master']} | {1e3 * s['zmp_margin_min_m']['payload']:.1f} | "
+    md.append(f"| {d.name} | {s['master']} | {1e3 * s['zmp_margin_min_walk_m']['payload']:.1f} / "
+              f"{1e3 * s['zmp_margin_min_walk_m']['no_payload']:.1f} | {1e3 * s['zmp_margin_min_m']['payload']:.1f} / "
               f"{1e3 * s['zmp_margin_min_m']['no_payload']:.1f} | {legs:.1f} | {trunk:.1f} | "
               f"{max(ratio['left']):.3f}, {max(ratio['right']):.3f} | "
               f"{s['wall_time_s']['payload']:.1f} + {s['wall_time_s']['no_payload']:.1f} |")
@@ -238,7 +240,18 @@ for d in sorted((out / "cosim_system").glob("experiment*")):
     r = d.relative_to(out)
     md += ["", f"{d.name}: ![ZMP margin]({r}/zmp_margin.svg) ![legs]({r}/leg_torques.svg) "
                f"![trunk]({r}/trunk_torques.svg) ![arm torque ratio]({r}/arm_torque_ratio.svg)"]
-md += [""]
+runs = [json.loads((d / "summary.json").read_text()) for d in sorted((out / "cosim_system").glob("experiment*"))]
+if runs:
+    stand = min(min(r["zmp_margin_min_standing_after_m"].values()) for r in runs)
+    walk = min(r["zmp_margin_min_walk_m"]["payload"] for r in runs)
+    walk0 = min(r["zmp_margin_min_walk_m"]["no_payload"] for r in runs)
+    md += ["", "The trunk plan balances both arms and the payload as a static load at their centre of mass in the "
+           "arms' start posture (`payload_expected`, `payload_offset`). Standing after the walk the smallest ZMP "
+           f"margin of all runs is {1e3 * stand:.1f} mm; during the walk it is {1e3 * walk:.1f} mm with the payload "
+           f"and {1e3 * walk0:.1f} mm without (< 0: the ZMP leaves the support polygon): the arms' dynamic "
+           "reaction (servo-compliant joints, the payload at the gripper 0.76 m out) is not in the plan. The "
+           "overall minimum includes the first step, in which the arms, released at rest with zero servo error, "
+           "catch their load.", ""]
 # --- end: walking system as SSP ---
 fmus = sorted((out / "fmus").rglob("*.fmu"))
 md += ["## FMUs", "", "Packaged by `biped-cosim fmu`; `fmpy validate` passes on each (test command).", ""]

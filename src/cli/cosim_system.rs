@@ -388,6 +388,22 @@ pub fn run(a: Args) -> CliResult {
             ratio.with(Series::new("rating", vec![(t[0], 1.0), (t[t.len() - 1], 1.0)], 6).dashed());
         write("arm_torque_ratio.svg", ratio.to_svg(900.0, 420.0))?;
 
+        // The walk proper: between the standing phases (the arms catch their load while standing).
+        let t_stand = spec_with.value(ssp::GAIT, "T_stand").unwrap_or(0.0);
+        let walk = |y: &[f64]| -> f64 {
+            t.iter()
+                .zip(y)
+                .filter(|(ti, _)| {
+                    **ti >= t_stand - 1e-9 && **ti <= spec_with.stop_time - t_stand + 1e-9
+                })
+                .fold(f64::INFINITY, |m, (_, v)| m.min(*v))
+        };
+        let after = |y: &[f64]| -> f64 {
+            t.iter()
+                .zip(y)
+                .filter(|(ti, _)| **ti > spec_with.stop_time - t_stand + 1e-9)
+                .fold(f64::INFINITY, |m, (_, v)| m.min(*v))
+        };
         let mut tau_max = serde_json::Map::new();
         for j in LEG_JOINTS.iter().chain(TRUNK_JOINTS.iter()) {
             tau_max.insert(
@@ -418,6 +434,9 @@ pub fn run(a: Args) -> CliResult {
             "stop_time_s": spec_with.stop_time,
             "samples": t.len(),
             "zmp_margin_min_m": {"payload": min_of(&mw), "no_payload": min_of(&mn)},
+            "zmp_margin_min_walk_m": {"payload": walk(&mw), "no_payload": walk(&mn)},
+            "zmp_margin_min_standing_after_m": {"payload": after(&mw), "no_payload": after(&mn)},
+            "walk_s": [t_stand, spec_with.stop_time - t_stand],
             "tau_max_abs_Nm": tau_max,
             "arm_torque_ratio_max": ratio_max,
             "wall_time_s": {"payload": wall_with, "no_payload": wall_without},
@@ -427,11 +446,13 @@ pub fn run(a: Args) -> CliResult {
             serde_json::to_string_pretty(&summary)? + "\n",
         )?;
         println!(
-            "cosim system: ZMP margin min {:.1} mm with {} kg, {:.1} mm without; largest arm torque ratio {:.3} \
-             (left) / {:.3} (right); {} run {:.1} s + {:.1} s wall",
+            "cosim system: ZMP margin min {:.1} mm with {} kg, {:.1} mm without (during the walk: {:.1} / {:.1} mm); \
+             largest arm torque ratio {:.3} (left) / {:.3} (right); {} run {:.1} s + {:.1} s wall",
             min_of(&mw) * 1e3,
             with.payload,
             min_of(&mn) * 1e3,
+            walk(&mw) * 1e3,
+            walk(&mn) * 1e3,
             summary["arm_torque_ratio_max"]["left"]
                 .as_array()
                 .map(|v| v.iter().filter_map(|x| x.as_f64()).fold(0.0, f64::max))

@@ -745,6 +745,22 @@ pub fn fmu_path(kind: ModelKind) -> String {
 }
 
 impl SystemSpec {
+    /// The value a component's ParameterSet gives `name`, else the FMU's start value.
+    pub fn value(&self, component: &str, name: &str) -> Option<f64> {
+        let c = self.components.iter().find(|c| c.name == component)?;
+        c.parameters
+            .iter()
+            .find(|p| p.0 == name)
+            .map(|p| p.1.as_f64())
+            .or_else(|| {
+                c.info
+                    .variables
+                    .iter()
+                    .find(|v| v.name == name)
+                    .and_then(|v| v.start)
+            })
+    }
+
     /// `SystemStructure.ssd`.
     pub fn ssd(&self, version: FmiVersion) -> Result<String, CosimError> {
         let mut used: Vec<&str> = Vec::new();
