@@ -295,3 +295,16 @@ def test_cosim_system_cli_refuses_libcosim_with_fmi3(cli, tmp_path):
                         "3"], capture_output=True, text=True, env=env, timeout=60)
     assert r.returncode == 1 and "FMI 2 FMUs only" in r.stderr, r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_cosim_system_cli_reports_a_missing_master(cli, tmp_path):
+    # a Python without site-packages stands for one where the masters are not installed
+    py = tmp_path / "python-without-masters"
+    py.write_text(f"#!/bin/sh\nexec {sys.executable} -S \"$@\"\n")
+    py.chmod(0o755)
+    env = dict(os.environ, BIPED_COSIM_PYTHON=str(py))
+    r = subprocess.run([str(cli), "cosim", "system", "--out", str(tmp_path / "o"), "--n-steps", "1"],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 1, r.stderr
+    assert "master ecospy is not installed" in r.stderr and "pip install ecospy==0.7.2" in r.stderr, r.stderr
+    assert not list((tmp_path / "o").glob("*")), "nothing may be written when the master is missing"
