@@ -203,11 +203,19 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     }
     let h = duration / n as f64;
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
-    // stages 1–2 on the half-sample grid: the trunk needs only the context of each point; stage 4 evaluates
-    // the samples' leg motions again instead of keeping them (6 kB each: 7 MB for one 1.2 s cycle at 1 ms)
+    // stages 1–2 on the half-sample grid: the trunk needs the context of every point, stage 4 the leg motions
+    // of the samples (6 kB each); those are kept up to KEEP_SAMPLES (60 MB) and evaluated again beyond, where
+    // memory matters more than the third more time it costs
+    const KEEP_SAMPLES: usize = 10_000;
+    let keep = n < KEEP_SAMPLES;
     let mut ctx: Vec<TrunkContext> = Vec::with_capacity(2 * n + 1);
+    let mut grid = Vec::with_capacity(if keep { n + 1 } else { 0 });
     for k in 0..=2 * n {
-        ctx.push(known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?.ctx);
+        let known = known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?;
+        ctx.push(known.ctx);
+        if keep && k % 2 == 0 {
+            grid.push(known);
+        }
     }
     // stage 3
     // shooting segments: every walking segment, split to at most SHOOTING_SPAN so that the unstable trunk
@@ -232,9 +240,14 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     let sol = solve_trunk(robot, &ctx, &gravity, h, &seg_starts, n, boundary)?;
     // stage 4
     let mut samples = Vec::with_capacity(n + 1);
-    for i in 0..=n {
-        let k = &known_at(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
-        let x = sol.states[i];
+    for (i, x) in sol.states.iter().enumerate() {
+        let again;
+        let k = if keep {
+            &grid[i]
+        } else {
+            again = known_at(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
+            &again
+        };
         let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
         for a in qt.iter() {
             if a.abs() > TRUNK_LIMIT {

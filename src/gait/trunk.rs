@@ -897,6 +897,43 @@ mod tests {
     }
 
     #[test]
+    fn trunk_solution_converges_at_fourth_order_under_refinement() {
+        use crate::gait::{experiment, simulate, GaitPlan, ZmpDesign};
+        let robot = BipedRobot::default_robot();
+        let e = experiment(3).unwrap();
+        let run = |dt: f64| {
+            let plan = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).unwrap();
+            simulate(&robot, plan, dt).unwrap()
+        };
+        // dt = 1e-4 gives 12,000 samples: simulate then re-evaluates the legs in stage 4 instead of keeping them
+        let fine = run(1e-4);
+        let mut errors = Vec::new();
+        for (dt, stride) in [(4e-3, 40), (2e-3, 20)] {
+            let r = run(dt);
+            let err = r
+                .samples
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    let f = &fine.samples[i * stride];
+                    assert!((f.t - s.t).abs() < 1e-12);
+                    (s.q[12] - f.q[12]).abs().max((s.q[13] - f.q[13]).abs())
+                })
+                .fold(0.0, f64::max);
+            errors.push(err);
+        }
+        let rate = (errors[0] / errors[1]).log2();
+        println!(
+            "trunk angle errors {:.2e} and {:.2e} rad, observed order {rate:.2}",
+            errors[0], errors[1]
+        );
+        assert!(
+            rate > 3.5 && rate < 4.5,
+            "order {rate:.2} (errors {errors:?})"
+        );
+    }
+
+    #[test]
     fn rk4_flow_derivative_equals_central_differences_of_the_flow() {
         let robot = BipedRobot::default_robot();
         let g = Vector3::new(0.0, 0.0, -9.81);
