@@ -17,7 +17,12 @@
 //! the cycle's displacement (the planar forward, lateral and turn of the footprints over one cycle). That is exact
 //! because gravity is normal to the ground whenever a periodic gait turns (a turning gait on a slope is refused by
 //! [`GaitPlan::cyclic`]); on a slope the displacement is a pure translation along it. A walk from standing to
-//! standing holds its last pose, at rest, after its end.
+//! standing holds its last pose, at rest, after its end: the rest-to-rest trunk solution ends with zero rates
+//! but not with zero accelerations (the trunk equation is unstable, so only the rates can be prescribed at both
+//! ends), and the acceleration (3.5) still asks for there drops to zero, so trunk torques and shoulder
+//! accelerations step once at the end. The step shrinks as the final standing phase grows (the deviation from
+//! static balance decays along it); e.g. experiment 1, 4 steps, 28 kg expected at 0.46 m: T1 torque 72 → 84 N·m
+//! with 0.5 s of standing, 53 → 56 N·m with 2 s.
 
 use super::error::Result;
 use super::plan::{Boundary, FrameState, GaitPlan};
