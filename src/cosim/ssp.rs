@@ -7,7 +7,7 @@
 //!   `left` and `right` (both `resources/KubirArm.fmu`); every component lists all inputs, outputs and
 //!   parameters of its FMU as connectors (names, kinds, types and units from the one declaration of
 //!   [`super::vars`]); the component-to-component connections (gait shoulder motion → arm base motion, arm
-//!   shoulder wrench → gait wrench input, both frames aligned with the trunk frame TB, so no transformation);
+//!   shoulder wrench → gait wrench input, both in the gait's shoulder frame = the arm's base frame, so no transformation);
 //!   the units used; `DefaultExperiment` with the walk's duration and, as an OSP annotation, the fixed step
 //!   that libcosim reads;
 //! - `resources/{gait,left,right}.ssv`: the parameter values, one ParameterSet (one name, e.g.
