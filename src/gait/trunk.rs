@@ -200,9 +200,7 @@ impl TrunkFrame {
     }
 }
 
-/// Change of one body's moment about the ZMP, $(\Delta+c)\times m\,a_c + I\alpha + \omega\times I\omega$, under a
-/// change of the state: `dc`, `dac` of its centre of mass and its acceleration, `s` the small rotation of its
-/// axes (per unit change), `dal`, `dw` of its angular acceleration and velocity.
+/// One trunk body at the solution of (3.5), vectors in the axes of {T0}.
 struct BodyState {
     /// Centre of mass relative to {T0} (m).
     c: Vector3<f64>,
@@ -218,6 +216,10 @@ struct BodyState {
 }
 
 impl BodyState {
+    /// Change of the body's moment about the ZMP, $(\Delta+c)\times m\,a_c + I\alpha + \omega\times I\omega$,
+    /// per unit change of one state component: `dc`, `dac` of its centre of mass and of that point's
+    /// acceleration, `s` the rotation of its axes (`None`: they do not turn), `dal`, `dw` of its angular
+    /// acceleration and velocity.
     #[inline]
     #[allow(clippy::too_many_arguments)]
     fn moment_change(
