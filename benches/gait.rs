@@ -91,5 +91,25 @@ fn leg(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, cycle, trunk_equation, leg);
+/// One evaluation of a solved walk at a new time with shoulder loads (what a BipedGait doStep computes).
+fn solved_walk_evaluation(c: &mut Criterion) {
+    use biped_cosim::gait::eval::{ShoulderLoad, SolvedGait};
+    let robot = BipedRobot::default_robot();
+    let e = experiment(1).unwrap();
+    let plan = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).unwrap();
+    let sg = SolvedGait::solve(&robot, plan, 1e-3, 10.0, Vector3::zeros()).unwrap();
+    let load = [ShoulderLoad {
+        force: Vector3::new(0.0, 0.0, -50.0),
+        moment: Vector3::new(0.0, 14.0, 0.0),
+    }; 2];
+    let mut t = 0.0;
+    c.bench_function("solved_walk_at", |b| {
+        b.iter(|| {
+            t += 1e-3;
+            black_box(sg.at(t, &load).unwrap().sample.tau[4])
+        })
+    });
+}
+
+criterion_group!(benches, cycle, trunk_equation, leg, solved_walk_evaluation);
 criterion_main!(benches);

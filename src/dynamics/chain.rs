@@ -142,6 +142,19 @@ impl<const N: usize> ChainDynamics<N> {
         base: &BaseMotion,
     ) -> ChainMotion<N> {
         let frames = self.chain.forward_from(base_pose, q);
+        self.motion_with_frames(base_pose, frames, qd, qdd, base)
+    }
+
+    /// [`ChainMotion`] from frames already computed by [`Chain::forward_from`] for `base_pose` (saves the joint
+    /// transforms when several motions of the same configuration are needed).
+    pub fn motion_with_frames(
+        &self,
+        base_pose: &Pose,
+        frames: [Pose; N],
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        base: &BaseMotion,
+    ) -> ChainMotion<N> {
         let base_m = body_motion(
             &self.base_body,
             base_pose,

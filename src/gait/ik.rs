@@ -122,13 +122,14 @@ pub fn leg_state(
         l6.w.z - l0.w.z,
     );
     let qd = lu.solve(&rhs_v).expect("non-singular leg Jacobian");
-    let m0 = d.motion_from(&l0.pose, &q, &qd, &SVector::zeros(), &base);
+    // one set of joint transforms serves the Jacobian and both forward passes
+    let m0 = d.motion_with_frames(&l0.pose, frames, &qd, &SVector::zeros(), &base);
     let b6 = &m0.links[5];
     let da = l6.a - b6.a_origin;
     let ddw = l6.dw - b6.dw;
     let qdd = lu
         .solve(&Vector6::new(da.x, da.y, da.z, ddw.x, ddw.y, ddw.z))
         .expect("non-singular leg Jacobian");
-    let motion = d.motion_from(&l0.pose, &q, &qd, &qdd, &base);
+    let motion = d.motion_with_frames(&l0.pose, frames, &qd, &qdd, &base);
     Ok(LegState { q, qd, qdd, motion })
 }
