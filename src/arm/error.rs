@@ -93,6 +93,10 @@ pub enum ArmError {
     #[error("fit {what}: {reason}")]
     Fit { what: &'static str, reason: String },
 
+    /// The time integration cannot meet its tolerances even at its smallest internal step.
+    #[error("arm integration failed at t = {t} s with internal step {h:.3e} s: {reason}")]
+    StepFailed { t: f64, h: f64, reason: String },
+
     /// File-system error with the path.
     #[error("{path}: {source}")]
     Io {

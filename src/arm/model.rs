@@ -2,7 +2,7 @@
 //! ball-screw drives and servo data; forward kinematics, Jacobians of every centre of mass and of the gripper.
 
 use super::error::{finite, ArmError, ArmResult};
-use super::params::ArmParams;
+use super::params::{ArmParams, IntegratorKind};
 use super::slider_crank::{ForceMapping, JointStroke, ScrewJoint, SliderCrank};
 use crate::dynamics::{BaseMotion, Body, ChainDynamics, Wrench};
 use crate::kinematics::{Chain, DhParam, Pose};
@@ -118,8 +118,25 @@ pub struct ArmModel {
     pub encoder_counts_per_rev: f64,
     /// Posture of the ch. 5 load test (rad).
     pub test_posture: Vector5,
-    /// Integration sub-step of the servo simulation (s).
-    pub substep: f64,
+    /// Integration of the servo simulation ([`crate::arm::sim`]).
+    pub integration: Integration,
+}
+
+/// Integration of the servo-driven arm: method, step cap and local error tolerances.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Integration {
+    /// Method.
+    pub method: IntegratorKind,
+    /// Largest internal step (s): step cap of [`IntegratorKind::Ros34pw2`], fixed sub-step of
+    /// [`IntegratorKind::Rk4`].
+    pub max_step: f64,
+    /// Local error tolerance per internal step on the joint angles (rad).
+    pub tol_q: f64,
+    /// Local error tolerance per internal step on the joint rates (rad/s).
+    pub tol_qd: f64,
+    /// Joint-angle distance (rad) from the linearisation point that triggers a new linearisation
+    /// ([`IntegratorKind::Etd2`]).
+    pub relinearize_q: f64,
 }
 
 fn positive(name: &str, v: f64) -> ArmResult<f64> {
@@ -263,7 +280,8 @@ impl ArmModel {
                     &format!("screw[{k}].rated_torque_nmm"),
                     s.rated_torque_nmm,
                 )? * 1e-3,
-                servo_gain: non_negative(
+                // a position loop needs a gain (the exponential integrator divides by the loop stiffness)
+                servo_gain: positive(
                     &format!("screw[{k}].servo_gain_nmm_per_count"),
                     s.servo_gain_nmm_per_count,
                 )? * 1e-3,
@@ -285,7 +303,7 @@ impl ArmModel {
             }
             direct.push(DirectDrive {
                 index: want - 1,
-                stiffness: non_negative(&format!("direct[{k}].stiffness"), d.stiffness)?,
+                stiffness: positive(&format!("direct[{k}].stiffness"), d.stiffness)?,
                 damping: non_negative(&format!("direct[{k}].damping"), d.damping)?,
                 rated_torque: positive(&format!("direct[{k}].rated_torque"), d.rated_torque)?,
             });
@@ -307,12 +325,18 @@ impl ArmModel {
             screws: [screws[0], screws[1], screws[2]],
             direct: [direct[0], direct[1]],
             force_mapping: p.force_mapping,
-            encoder_counts_per_rev: non_negative(
+            encoder_counts_per_rev: positive(
                 "servo.encoder_counts_per_rev",
                 p.servo.encoder_counts_per_rev,
             )?,
             test_posture,
-            substep: positive("servo.substep", p.servo.substep)?,
+            integration: Integration {
+                method: p.servo.integrator,
+                max_step: positive("servo.max_step", p.servo.max_step)?,
+                tol_q: positive("servo.tol_q", p.servo.tol_q)?,
+                tol_qd: positive("servo.tol_qd", p.servo.tol_qd)?,
+                relinearize_q: positive("servo.relinearize_q", p.servo.relinearize_q)?,
+            },
         })
     }
 

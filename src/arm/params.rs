@@ -117,6 +117,31 @@ pub struct ServoParams {
     pub encoder_counts_per_rev: f64,
     /// Posture of the load test of seed 001 ch. 5 (deg), used by the servo identification.
     pub test_posture_deg: [f64; 5],
-    /// Integration sub-step of the servo-driven simulation (s).
-    pub substep: f64,
+    /// Integration method of the servo-driven simulation ([`crate::arm::sim`]).
+    pub integrator: IntegratorKind,
+    /// Largest internal step (s): the step cap of `ros34pw2`, the fixed sub-step of `rk4`.
+    pub max_step: f64,
+    /// Local error tolerance per internal step on the joint angles (rad), `ros34pw2` only.
+    pub tol_q: f64,
+    /// Local error tolerance per internal step on the joint rates (rad/s), `ros34pw2` only.
+    pub tol_qd: f64,
+    /// `etd2`: joint-angle distance (rad, max norm) from the linearisation point beyond which the servo part is
+    /// linearised again.
+    pub relinearize_q: f64,
+}
+
+/// Integration method of the servo-driven arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorKind {
+    /// L-stable Rosenbrock-W method of order 3 with an embedded order-2 error estimate (Rang & Angermann 2005,
+    /// ROS34PW2), the servo stiffness and damping treated linearly implicitly, adaptive steps up to `max_step`.
+    Ros34pw2,
+    /// Classical explicit Runge–Kutta of order 4 at the fixed sub-step `max_step` (the accurate reference at a
+    /// tiny step; needs `max_step` ≤ 1e-4 s for the identified servo loops).
+    Rk4,
+    /// Exponential integrator of order 2 (ETD2RK, Cox & Matthews 2002) at the fixed step
+    /// `dt / ceil(dt / max_step)`: the linearised servo part (drive stiffness and damping with the mass matrix
+    /// of a reference posture) solved exactly through `exp(hA)`, the remaining terms explicitly.
+    Etd2,
 }

@@ -1,8 +1,9 @@
 //! KubirArm: one KUBIR-2 arm of seed 001 as a co-simulation unit (instantiate twice for two arms).
 //!
 //! The adapter wraps the servo-driven arm of [`crate::arm::sim::ArmSim`] (position loops through motor,
-//! reduction, ball screw and slider-crank; rigid-body dynamics on a moving base with RK4 sub-steps of
-//! `servo.substep` inside each communication step; shoulder reaction wrench by Newton–Euler). The robot data is
+//! reduction, ball screw and slider-crank; rigid-body dynamics on a moving base, integrated inside each
+//! communication step by the method of `servo.integrator`, by default the exponential ETD2 with one internal
+//! step per 1 ms; shoulder reaction wrench by Newton–Euler). The robot data is
 //! the repository's `data/kubir2.toml`, shipped as `resources/kubir2.toml` (edit it there to change the arm
 //! without rebuilding).
 //!
@@ -15,7 +16,7 @@ use super::error::CosimError;
 use super::model::{CosimModel, StepOutcome, Values};
 use super::state::{fnv1a, StateReader, StateWriter};
 use super::vars::{Declare, DefaultExperiment, ModelInfo};
-use crate::arm::sim::{ArmInputs, ArmOutputs, ArmSim};
+use crate::arm::sim::{ArmInputs, ArmOutputs, ArmSim, LinearizationPoint};
 use crate::arm::{io as arm_io, ArmModel, Vector5};
 use crate::dynamics::BaseMotion;
 use nalgebra::Vector3;
@@ -33,6 +34,8 @@ const XYZ: [&str; 3] = ["x", "y", "z"];
 const Q_START: [f64; N] = [0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0];
 /// The structural model the compliance is computed from (shipped only through its result).
 pub const STRUCTURE_DATA: &str = include_str!("../../data/kubir2_structure.toml");
+/// Layout of the arm's part of a saved FMU state (2: with the integrator's linearisation point).
+const ARM_STATE_LAYOUT: u32 = 2;
 /// Name of the compliance file in `resources/`.
 pub const COMPLIANCE_FILE: &str = "kubir2_compliance.toml";
 
@@ -482,6 +485,7 @@ impl CosimModel for KubirArm {
             .as_mut()
             .expect("do_step after initialize (the FMI state machine guarantees it)");
         let (t_saved, q, qd) = sim.state();
+        let lin_saved = sim.linearization_point();
         match sim.step(h, &inp) {
             Ok(o) => {
                 self.write_outputs(&o, &inp);
@@ -491,6 +495,8 @@ impl CosimModel for KubirArm {
                 // Back to the start of the step: nothing of it is kept.
                 sim.set_state(t_saved, q, qd)
                     .expect("the saved state was valid");
+                sim.set_linearization_point(lin_saved)
+                    .expect("the saved linearisation was valid");
                 Err(CosimError::StepFailed {
                     t,
                     h,
@@ -500,15 +506,27 @@ impl CosimModel for KubirArm {
             }
         }
     }
+    // Layout: has-sim flag; then t, q, q̇, and the integrator's linearisation point (flag; q, h, payload), which
+    // the exponential integrator's next steps depend on (`ARM_STATE_LAYOUT` tags this layout).
     fn save_internal(&self, w: &mut StateWriter) {
         match &self.sim {
             None => w.bool(false),
             Some(sim) => {
                 let (t, q, qd) = sim.state();
                 w.bool(true);
+                w.u32(ARM_STATE_LAYOUT);
                 w.f64(t);
                 w.f64s(q.as_slice());
                 w.f64s(qd.as_slice());
+                match sim.linearization_point() {
+                    None => w.bool(false),
+                    Some(p) => {
+                        w.bool(true);
+                        w.f64s(p.q.as_slice());
+                        w.f64(p.h);
+                        w.f64(p.payload);
+                    }
+                }
             }
         }
     }
@@ -517,15 +535,30 @@ impl CosimModel for KubirArm {
             self.sim = None;
             return Ok(());
         }
+        let layout = r.u32()?;
+        if layout != ARM_STATE_LAYOUT {
+            return Err(CosimError::BadState(format!(
+                "KubirArm state layout {layout}, this build reads layout {ARM_STATE_LAYOUT}"
+            )));
+        }
         let t = r.f64()?;
         let q = Vector5::from_vec(r.f64s(N)?);
         let qd = Vector5::from_vec(r.f64s(N)?);
+        let lin = if r.bool()? {
+            let q = Vector5::from_vec(r.f64s(N)?);
+            let h = r.f64()?;
+            let payload = r.f64()?;
+            Some(LinearizationPoint { q, h, payload })
+        } else {
+            None
+        };
         let mut sim = match self.sim.take() {
             Some(s) => s,
             None => ArmSim::new(self.model.clone(), q)
                 .map_err(|e| CosimError::BadState(e.to_string()))?,
         };
         sim.set_state(t, q, qd)
+            .and_then(|_| sim.set_linearization_point(lin))
             .map_err(|e| CosimError::BadState(e.to_string()))?;
         self.sim = Some(sim);
         Ok(())

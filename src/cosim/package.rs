@@ -160,8 +160,10 @@ folded in for an arm that applies |g| along its own &minus;z), &omega;, &alpha;.
 e = (d<sub>set</sub> &minus; d) A N / l<sub>b</sub> counts; motor torque &tau;<sub>m</sub> = k<sub>p</sub> e &minus;
 b<sub>m</sub> &omega;<sub>m</sub>; screw force F = 2&pi; &eta; A &tau;<sub>m</sub> / l<sub>b</sub> (eq. 4.5);
 joint torque &tau; = F &part;d/&part;q. Joints 1 and 5: joint-space PD.</li>
-<li>Rigid-body dynamics on the moving shoulder (base acceleration, angular velocity and acceleration), RK4
-sub-steps of <code>servo.substep</code>; shoulder reaction wrench by Newton&ndash;Euler.</li>
+<li>Rigid-body dynamics on the moving shoulder (base acceleration, angular velocity and acceleration),
+integrated by the method of <code>servo.integrator</code> (default <code>etd2</code>: the linearised servo loops
+solved exactly through a matrix exponential, the rest explicitly, one internal step per 1 ms); shoulder reaction
+wrench by Newton&ndash;Euler.</li>
 <li>Deflection &delta; = C m<sub>payload</sub> (g &minus; a<sub>base</sub>), C the translational gripper
 compliance computed by the fea crate at packaging (<code>resources/kubir2_compliance.toml</code>, load-test
 posture, calibrated to Table 5.3).</li>
