@@ -1,10 +1,7 @@
 """The four packaged FMUs in FMPy: validation, simulation with inputs against the library's own computation of
-the same case, the misuse suite through FMPy's low-level API, and an FMU state serialised in one process and
-continued in another."""
+the same case, the misuse suite through FMPy's low-level API. (FMU states across processes: test_fmu_state.py.)"""
 import pathlib
 import subprocess
-import sys
-import textwrap
 
 import numpy as np
 import pytest
@@ -164,52 +161,3 @@ def test_misuse_through_the_low_level_api_gets_the_prescribed_statuses(fmus, ver
     with pytest.raises(Exception):
         fmu2.instantiate()
     fmu2.freeLibrary()
-
-
-CONTINUE = textwrap.dedent("""
-    import sys, json
-    from fmpy import read_model_description, extract
-    from fmpy.fmi2 import FMU2Slave
-    path, state_file = sys.argv[1], sys.argv[2]
-    md = read_model_description(path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="KubirArm", instanceName="other")
-    vrs = {v.name: v.valueReference for v in md.modelVariables}
-    fmu.instantiate()
-    state = fmu.deSerializeFMUstate(open(state_file, "rb").read())
-    fmu.setFMUstate(state)
-    out = []
-    t = 0.1
-    for k in range(200):
-        fmu.doStep(t, 1e-3)
-        t = 0.1 + (k + 1) * 1e-3
-        out.append([v.hex() for v in fmu.getReal([vrs["q[2]"], vrs["qd[2]"], vrs["ballscrew.shoulder.servo_error"], vrs["shoulder.force.z"]])])
-    print(json.dumps(out))
-""")
-
-
-def test_a_state_serialised_in_one_process_continues_bit_for_bit_in_another(fmus, tmp_path):
-    import json
-    path = str(fmus[("fmi2", "KubirArm")])
-    fmu, vrs, _ = slave(fmus, "fmi2", "KubirArm")
-    fmu.instantiate()
-    init(fmu, "fmi2")
-    fmu.setReal([vrs["q_set[2]"], vrs["payload.mass"]], [0.5, 3.0])
-    t = 0.0
-    for k in range(100):
-        fmu.doStep(t, 1e-3)
-        t = (k + 1) * 1e-3
-    state = fmu.getFMUstate()
-    data = fmu.serializeFMUstate(state)
-    (tmp_path / "state.bin").write_bytes(bytes(data))
-    here = []
-    t = 0.1
-    for k in range(200):
-        fmu.doStep(t, 1e-3)
-        t = 0.1 + (k + 1) * 1e-3
-        here.append([v.hex() for v in fmu.getReal([vrs["q[2]"], vrs["qd[2]"], vrs["ballscrew.shoulder.servo_error"], vrs["shoulder.force.z"]])])
-    fmu.freeFMUstate(state)
-    fmu.terminate()
-    fmu.freeInstance()
-    out = subprocess.run([sys.executable, "-c", CONTINUE, path, str(tmp_path / "state.bin")],
-                         check=True, capture_output=True, text=True)
-    assert json.loads(out.stdout) == here
