@@ -1,5 +1,6 @@
 //! Cost of the FMI 2 C ABI from a native host: doStep at a 1 ms communication step (targets: BipedGait
-//! <= 10 us, KubirArm <= 20 us), one step with a set of the inputs and a get of all outputs, and
+//! <= 10 us, KubirArm <= 20 us), one step with a set of the inputs and a get of all outputs (inputs held, and
+//! inputs changing at every step), and
 //! instantiate + free (which includes hashing the model description to check the GUID).
 use biped_cosim::cosim::vars::Causality;
 use biped_cosim::cosim::{xml, FmiVersion, ModelKind};
@@ -109,6 +110,32 @@ fn bench(c: &mut Criterion) {
                     );
                 })
             });
+            // Inputs that change at every step, as from a co-simulation partner (for KubirArm each change starts
+            // a servo transient inside the step): start + 0.05 (1 + sin), in each input's unit (stays inside the
+            // joint ranges and keeps the payload >= 0).
+            let mut k = 0u64;
+            let mut varying = vals.clone();
+            c.bench_function(
+                &format!("{}_set_varying_doStep_get_1ms", kind.identifier()),
+                |b| {
+                    b.iter(|| {
+                        for (i, v) in varying.iter_mut().enumerate() {
+                            *v = vals[i] + 0.05 * (1.0 + (0.013 * k as f64 + 0.7 * i as f64).sin());
+                        }
+                        k += 1;
+                        assert_eq!(
+                            fmi2SetReal(inst, inputs.as_ptr(), inputs.len(), varying.as_ptr()),
+                            0
+                        );
+                        assert_eq!(fmi2DoStep(inst, t, h, 1), 0);
+                        t += h;
+                        assert_eq!(
+                            fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()),
+                            0
+                        );
+                    })
+                },
+            );
             fmi2FreeInstance(inst);
             c.bench_function(&format!("{}_instantiate_free", kind.identifier()), |b| {
                 b.iter(|| {

@@ -137,6 +137,8 @@ pub struct Integration {
     /// Joint-angle distance (rad) from the linearisation point that triggers a new linearisation
     /// ([`IntegratorKind::Etd2`]).
     pub relinearize_q: f64,
+    /// Payload change (kg) from the linearisation that triggers a new one ([`IntegratorKind::Etd2`]).
+    pub relinearize_payload: f64,
 }
 
 fn positive(name: &str, v: f64) -> ArmResult<f64> {
@@ -336,6 +338,10 @@ impl ArmModel {
                 tol_q: positive("servo.tol_q", p.servo.tol_q)?,
                 tol_qd: positive("servo.tol_qd", p.servo.tol_qd)?,
                 relinearize_q: positive("servo.relinearize_q", p.servo.relinearize_q)?,
+                relinearize_payload: non_negative(
+                    "servo.relinearize_payload",
+                    p.servo.relinearize_payload,
+                )?,
             },
         })
     }

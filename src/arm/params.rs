@@ -128,6 +128,8 @@ pub struct ServoParams {
     /// `etd2`: joint-angle distance (rad, max norm) from the linearisation point beyond which the servo part is
     /// linearised again.
     pub relinearize_q: f64,
+    /// `etd2`: payload change (kg) from the linearisation beyond which the servo part is linearised again.
+    pub relinearize_payload: f64,
 }
 
 /// Integration method of the servo-driven arm.

@@ -526,8 +526,8 @@ impl ArmSim {
     }
 
     /// Fixed-step ETD2RK over `dt` from the current state: `n = ceil(dt / max_step)` steps of `dt / n`, the
-    /// linearisation refreshed when the arm has moved more than `relinearize_q` from it, the payload or the
-    /// step changed. Returns the end state.
+    /// linearisation refreshed when the arm has moved more than `relinearize_q` from it, the payload more than
+    /// `relinearize_payload`, or the step changed. Returns the end state.
     fn etd2(
         &mut self,
         dt: f64,
@@ -543,7 +543,7 @@ impl ArmSim {
                 None => true,
                 Some(l) => {
                     l.at.h != h
-                        || l.at.payload != self.payload
+                        || (self.payload - l.at.payload).abs() > integ.relinearize_payload
                         || (q - l.at.q).amax() > integ.relinearize_q
                 }
             };
