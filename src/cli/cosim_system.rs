@@ -12,7 +12,8 @@
 //! - `outputs_payload.csv`, `outputs_no_payload.csv`: every output of every component, as the master saw it;
 //! - `zmp_margin.svg`, `leg_torques.svg`, `trunk_torques.svg`, `arm_torque_ratio.svg`, `summary.json`;
 //! - `CarryPayload.ssp`: the system that was run (with the payload).
-use super::ssp::{find_lib, ScenarioArgs};
+use super::fmu::find_lib;
+use super::ssp::ScenarioArgs;
 use super::CliResult;
 use biped_cosim::cosim::ssp::{self, Scenario};
 use biped_cosim::cosim::FmiVersion;

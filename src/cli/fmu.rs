@@ -4,7 +4,7 @@
 //! tests compare an FMU run against).
 use super::CliResult;
 use biped_cosim::cosim::{package, reference, ModelKind};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -90,8 +90,17 @@ pub fn run(a: Args) -> CliResult {
         println!("wrote {} ({} samples)", csv.display(), traj.rows.len());
     }
     let Some(out) = a.out else { return Ok(()) };
-    let lib = match a.lib {
-        Some(l) => l,
+    let lib = find_lib(a.lib.as_deref())?;
+    for p in package::package_all(&lib, &out)? {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+/// The FMI cdylib: `--lib` or the one next to this executable.
+pub fn find_lib(lib: Option<&Path>) -> Result<PathBuf, super::CliError> {
+    let lib = match lib {
+        Some(l) => l.to_path_buf(),
         None => {
             let exe = std::env::current_exe()?;
             exe.parent()
@@ -107,8 +116,5 @@ pub fn run(a: Args) -> CliResult {
         )
         .into());
     }
-    for p in package::package_all(&lib, &out)? {
-        println!("wrote {}", p.display());
-    }
-    Ok(())
+    Ok(lib)
 }

@@ -3,7 +3,7 @@
 //! `biped_cosim::cosim::ssp` for the layout.
 use super::CliResult;
 use biped_cosim::cosim::ssp::{self, Scenario};
-use biped_cosim::cosim::{package, FmiVersion};
+use biped_cosim::cosim::FmiVersion;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug, Clone)]
@@ -77,28 +77,6 @@ fn parse_set(s: &str) -> Result<(String, String, f64), String> {
     Ok((c.to_string(), n.to_string(), v))
 }
 
-/// The FMI cdylib: `--lib` or the one next to this executable.
-pub fn find_lib(lib: Option<&Path>) -> Result<PathBuf, super::CliError> {
-    let lib = match lib {
-        Some(l) => l.to_path_buf(),
-        None => {
-            let exe = std::env::current_exe()?;
-            exe.parent()
-                .map(|d| d.join(package::CDYLIB_NAME))
-                .ok_or("cannot locate the directory of this executable")?
-        }
-    };
-    if !lib.is_file() {
-        return Err(format!(
-            "FMI library {} not found: build it with `cargo build --release --workspace` (the cdylib is built only \
-             when the biped-cosim-fmu package is built), or pass --lib PATH",
-            lib.display()
-        )
-        .into());
-    }
-    Ok(lib)
-}
-
 /// Writes the requested variants into `out`; returns the paths written.
 pub fn write(
     scenario: &Scenario,
@@ -125,7 +103,7 @@ pub fn run(a: Args) -> CliResult {
     };
     // Check the scenario before looking for the library, so a bad value is reported first.
     let spec = a.scenario.scenario().check()?;
-    let lib = find_lib(a.lib.as_deref())?;
+    let lib = super::fmu::find_lib(a.lib.as_deref())?;
     for p in write(&a.scenario.scenario(), versions, &lib, &a.out)? {
         println!("wrote {}", p.display());
     }

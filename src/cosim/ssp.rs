@@ -570,23 +570,7 @@ struct XUnit {
     #[serde(rename = "@name")]
     name: &'static str,
     #[serde(rename = "ssc:BaseUnit")]
-    base: XBaseUnit,
-}
-
-#[derive(Serialize)]
-struct XBaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
+    base: super::xml::BaseUnit,
 }
 
 #[derive(Serialize)]
@@ -721,7 +705,7 @@ fn units_of<'a>(infos: impl Iterator<Item = &'a ModelInfo>, used: &[&str]) -> XU
             if used.contains(&u.name) && !out.iter().any(|x| x.name == u.name) {
                 out.push(XUnit {
                     name: u.name,
-                    base: XBaseUnit {
+                    base: super::xml::BaseUnit {
                         kg: u.kg,
                         m: u.m,
                         s: u.s,

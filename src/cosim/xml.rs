@@ -12,16 +12,17 @@ pub const GENERATION_TOOL: &str = concat!("biped-cosim ", env!("CARGO_PKG_VERSIO
 
 // ---------------------------------------------------------------- common parts
 
+/// SI exponents of a unit, as both FMI's `BaseUnit` and SSP's `ssc:BaseUnit` write them (zeros omitted).
 #[derive(Serialize)]
-struct BaseUnit {
+pub(crate) struct BaseUnit {
     #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
+    pub(crate) kg: i32,
     #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
+    pub(crate) m: i32,
     #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
+    pub(crate) s: i32,
     #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
+    pub(crate) rad: i32,
 }
 
 fn is_zero(x: &i32) -> bool {
