@@ -117,6 +117,10 @@ class _Log:
 
 
 def _simulate(path, log: _Log, **kw):
+    """FMPy's simulate_fmu with `log` as the FMU's logger. Caution (FMPy's behaviour, not the FMUs'): FMPy's native
+    logger proxy keeps the last custom logger in a process-wide variable, so once this has returned, an FMU that
+    later logs through FMPy's default callbacks in the same process calls a freed callback and crashes it. Run
+    sweeps in processes of their own (Dask workers are), or always pass a logger."""
     from fmpy import simulate_fmu
 
     try:

@@ -3,6 +3,7 @@ processes gives the same rows as FMPy runs of the same cases done serially in th
 parameters written into the extracted BipedGait.toml take effect; the script writes its CSV and rejects bad
 input."""
 import csv
+import json
 import pathlib
 import subprocess
 import sys
@@ -58,7 +59,17 @@ def test_local_cluster_rows_equal_serial_fmpy_runs(fmus):
         assert len(client.scheduler_info()["workers"]) == 2
         rows = sweep.run_sweep(client, cases, biped, arm, opts, progress=lambda d, n, r: seen.append((d, n)))
     assert sorted(seen) == [(1, 2), (2, 2)]
-    serial = [sweep.run_case(c, biped, arm, opts) for c in cases]
+    # The serial runs go to a child process: FMPy's native logger proxy keeps the last custom logger callback in a
+    # process-wide variable, so after run_case (which passes its own logger) has returned, any later FMU in this
+    # process that logs through FMPy's default callbacks would call the freed callback and crash the process.
+    code = ("import json, sys; sys.path.insert(0, sys.argv[1]); import sweep; d = sys.argv[2]; "
+            "b = open(d + '/BipedGait.fmu', 'rb').read(); a = open(d + '/KubirArm.fmu', 'rb').read(); "
+            "print(json.dumps([sweep.run_case(sweep.Case(*c), b, a, sweep.Options()) for c in json.loads(sys.argv[3])]))")
+    spec = json.dumps([[c.case, c.payload_kg, c.step_length_m, c.trunk_mass_kg, c.trunk_com_distance_m] for c in cases])
+    r = subprocess.run([sys.executable, "-c", code, str(EXAMPLE), str(fmus[2]), spec], capture_output=True, text=True,
+                       timeout=900)
+    assert r.returncode == 0, r.stderr
+    serial = json.loads(r.stdout.strip().splitlines()[-1])
     for r, s in zip(rows, serial):
         assert r["status"] == "ok", r
         for k in sweep.CASE_COLUMNS + sweep.RESULT_COLUMNS:
