@@ -315,51 +315,33 @@ pub fn run(a: Args) -> CliResult {
         .with(Series::new("", vec![(t[0], 0.0), (t[t.len() - 1], 0.0)], 6).dashed());
         write("zmp_margin.svg", zmp.to_svg(900.0, 420.0))?;
 
-        let mut legs = Plot::new(
-            &format!("Leg joint torques, {label} (solid: payload, dashed: none)"),
-            "time [s]",
-            "torque [N·m]",
-        );
-        for (k, j) in LEG_JOINTS.iter().enumerate() {
-            legs = legs
-                .with(Series::new(
-                    &format!("tau_{j}"),
-                    series(&t, &ow.column(&format!("gait.tau_{j}"))?, 1.0),
-                    k,
-                ))
-                .with(
-                    Series::new(
-                        "",
-                        series(&t, &on.column(&format!("gait.tau_{j}"))?, 1.0),
+        // joint torques with (solid) and without (dashed) the payload
+        let torques = |what: &str, joints: &[&str]| -> Result<Plot, super::CliError> {
+            let mut p = Plot::new(
+                &format!("{what} joint torques, {label} (solid: payload, dashed: none)"),
+                "time [s]",
+                "torque [N·m]",
+            );
+            for (k, j) in joints.iter().enumerate() {
+                let name = format!("gait.tau_{j}");
+                p = p
+                    .with(Series::new(
+                        &format!("tau_{j}"),
+                        series(&t, &ow.column(&name)?, 1.0),
                         k,
-                    )
-                    .dashed(),
-                );
-        }
-        write("leg_torques.svg", legs.to_svg(900.0, 500.0))?;
-
-        let mut trunk = Plot::new(
-            &format!("Trunk joint torques, {label} (solid: payload, dashed: none)"),
-            "time [s]",
-            "torque [N·m]",
-        );
-        for (k, j) in TRUNK_JOINTS.iter().enumerate() {
-            trunk = trunk
-                .with(Series::new(
-                    &format!("tau_{j}"),
-                    series(&t, &ow.column(&format!("gait.tau_{j}"))?, 1.0),
-                    k,
-                ))
-                .with(
-                    Series::new(
-                        "",
-                        series(&t, &on.column(&format!("gait.tau_{j}"))?, 1.0),
-                        k,
-                    )
-                    .dashed(),
-                );
-        }
-        write("trunk_torques.svg", trunk.to_svg(900.0, 420.0))?;
+                    ))
+                    .with(Series::new("", series(&t, &on.column(&name)?, 1.0), k).dashed());
+            }
+            Ok(p)
+        };
+        write(
+            "leg_torques.svg",
+            torques("Leg", &LEG_JOINTS)?.to_svg(900.0, 500.0),
+        )?;
+        write(
+            "trunk_torques.svg",
+            torques("Trunk", &TRUNK_JOINTS)?.to_svg(900.0, 420.0),
+        )?;
 
         let mut ratio = Plot::new(
             &format!(
