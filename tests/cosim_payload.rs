@@ -12,18 +12,8 @@ use biped_cosim::cosim::{package, reference, FmiVersion, ModelKind};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-fn cdylib() -> PathBuf {
-    // target/<profile>/deps/<test binary> -> target/<profile>/libbiped_cosim_fmu.so
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().and_then(|d| d.parent()).unwrap();
-    let lib = dir.join(package::CDYLIB_NAME);
-    assert!(
-        lib.is_file(),
-        "{} missing: run `cargo build --release --workspace` first",
-        lib.display()
-    );
-    lib
-}
+mod fmu_common;
+use fmu_common::cdylib;
 
 /// A fresh KubirArm FMI 2 FMU in a temporary directory (kept alive by the returned guard).
 fn packaged() -> (tempfile::TempDir, PathBuf) {

@@ -10,18 +10,8 @@ use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 use std::path::PathBuf;
 
-fn cdylib() -> PathBuf {
-    // target/<profile>/deps/<test binary> -> target/<profile>/libbiped_cosim_fmu.so
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().and_then(|d| d.parent()).unwrap();
-    let lib = dir.join(package::CDYLIB_NAME);
-    assert!(
-        lib.is_file(),
-        "{} missing: run `cargo build --release --workspace` first",
-        lib.display()
-    );
-    lib
-}
+mod fmu_common;
+use fmu_common::cdylib;
 
 fn packaged() -> PathBuf {
     let out = std::env::temp_dir().join(format!("biped-cosim-fmi-crate-{}", std::process::id()));
