@@ -282,6 +282,7 @@ impl SolvedGait {
             &self.gravity,
             &known,
             [q, qd, qdd],
+            &tm,
             &[Wrench::ZERO, on_trunk],
         );
         let actual_margin = self

@@ -320,10 +320,20 @@ fn sample(
     qdt: Vector2<f64>,
     qddt: Vector2<f64>,
 ) -> GaitSample {
-    sample_with(robot, plan, gravity, k, [qt, qdt, qddt], &[Wrench::ZERO; 2])
+    let tm = trunk::trunk_motion(&robot.trunk, &k.inst.hip, &qt, &qdt, &qddt);
+    sample_with(
+        robot,
+        plan,
+        gravity,
+        k,
+        [qt, qdt, qddt],
+        &tm,
+        &[Wrench::ZERO; 2],
+    )
 }
 
-/// Stage 4 at one instant for the trunk motion `tm`, with external wrenches `ext` (world frame, about the
+/// Stage 4 at one instant for the trunk state `(q, q̇, q̈)` and its motion `tm` (from
+/// [`trunk::trunk_motion`], computed once by the caller), with external wrenches `ext` (world frame, about the
 /// world origin) acting on the trunk links T1 and T2 (e.g. what arms exert at the shoulders): the ground
 /// reaction is then the robot's inertial wrench minus the external ones, and its ZMP (not the plan's) is
 /// distributed to the feet.
@@ -333,11 +343,11 @@ pub(crate) fn sample_with(
     gravity: &Vector3<f64>,
     k: &Known,
     [qt, qdt, qddt]: [Vector2<f64>; 3],
+    tm: &crate::dynamics::ChainMotion<2>,
     ext: &[Wrench; 2],
 ) -> GaitSample {
     let inst = &k.inst;
-    let tm = trunk::trunk_motion(&robot.trunk, &inst.hip, &qt, &qdt, &qddt);
-    let ground = k.ctx.known + robot.trunk.total_inertial_wrench(&tm, gravity) - ext[0] - ext[1];
+    let ground = k.ctx.known + robot.trunk.total_inertial_wrench(tm, gravity) - ext[0] - ext[1];
     let zmp = zmp_of(&ground);
     let pl = Point3::from(inst.left.pose.translation.vector);
     let pr = Point3::from(inst.right.pose.translation.vector);
@@ -362,7 +372,7 @@ pub(crate) fn sample_with(
             tau[6 * s + j] = t[j];
         }
     }
-    let (tt, _) = robot.trunk.rnea_motion(&tm, gravity, ext);
+    let (tt, _) = robot.trunk.rnea_motion(tm, gravity, ext);
     for j in 0..2 {
         q[12 + j] = qt[j];
         qd[12 + j] = qdt[j];
