@@ -1,14 +1,14 @@
-//! Criterion benchmarks of the FMI 2 host (`cosim::host`): loading a packaged FMU (unzip + dlopen), and one
+//! Criterion benchmarks of the FMI 2 importer (`fmi_importer`): loading a packaged FMU (unzip + dlopen), and one
 //! communication step through the host (FMI C ABI, the FMU's state machine and logging) against the same step
 //! on the library's own `Session` (no FMI call), for KubirArm (1 ms, 20 RK4 sub-steps) and BipedGait (one
 //! evaluation of the solved walk, every Real output read). The ratio host / session is the cost of the FMI
 //! layer; the README quotes the medians.
 //!
 //! Needs the cdylib: `cargo build --release --workspace` first.
-use biped_cosim::cosim::host::Fmu;
 use biped_cosim::cosim::model::{Session, SetPhase};
 use biped_cosim::cosim::{package, FmiVersion, ModelKind};
 use criterion::{criterion_group, criterion_main, Criterion};
+use fmi_importer::Fmu;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Duration;

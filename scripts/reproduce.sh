@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: builds the CLI and the FMUs, reproduces the seeds' studies into out/ and writes out/report.md.
+# The main job: builds the CLI and the FMUs, reproduces the studies of both papers into out/ and writes out/report.md (`biped-cosim report`).
 # Each study's wall time and peak resident memory go to OUT/usage.txt (when /usr/bin/time exists).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,5 +35,5 @@ done
 run "$BIN" cosim system --experiment 1 --master libcosim --out "$OUT/cosim_system/experiment1_libcosim"
 # --- end: walking system as SSP ---
 echo "$(( $(date +%s) - START )) s after the build" > "$OUT/timing.txt"
-python3 scripts/report.py "$OUT"
+"$BIN" report "$OUT"
 echo "reproduce: results in $OUT/ (start with $OUT/report.md)"

@@ -1,14 +1,15 @@
 //! biped-cosim: the models of seed 000 (biped gait, ZMP trunk motion, joint torques) and seed 001 (KUBIR-2 arm,
-//! ball-screw slider-crank joints, load torque, servo error), in SI units, with no FMI types (the crate denies
-//! unsafe_code; the one exception is the FMI 2 importer `cosim::host`, which loads FMU binaries).
+//! ball-screw slider-crank joints, load torque, servo error), in SI units, with no FMI types and no `unsafe`
+//! (the FMI 2 importer that loads FMU binaries is its own crate, `importer/`).
 //!
 //! Module map (see `../shared/design.md`):
 //! - [`kinematics`]: DH links and chains, forward kinematics, Jacobians;
 //! - [`dynamics`]: recursive Newton–Euler, mass matrix, gravity, forward dynamics;
 //! - [`gait`]: seed 000;
 //! - [`arm`]: seed 001;
-//! - [`io`]: TOML configs, CSV, URDF, SVG plots.
-#![deny(unsafe_code)]
+//! - [`io`]: TOML configs, CSV, URDF, SVG plots, atomic output;
+//! - [`studies`]: each study and system run as a function returning a serialisable result, and the report.
+#![forbid(unsafe_code)]
 
 pub mod arm;
 pub mod cosim;
@@ -16,3 +17,4 @@ pub mod dynamics;
 pub mod gait;
 pub mod io;
 pub mod kinematics;
+pub mod studies;

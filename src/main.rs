@@ -1,5 +1,5 @@
 //! The `biped-cosim` command-line tool: one subcommand per study; each lives in `src/cli/<name>.rs`.
-#![deny(unsafe_code)]
+#![forbid(unsafe_code)]
 
 mod cli;
 

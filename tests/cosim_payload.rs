@@ -1,14 +1,14 @@
-//! The payload study of seed 001 ch. 5 through the packaged KubirArm FMU, loaded from disk by the crate's FMI 2
-//! host (`cosim::host`): the co-simulated table against the library's computation of the same cases and against
+//! The payload study of seed 001 ch. 5 through the packaged KubirArm FMU, loaded from disk by the FMI 2 importer
+//! (`fmi_importer`): the co-simulated table against the library's computation of the same cases and against
 //! Table 5.4, the host's errors for missing / corrupt FMUs and wrong variables, bad payloads reported by the FMU
 //! through the host, and the CLI leaving its output directory untouched on error.
 //!
 //! The FMU is packaged here with the library's packaging code from the cdylib that
 //! `cargo build --release --workspace` puts next to the test binary's directory (as in tests/fmu_fmi_crate.rs).
 use biped_cosim::arm::io as aio;
-use biped_cosim::cosim::host::{Fmu, HostError, Status};
 use biped_cosim::cosim::payload::{self, PayloadError, Settle, TABLE_PAYLOADS_KG};
 use biped_cosim::cosim::{package, reference, FmiVersion, ModelKind};
+use fmi_importer::{Fmu, HostError, Status};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

@@ -65,3 +65,49 @@ fn angles_display_in_degrees_deflections_in_millimetres_and_every_variable_is_de
         }
     }
 }
+
+#[test]
+fn every_registered_model_describes_itself_with_its_own_token() {
+    let mut tokens = std::collections::HashSet::new();
+    for kind in ModelKind::registered() {
+        let info = kind.info();
+        assert_eq!(info.model_name, kind.identifier());
+        for v in FmiVersion::ALL {
+            let xml = xml::model_description(&info, v).unwrap();
+            assert!(xml.contains(&format!("modelName=\"{}\"", kind.identifier())));
+            assert!(tokens.insert(xml::token(&info, v).unwrap()));
+        }
+    }
+    assert!(ModelKind::EXAMPLES
+        .iter()
+        .all(|k| !ModelKind::ALL.contains(k)));
+}
+
+#[test]
+fn handles_name_and_address_the_declared_variables() {
+    use biped_cosim::cosim::model::Values;
+    use biped_cosim::cosim::{biped_gait, kubir_arm};
+    let info = ModelKind::KubirArm.info();
+    let values = Values::from_starts(&info);
+    let v = kubir_arm::vars();
+    for i in 0..5 {
+        let var = info.var(v.q0.vr(i)).unwrap();
+        assert_eq!(var.name, v.q0.name(i));
+        assert_eq!(v.q0[i].get(&values), var.start.unwrap());
+        assert_eq!(
+            info.vr_of(v.torque_ratio.name(i)),
+            Some(v.torque_ratio.vr(i))
+        );
+    }
+    assert_eq!(v.torque_ratio.name(0), "torque_ratio[1]");
+    let info = ModelKind::BipedGait.info();
+    let mut values = Values::from_starts(&info);
+    let g = biped_gait::vars();
+    let exp1 = biped_cosim::gait::experiment(1).unwrap().params;
+    assert_eq!(g.walking_params(|h| h.get(&values)), exp1);
+    g.walk[0].set(&mut values, 0.25);
+    assert_eq!(values.reals[info.var(g.walk.vr(0)).unwrap().index], 0.25);
+    assert_eq!(g.walking_params(|h| h.get(&values)).s_x, 0.25);
+    assert_eq!(g.n_steps.get(&values), 4);
+    assert!(!g.continuous.get(&values));
+}

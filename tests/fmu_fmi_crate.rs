@@ -32,15 +32,12 @@ fn fmi_crate_loads_and_steps_the_packaged_fmi2_fmus() {
         inst.setup_experiment(None, 0.0, None).unwrap();
         inst.enter_initialization_mode().unwrap();
         inst.exit_initialization_mode().unwrap();
-        let (inputs, outputs): (Vec<u32>, Vec<u32>) = match kind {
-            ModelKind::KubirArm => {
-                let v = kubir_arm::vrs();
-                (vec![v.q_set[1], v.payload], v.q.to_vec())
-            }
-            ModelKind::BipedGait => {
-                let v = biped_gait::vrs();
-                (vec![v.wrench[0][2], v.wrench[1][2]], v.q.to_vec())
-            }
+        let (inputs, outputs): (Vec<u32>, Vec<u32>) = if kind == ModelKind::KubirArm {
+            let v = kubir_arm::vrs();
+            (vec![v.q_set[1], v.payload], v.q.to_vec())
+        } else {
+            let v = biped_gait::vrs();
+            (vec![v.wrench[0][2], v.wrench[1][2]], v.q.to_vec())
         };
         let h = 1e-3;
         for k in 0..500 {

@@ -2,57 +2,24 @@
 //! <= 10 us, KubirArm <= 20 us), one step with a set of the inputs and a get of all outputs (inputs held, and
 //! inputs changing at every step), and
 //! instantiate + free (which includes hashing the model description to check the GUID).
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use biped_cosim::cosim::vars::Causality;
-use biped_cosim::cosim::{xml, FmiVersion, ModelKind};
+use biped_cosim::cosim::{FmiVersion, ModelKind};
 use biped_cosim_fmu::fmi2::*;
+use common::{fmi2_callbacks, resources, token, uri, Log};
 use criterion::{criterion_group, criterion_main, Criterion};
-use std::ffi::{c_char, c_void, CString};
-
-unsafe extern "C" fn quiet(
-    _: *mut c_void,
-    _: *const c_char,
-    _: i32,
-    _: *const c_char,
-    _: *const c_char,
-) {
-}
-
-fn callbacks() -> fmi2CallbackFunctions {
-    // SAFETY: the logger is never called in these benchmarks (no errors, logging off); the fixed-argument
-    // form ignores the variadic part (x86-64 System V).
-    let logger = unsafe {
-        std::mem::transmute::<
-            unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char),
-            biped_cosim_fmu::core::Fmi2LoggerFn,
-        >(quiet)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
-}
-
-fn resources() -> std::path::PathBuf {
-    let dir = std::env::temp_dir()
-        .join(format!("biped-cosim-fmu-bench-{}", std::process::id()))
-        .join("resources");
-    std::fs::create_dir_all(&dir).unwrap();
-    for k in ModelKind::ALL {
-        k.write_resources(&dir).unwrap();
-    }
-    dir
-}
+use std::ffi::CString;
 
 fn bench(c: &mut Criterion) {
-    let res = resources();
-    let loc = CString::new(format!("file://{}", res.display())).unwrap();
-    let cbs = callbacks();
+    let loc = uri(&resources());
+    // The logger is never called (no errors, logging off).
+    let log = Log::default();
+    let cbs = fmi2_callbacks(&log);
     for kind in ModelKind::ALL {
         let info = kind.info();
-        let guid = CString::new(xml::token(&info, FmiVersion::Fmi2).unwrap()).unwrap();
+        let guid = token(kind, FmiVersion::Fmi2);
         let name = CString::new(kind.identifier()).unwrap();
         let outputs: Vec<u32> = info
             .variables
@@ -96,19 +63,21 @@ fn bench(c: &mut Criterion) {
                 .iter()
                 .map(|vr| info.variables[*vr as usize].start.unwrap_or(0.0))
                 .collect();
+            // One communication step as a co-simulation master makes it: set the inputs, step, get the outputs.
+            let mut set_step_get = |vals: &[f64]| {
+                assert_eq!(
+                    fmi2SetReal(inst, inputs.as_ptr(), inputs.len(), vals.as_ptr()),
+                    0
+                );
+                assert_eq!(fmi2DoStep(inst, t, h, 1), 0);
+                t += h;
+                assert_eq!(
+                    fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()),
+                    0
+                );
+            };
             c.bench_function(&format!("{}_set_doStep_get_1ms", kind.identifier()), |b| {
-                b.iter(|| {
-                    assert_eq!(
-                        fmi2SetReal(inst, inputs.as_ptr(), inputs.len(), vals.as_ptr()),
-                        0
-                    );
-                    assert_eq!(fmi2DoStep(inst, t, h, 1), 0);
-                    t += h;
-                    assert_eq!(
-                        fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()),
-                        0
-                    );
-                })
+                b.iter(|| set_step_get(&vals))
             });
             // Inputs that change at every step, as from a co-simulation partner (for KubirArm each change starts
             // a servo transient inside the step): start + 0.05 (1 + sin), in each input's unit (stays inside the
@@ -123,16 +92,7 @@ fn bench(c: &mut Criterion) {
                             *v = vals[i] + 0.05 * (1.0 + (0.013 * k as f64 + 0.7 * i as f64).sin());
                         }
                         k += 1;
-                        assert_eq!(
-                            fmi2SetReal(inst, inputs.as_ptr(), inputs.len(), varying.as_ptr()),
-                            0
-                        );
-                        assert_eq!(fmi2DoStep(inst, t, h, 1), 0);
-                        t += h;
-                        assert_eq!(
-                            fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()),
-                            0
-                        );
+                        set_step_get(&varying);
                     })
                 },
             );

@@ -1,14 +1,13 @@
 //! The FMI 2.0 Co-Simulation C ABI: every function of `fmi2Functions.h` (the Model Exchange ones return Error
-//! with a message: these are Co-Simulation FMUs), over [`crate::core::Instance`].
+//! with a message: these are Co-Simulation FMUs). Each function converts its arguments and calls
+//! [`crate::core`] inside the call guard [`core::with_instance`].
 #![allow(non_snake_case, non_camel_case_types)]
 
 use crate::core::{
-    self, st, Category, Instance, Logger, SavedState, Status, INSTANCE_MAGIC, STATE_MAGIC,
+    self, st, Abi, FmuError, Instance, Instantiate, Logger, Scalar, StateSlot, Status,
 };
-use biped_cosim::cosim::model::{Session, SetPhase};
-use biped_cosim::cosim::{CosimError, FmiVersion};
-use std::ffi::{c_char, c_void, CString};
-use std::sync::Arc;
+use biped_cosim::cosim::FmiVersion;
+use std::ffi::{c_char, c_void};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2FMUstate = *mut c_void;
@@ -34,8 +33,16 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: *mut c_void,
 }
 
+static ABI: Abi = Abi {
+    version: FmiVersion::Fmi2,
+    token_arg: "fmuGUID",
+    resource_arg: "fmuResourceLocation",
+    state_arg: "FMUstate",
+    serialized_size_fn: "fmi2SerializedFMUstateSize",
+    discarded_step: st::STEP_FAILED,
+};
+
 const M_SET_DEBUG: u32 = st::ALIVE;
-const M_FREE: u32 = st::ANY;
 const M_SETUP: u32 = st::INSTANTIATED;
 const M_ENTER_INIT: u32 = st::INSTANTIATED;
 const M_EXIT_INIT: u32 = st::INITIALIZATION;
@@ -46,21 +53,6 @@ const M_SET: u32 = st::INSTANTIATED | st::INITIALIZATION | st::STEP;
 const M_STATE: u32 = st::ALIVE;
 const M_DO_STEP: u32 = st::STEP;
 const M_STATUS: u32 = st::STEP | st::STEP_FAILED | st::TERMINATED;
-
-fn phase(inst: &Instance) -> SetPhase {
-    match inst.state {
-        st::INSTANTIATED => SetPhase::Instantiated,
-        st::INITIALIZATION => SetPhase::Initialization,
-        _ => SetPhase::Stepping,
-    }
-}
-
-fn result(inst: &mut Instance, fname: &str, r: Result<(), CosimError>) -> Status {
-    match r {
-        Ok(()) => Status::Ok,
-        Err(e) => inst.error(fname, &e.to_string()),
-    }
-}
 
 // ------------------------------------------------------------------ inquiry, logging, creation
 
@@ -85,19 +77,11 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     // SAFETY: `c` comes from fmi2Instantiate (FMI contract); see `with_instance`.
     unsafe {
         core::with_instance(c, F, M_SET_DEBUG, |inst| {
-            // SAFETY: the host passes `nCategories` valid C strings (FMI contract); NULL is rejected.
-            let Some(ptrs) = core::slice(categories, nCategories) else {
-                return inst.error(F, "categories = NULL with nCategories > 0");
-            };
-            let mut names = Vec::with_capacity(ptrs.len());
-            for p in ptrs {
-                // SAFETY: each entry is a NUL-terminated string of the host (FMI contract).
-                match core::string(*p) {
-                    Some(s) => names.push(s),
-                    None => return inst.error(F, "a category is NULL or not UTF-8"),
-                }
+            // SAFETY: the host passes `nCategories` C strings (FMI contract); NULL is rejected.
+            match core::categories(categories, nCategories) {
+                Ok(names) => inst.set_debug_logging(F, loggingOn != 0, &names),
+                Err(e) => inst.error(F, e),
             }
-            inst.set_debug_logging(F, loggingOn != 0, &names)
         })
     }
 }
@@ -120,91 +104,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(cb) = cbs.logger else {
             return std::ptr::null_mut();
         };
-        let logger = Logger::Fmi2 {
-            cb,
-            env: cbs.componentEnvironment,
-        };
-        // SAFETY: instanceName is NULL or a NUL-terminated string (FMI contract).
-        let name = unsafe { core::string(instanceName) }.unwrap_or("");
-        let fail = |msg: String| {
-            let n = CString::new(if name.is_empty() { "?" } else { name }.replace('\0', " "))
-                .expect("no NUL");
-            logger.send(
-                &n,
-                Status::Error,
-                "logStatusError",
-                &format!("fmi2Instantiate: {msg}"),
-            );
-            std::ptr::null_mut()
-        };
-        if name.is_empty() {
-            return fail("instanceName must be a non-empty string".into());
-        }
-        if fmuType != FMI2_COSIMULATION {
-            return fail(format!(
-                "fmuType {fmuType} requested, this FMU supports only Co-Simulation (1)"
-            ));
-        }
-        // SAFETY: as above.
-        let Some(guid) = (unsafe { core::string(fmuGUID) }) else {
-            return fail("fmuGUID = NULL".into());
-        };
-        let (kind, info) = match core::model_for_token(FmiVersion::Fmi2, guid) {
-            Ok(x) => x,
-            Err(e) => return fail(e),
-        };
-        // SAFETY: as above.
-        let Some(loc) = (unsafe { core::string(fmuResourceLocation) }) else {
-            return fail(
-                "fmuResourceLocation = NULL: the robot data is read from the FMU's resources/"
-                    .into(),
-            );
-        };
-        let dir = match core::resource_dir(loc) {
-            Ok(d) => d,
-            Err(e) => return fail(e),
-        };
-        let model = match kind.instantiate(Arc::new(info), &dir) {
-            Ok(m) => m,
-            Err(e) => return fail(e.to_string()),
-        };
-        let inst = Box::new(Instance {
-            magic: INSTANCE_MAGIC,
-            name: CString::new(name).expect("C string has no NUL"),
-            kind,
-            version: FmiVersion::Fmi2,
-            state: st::INSTANTIATED,
-            session: Session::new(model),
-            logger,
+        let args = Instantiate {
+            // SAFETY: the three strings are NULL or NUL-terminated (FMI contract).
+            name: unsafe { core::string(instanceName) }.unwrap_or(""),
+            refused: (fmuType != FMI2_COSIMULATION)
+                .then_some(FmuError::FmuType { requested: fmuType }),
+            // SAFETY: as above.
+            token: unsafe { core::string(fmuGUID) },
+            // SAFETY: as above.
+            resources: unsafe { core::string(fmuResourceLocation) },
+            logger: Logger::Fmi2 {
+                cb,
+                env: cbs.componentEnvironment,
+            },
             logging_on: loggingOn != 0,
-            categories: [true; 6],
-            last_step_status: Status::Ok,
             event_mode_used: false,
-            initial_state: Vec::new(),
-        });
-        let mut inst = inst;
-        inst.initial_state = inst.session.save_state();
-        inst.log(
-            Status::Ok,
-            Category::Events,
-            &format!("instantiated {} from {}", kind.identifier(), dir.display()),
-        );
-        Box::into_raw(inst) as fmi2Component
+        };
+        core::instantiate(&ABI, "fmi2Instantiate", args)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // SAFETY: `c` comes from fmi2Instantiate (FMI contract); see `with_instance`.
-    let s = unsafe { core::with_instance(c, "fmi2FreeInstance", M_FREE, |_| Status::Ok) };
-    if s == Status::Ok as i32 {
-        // SAFETY: `c` is a live Box<Instance> from fmi2Instantiate (checked by with_instance); the host does not
-        // use it after this call. The magic is cleared first to catch a double free, best effort.
-        unsafe {
-            (*(c as *mut Instance)).magic = 0;
-            drop(Box::from_raw(c as *mut Instance));
-        }
-    }
+    // SAFETY: `c` comes from fmi2Instantiate (FMI contract); see `free_instance`.
+    unsafe { core::free_instance(c, "fmi2FreeInstance") }
 }
 
 #[no_mangle]
@@ -217,212 +140,130 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2SetupExperiment";
+    let stop = (stopTimeDefined != 0).then_some(stopTime);
     // SAFETY: see `with_instance`.
     unsafe {
         core::with_instance(c, F, M_SETUP, |inst| {
-            if !startTime.is_finite() {
-                return inst.error(F, &format!("startTime = {startTime} is not finite"));
-            }
-            if stopTimeDefined != 0 && (stopTime.is_nan() || stopTime < startTime) {
-                return inst.error(
-                    F,
-                    &format!("stopTime = {stopTime} s is before startTime = {startTime} s"),
-                );
-            }
-            inst.session.set_start_time(startTime);
-            Status::Ok
+            inst.setup_experiment(F, startTime, stop)
         })
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2EnterInitializationMode";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, "fmi2EnterInitializationMode", M_ENTER_INIT, |inst| {
-            inst.state = st::INITIALIZATION;
-            Status::Ok
-        })
-    }
+    unsafe { core::with_instance(c, F, M_ENTER_INIT, |inst| inst.enter_initialization()) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     const F: &str = "fmi2ExitInitializationMode";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_EXIT_INIT, |inst| match inst.session.initialize() {
-            Ok(()) => {
-                inst.state = st::STEP;
-                Status::Ok
-            }
-            Err(e) => inst.error(F, &e.to_string()),
-        })
-    }
+    unsafe { core::with_instance(c, F, M_EXIT_INIT, |inst| inst.exit_initialization(F)) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, "fmi2Terminate", M_TERMINATE, |inst| {
-            inst.state = st::TERMINATED;
-            Status::Ok
-        })
-    }
+    unsafe { core::with_instance(c, "fmi2Terminate", M_TERMINATE, |inst| inst.terminate()) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2Reset";
     // SAFETY: see `with_instance`.
-    unsafe { core::with_instance(c, "fmi2Reset", M_RESET, |inst| inst.reset("fmi2Reset")) }
+    unsafe { core::with_instance(c, F, M_RESET, |inst| inst.reset(F)) }
 }
 
 // ------------------------------------------------------------------ get / set
 
-macro_rules! getter {
-    ($fname:ident, $ty:ty, $conv:expr, $method:ident, $rust:ty) => {
+/// fmi2Get*: the values reach the host's array converted to its type, and only when every reference is valid.
+///
+/// # Safety
+/// `c` as for [`core::with_instance`]; `vr` and `value` NULL or arrays of `nvr` elements.
+unsafe fn get<T: Scalar, U>(
+    c: fmi2Component,
+    fname: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut U,
+    conv: impl Fn(T) -> U,
+) -> fmi2Status {
+    // SAFETY: see `with_instance`.
+    unsafe {
+        core::with_instance(c, fname, M_GET, |inst| {
+            // SAFETY: `nvr` value references and room for `nvr` values (FMI contract); NULL rejected.
+            let (Some(vrs), Some(out)) = (core::slice(vr, nvr), core::slice_mut(value, nvr)) else {
+                return inst.error(fname, "vr or value = NULL with nvr > 0");
+            };
+            let mut tmp = vec![T::default(); nvr];
+            let s = inst.get(fname, vrs, &mut tmp);
+            if s == Status::Ok {
+                for (o, t) in out.iter_mut().zip(tmp) {
+                    *o = conv(t);
+                }
+            }
+            s
+        })
+    }
+}
+
+/// fmi2Set*: the host's values converted from its type.
+///
+/// # Safety
+/// As for [`get`], with `value` read only.
+unsafe fn set<T: Scalar, U>(
+    c: fmi2Component,
+    fname: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const U,
+    conv: impl Fn(&U) -> T,
+) -> fmi2Status {
+    // SAFETY: see `with_instance`.
+    unsafe {
+        core::with_instance(c, fname, M_SET, |inst| {
+            // SAFETY: `nvr` value references and values (FMI contract); NULL rejected.
+            let (Some(vrs), Some(vals)) = (core::slice(vr, nvr), core::slice(value, nvr)) else {
+                return inst.error(fname, "vr or value = NULL with nvr > 0");
+            };
+            let vals: Vec<T> = vals.iter().map(conv).collect();
+            inst.set(fname, vrs, &vals)
+        })
+    }
+}
+
+macro_rules! get_set {
+    ($($fname:ident($call:ident, $values:ty, $conv:expr);)+) => {$(
         #[no_mangle]
         pub unsafe extern "C" fn $fname(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
-            value: *mut $ty,
+            value: $values,
         ) -> fmi2Status {
-            const F: &str = stringify!($fname);
-            // SAFETY: see `with_instance`.
-            unsafe {
-                core::with_instance(c, F, M_GET, |inst| {
-                    // SAFETY: the host passes `nvr` value references and room for `nvr` values (FMI contract);
-                    // NULL is rejected.
-                    let (Some(vrs), Some(out)) =
-                        (core::slice(vr, nvr), core::slice_mut(value, nvr))
-                    else {
-                        return inst.error(F, "vr or value = NULL with nvr > 0");
-                    };
-                    let mut tmp: Vec<$rust> = vec![Default::default(); nvr];
-                    let r = inst.session.$method(vrs, &mut tmp);
-                    if r.is_ok() {
-                        for (o, t) in out.iter_mut().zip(tmp) {
-                            *o = $conv(t);
-                        }
-                    }
-                    result(inst, F, r)
-                })
-            }
+            // SAFETY: the FMI contract is the contract of `get` / `set`.
+            unsafe { $call(c, stringify!($fname), vr, nvr, value, $conv) }
         }
-    };
+    )+};
 }
 
-getter!(fmi2GetReal, fmi2Real, |x: f64| x, get_real, f64);
-getter!(fmi2GetInteger, fmi2Integer, |x: i32| x, get_integer, i32);
-getter!(
-    fmi2GetBoolean,
-    fmi2Boolean,
-    |x: bool| x as i32,
-    get_boolean,
-    bool
-);
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    _value: *mut fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2GetString";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_GET, |inst| {
-            // SAFETY: `nvr` value references (FMI contract); NULL rejected.
-            let Some(vrs) = core::slice(vr, nvr) else {
-                return inst.error(F, "vr = NULL with nvr > 0");
-            };
-            match vrs.first() {
-                None => Status::Ok,
-                Some(v) => inst.error(
-                    F,
-                    &format!(
-                        "value reference {v} is not a String variable (this model declares none)"
-                    ),
-                ),
-            }
-        })
-    }
+get_set! {
+    fmi2GetReal(get, *mut fmi2Real, |x: f64| x);
+    fmi2GetInteger(get, *mut fmi2Integer, |x: i32| x);
+    fmi2GetBoolean(get, *mut fmi2Boolean, |x: bool| x as fmi2Boolean);
+    fmi2SetReal(set, *const fmi2Real, |x: &fmi2Real| *x);
+    fmi2SetInteger(set, *const fmi2Integer, |x: &fmi2Integer| *x);
+    fmi2SetBoolean(set, *const fmi2Boolean, |x: &fmi2Boolean| *x != 0);
 }
 
-macro_rules! setter {
-    ($fname:ident, $ty:ty, $conv:expr, $method:ident) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fname(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const $ty,
-        ) -> fmi2Status {
-            const F: &str = stringify!($fname);
-            // SAFETY: see `with_instance`.
-            unsafe {
-                core::with_instance(c, F, M_SET, |inst| {
-                    // SAFETY: the host passes `nvr` value references and values (FMI contract); NULL rejected.
-                    let (Some(vrs), Some(vals)) = (core::slice(vr, nvr), core::slice(value, nvr))
-                    else {
-                        return inst.error(F, "vr or value = NULL with nvr > 0");
-                    };
-                    let vals: Vec<_> = vals.iter().map($conv).collect();
-                    let ph = phase(inst);
-                    let r = inst.session.$method(vrs, &vals, ph);
-                    result(inst, F, r)
-                })
-            }
-        }
-    };
-}
-
-setter!(fmi2SetReal, fmi2Real, |x: &f64| *x, set_real);
-setter!(fmi2SetInteger, fmi2Integer, |x: &i32| *x, set_integer);
-setter!(fmi2SetBoolean, fmi2Boolean, |x: &i32| *x != 0, set_boolean);
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    _value: *const fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2SetString";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_SET, |inst| {
-            // SAFETY: `nvr` value references (FMI contract); NULL rejected.
-            let Some(vrs) = core::slice(vr, nvr) else {
-                return inst.error(F, "vr = NULL with nvr > 0");
-            };
-            match vrs.first() {
-                None => Status::Ok,
-                Some(v) => inst.error(
-                    F,
-                    &format!(
-                        "value reference {v} is not a String variable (this model declares none)"
-                    ),
-                ),
-            }
-        })
-    }
+core::absent_type! { "vr = NULL with nvr > 0";
+    fmi2GetString("String", M_GET, _value: *mut fmi2String);
+    fmi2SetString("String", M_SET, _value: *const fmi2String);
 }
 
 // ------------------------------------------------------------------ FMU state
-
-/// A saved state pointer as a reference, checked for our magic number.
-///
-/// # Safety
-/// `s` must be NULL or a pointer produced by this library's get/deserialize state functions, not yet freed.
-pub(crate) unsafe fn saved<'a>(s: *mut c_void) -> Option<&'a mut SavedState> {
-    // SAFETY: per this function's contract.
-    let r = unsafe { (s as *mut SavedState).as_mut()? };
-    (r.magic == STATE_MAGIC).then_some(r)
-}
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
@@ -430,30 +271,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: &str = "fmi2GetFMUstate";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUstate is the host's fmi2FMUstate variable (FMI contract).
     unsafe {
         core::with_instance(c, F, M_STATE, |inst| {
-            // SAFETY: FMUstate points to the host's fmi2FMUstate variable (FMI contract); NULL rejected.
-            let Some(slot) = FMUstate.as_mut() else {
-                return inst.error(F, "FMUstate = NULL");
-            };
-            let bytes = inst.session.save_state();
-            if slot.is_null() {
-                let b = Box::new(SavedState {
-                    magic: STATE_MAGIC,
-                    fmi_state: inst.state,
-                    bytes,
-                });
-                *slot = Box::into_raw(b) as fmi2FMUstate;
-            } else {
-                // SAFETY: a non-NULL *FMUstate is a state of this library to overwrite (FMI contract).
-                let Some(s) = saved(*slot) else {
-                    return inst.error(F, "*FMUstate is not an FMU state of this FMU");
-                };
-                s.fmi_state = inst.state;
-                s.bytes = bytes;
-            }
-            Status::Ok
+            inst.get_fmu_state(F, StateSlot::new(FMUstate))
         })
     }
 }
@@ -461,20 +282,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2SetFMUstate";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUstate was produced by this library (FMI contract), magic checked.
     unsafe {
         core::with_instance(c, F, M_STATE, |inst| {
-            // SAFETY: FMUstate was produced by this library (FMI contract); magic checked.
-            let Some(s) = saved(FMUstate) else {
-                return inst.error(F, "FMUstate is NULL or not an FMU state of this FMU");
-            };
-            match inst.session.load_state(&s.bytes) {
-                Ok(()) => {
-                    inst.state = s.fmi_state;
-                    Status::Ok
-                }
-                Err(e) => inst.error(F, &e.to_string()),
-            }
+            inst.set_fmu_state(F, core::saved(FMUstate).as_deref())
         })
     }
 }
@@ -485,24 +296,10 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUstate is the host's fmi2FMUstate variable (FMI contract).
     unsafe {
         core::with_instance(c, F, M_STATE, |inst| {
-            // SAFETY: FMUstate points to the host's fmi2FMUstate variable (FMI contract).
-            let Some(slot) = FMUstate.as_mut() else {
-                return inst.error(F, "FMUstate = NULL");
-            };
-            if slot.is_null() {
-                return Status::Ok;
-            }
-            // SAFETY: *slot was produced by this library (magic checked) and is freed exactly once here.
-            if saved(*slot).is_none() {
-                return inst.error(F, "*FMUstate is not an FMU state of this FMU");
-            }
-            (*(*slot as *mut SavedState)).magic = 0;
-            drop(Box::from_raw(*slot as *mut SavedState));
-            *slot = std::ptr::null_mut();
-            Status::Ok
+            inst.free_fmu_state(F, StateSlot::new(FMUstate))
         })
     }
 }
@@ -514,18 +311,11 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUstate produced by this library (magic checked), size is the host's
+    // variable (FMI contract).
     unsafe {
         core::with_instance(c, F, M_STATE, |inst| {
-            // SAFETY: FMUstate produced by this library (magic checked); size is the host's variable.
-            let Some(s) = saved(FMUstate) else {
-                return inst.error(F, "FMUstate is NULL or not an FMU state of this FMU");
-            };
-            let Some(out) = size.as_mut() else {
-                return inst.error(F, "size = NULL");
-            };
-            *out = s.serialize().len();
-            Status::Ok
+            inst.serialized_size(F, core::saved(FMUstate).as_deref(), size.as_mut())
         })
     }
 }
@@ -538,29 +328,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUstate produced by this library (magic checked), `size` writable bytes
+    // (FMI contract).
     unsafe {
         core::with_instance(c, F, M_STATE, |inst| {
-            // SAFETY: FMUstate produced by this library (magic checked).
-            let Some(s) = saved(FMUstate) else {
-                return inst.error(F, "FMUstate is NULL or not an FMU state of this FMU");
-            };
-            let bytes = s.serialize();
-            if size != bytes.len() {
-                return inst.error(
-                    F,
-                    &format!(
-                        "size {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
-                        bytes.len()
-                    ),
-                );
-            }
-            // SAFETY: the host provides `size` writable bytes (FMI contract); NULL rejected.
-            let Some(out) = core::slice_mut(serializedState as *mut u8, size) else {
-                return inst.error(F, "serializedState = NULL");
-            };
-            out.copy_from_slice(&bytes);
-            Status::Ok
+            let buffer = core::slice_mut(serializedState as *mut u8, size);
+            inst.serialize_fmu_state(F, core::saved(FMUstate).as_deref(), buffer, size)
         })
     }
 }
@@ -573,88 +346,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; `size` readable bytes and the host's fmi2FMUstate variable (FMI contract).
     unsafe {
         core::with_instance(c, F, M_STATE, |inst| {
-            // SAFETY: the host passes `size` readable bytes and its fmi2FMUstate variable (FMI contract).
-            let Some(bytes) = core::slice(serializedState as *const u8, size) else {
-                return inst.error(F, "serializedState = NULL");
-            };
-            let Some(slot) = FMUstate.as_mut() else {
-                return inst.error(F, "FMUstate = NULL");
-            };
-            let s = match SavedState::deserialize(bytes) {
-                Ok(s) => s,
-                Err(e) => return inst.error(F, &e),
-            };
-            if let Err(e) = inst.session.validate_state(&s.bytes) {
-                return inst.error(F, &e.to_string());
-            }
-            if !slot.is_null() {
-                // SAFETY: a non-NULL *FMUstate is a state of this library to overwrite (FMI contract).
-                let Some(old) = saved(*slot) else {
-                    return inst.error(F, "*FMUstate is not an FMU state of this FMU");
-                };
-                *old = s;
-            } else {
-                *slot = Box::into_raw(Box::new(s)) as fmi2FMUstate;
-            }
-            Status::Ok
-        })
-    }
-}
-
-// ------------------------------------------------------------------ derivatives (not provided)
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
-) -> fmi2Status {
-    const F: &str = "fmi2GetDirectionalDerivative";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, st::ALIVE, |inst| {
-            inst.unsupported(F, "providesDirectionalDerivative=\"false\"")
-        })
-    }
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
-) -> fmi2Status {
-    const F: &str = "fmi2SetRealInputDerivatives";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, st::ALIVE, |inst| {
-            inst.unsupported(F, "canInterpolateInputs=\"false\"")
-        })
-    }
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
-) -> fmi2Status {
-    const F: &str = "fmi2GetRealOutputDerivatives";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, st::ALIVE, |inst| {
-            inst.unsupported(F, "maxOutputDerivativeOrder=\"0\"")
+            let bytes = core::slice(serializedState as *const u8, size);
+            inst.deserialize_fmu_state(F, bytes, StateSlot::new(FMUstate))
         })
     }
 }
@@ -671,28 +367,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     const F: &str = "fmi2DoStep";
     let (t, h) = (currentCommunicationPoint, communicationStepSize);
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_DO_STEP, |inst| {
-            if let Err(e) = inst.session.check_step(t, h) {
-                return inst.error(F, &e);
-            }
-            let s = match inst.session.do_step(t, h) {
-                Ok(_) => Status::Ok,
-                Err(CosimError::StepFailed {
-                    last_successful_time,
-                    reason,
-                    ..
-                }) => {
-                    inst.log(Status::Discard, Category::Discard, &format!("{F}: step from {t} s with h = {h} s discarded at {last_successful_time} s: {reason}"));
-                    inst.state = st::STEP_FAILED;
-                    Status::Discard
-                }
-                Err(e) => inst.error(F, &e.to_string()),
-            };
-            inst.last_step_status = s;
-            s
-        })
-    }
+    unsafe { core::with_instance(c, F, M_DO_STEP, |inst| inst.do_step(F, t, h)) }
 }
 
 #[no_mangle]
@@ -707,62 +382,38 @@ const FMI2_PENDING_STATUS: fmi2StatusKind = 1;
 const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 const FMI2_TERMINATED: fmi2StatusKind = 3;
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Status,
-) -> fmi2Status {
-    const F: &str = "fmi2GetStatus";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_STATUS, |inst| {
-            // SAFETY: value is the host's variable (FMI contract); NULL rejected.
-            let Some(out) = value.as_mut() else {
-                return inst.error(F, "value = NULL");
-            };
-            match s {
-                FMI2_DO_STEP_STATUS => {
-                    *out = inst.last_step_status as i32;
+/// fmi2Get<type>Status for the one status kind of each type: `fname(host type, kind, its name, value)`.
+macro_rules! get_status {
+    ($($fname:ident($ty:ident, $kind:ident, $kind_name:literal, $read:expr);)+) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $fname(c: fmi2Component, s: fmi2StatusKind, value: *mut $ty) -> fmi2Status {
+            const F: &str = stringify!($fname);
+            // SAFETY: see `with_instance`.
+            unsafe {
+                core::with_instance(c, F, M_STATUS, |inst| {
+                    // SAFETY: value is the host's variable (FMI contract); NULL rejected.
+                    let Some(out) = value.as_mut() else {
+                        return inst.error(F, "value = NULL");
+                    };
+                    if s != $kind {
+                        return inst.error(F, format_args!(
+                            "status kind {s} is not of type {} (use {}, {})", stringify!($ty), $kind, $kind_name
+                        ));
+                    }
+                    *out = $read(inst);
                     Status::Ok
-                }
-                _ => inst.error(
-                    F,
-                    &format!("status kind {s} is not of type fmi2Status (use 0, fmi2DoStepStatus)"),
-                ),
+                })
             }
-        })
-    }
+        }
+    )+};
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    const F: &str = "fmi2GetRealStatus";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_STATUS, |inst| {
-            // SAFETY: value is the host's variable (FMI contract); NULL rejected.
-            let Some(out) = value.as_mut() else {
-                return inst.error(F, "value = NULL");
-            };
-            match s {
-                FMI2_LAST_SUCCESSFUL_TIME => {
-                    *out = inst.session.last_successful_time;
-                    Status::Ok
-                }
-                _ => inst.error(
-                    F,
-                    &format!(
-                        "status kind {s} is not of type fmi2Real (use 2, fmi2LastSuccessfulTime)"
-                    ),
-                ),
-            }
-        })
-    }
+get_status! {
+    fmi2GetStatus(fmi2Status, FMI2_DO_STEP_STATUS, "fmi2DoStepStatus", |i: &mut Instance| i.last_step_status as fmi2Status);
+    fmi2GetRealStatus(fmi2Real, FMI2_LAST_SUCCESSFUL_TIME, "fmi2LastSuccessfulTime", |i: &mut Instance| i.last_successful_time());
+    // The FMU never asks the master to stop the simulation.
+    fmi2GetBooleanStatus(fmi2Boolean, FMI2_TERMINATED, "fmi2Terminated", |_| 0);
+    fmi2GetStringStatus(fmi2String, FMI2_PENDING_STATUS, "fmi2PendingStatus", |_| c"no asynchronous step is pending".as_ptr());
 }
 
 #[no_mangle]
@@ -777,92 +428,34 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
         core::with_instance(c, F, M_STATUS, |inst| {
             inst.error(
                 F,
-                &format!("status kind {s}: no status of type fmi2Integer is defined"),
+                format_args!("status kind {s}: no status of type fmi2Integer is defined"),
             )
         })
     }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    const F: &str = "fmi2GetBooleanStatus";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_STATUS, |inst| {
-            // SAFETY: value is the host's variable (FMI contract); NULL rejected.
-            let Some(out) = value.as_mut() else {
-                return inst.error(F, "value = NULL");
-            };
-            match s {
-                // The FMU never asks the master to stop the simulation.
-                FMI2_TERMINATED => {
-                    *out = 0;
-                    Status::Ok
-                }
-                _ => inst.error(
-                    F,
-                    &format!("status kind {s} is not of type fmi2Boolean (use 3, fmi2Terminated)"),
-                ),
-            }
-        })
-    }
+// ------------------------------------------------------------------ not provided
+
+core::unsupported! { "providesDirectionalDerivative=\"false\"";
+    fmi2GetDirectionalDerivative(vUnknown_ref: *const fmi2ValueReference, nUnknown: usize,
+        vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real);
 }
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2GetStringStatus";
-    // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(c, F, M_STATUS, |inst| {
-            // SAFETY: value is the host's variable (FMI contract); NULL rejected.
-            let Some(out) = value.as_mut() else {
-                return inst.error(F, "value = NULL");
-            };
-            match s {
-                FMI2_PENDING_STATUS => {
-                    *out = c"no asynchronous step is pending".as_ptr();
-                    Status::Ok
-                }
-                _ => inst.error(
-                    F,
-                    &format!(
-                        "status kind {s} is not of type fmi2String (use 1, fmi2PendingStatus)"
-                    ),
-                ),
-            }
-        })
-    }
+core::unsupported! { "canInterpolateInputs=\"false\"";
+    fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real);
 }
-
-// ------------------------------------------------------------------ Model Exchange (not provided)
-
-macro_rules! me_only {
-    ($fname:ident ( $($arg:ident : $ty:ty),* )) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fname(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
-            const F: &str = stringify!($fname);
-            $(let _ = $arg;)*
-            // SAFETY: see `with_instance`.
-            unsafe { core::with_instance(c, F, st::ALIVE, |inst| inst.unsupported(F, "Model Exchange function; this is a Co-Simulation FMU")) }
-        }
-    };
+core::unsupported! { "maxOutputDerivativeOrder=\"0\"";
+    fmi2GetRealOutputDerivatives(vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real);
 }
-
-me_only!(fmi2EnterEventMode());
-me_only!(fmi2NewDiscreteStates(eventInfo: *mut c_void));
-me_only!(fmi2EnterContinuousTimeMode());
-me_only!(fmi2CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean));
-me_only!(fmi2SetTime(time: fmi2Real));
-me_only!(fmi2SetContinuousStates(x: *const fmi2Real, nx: usize));
-me_only!(fmi2GetDerivatives(derivatives: *mut fmi2Real, nx: usize));
-me_only!(fmi2GetEventIndicators(eventIndicators: *mut fmi2Real, ni: usize));
-me_only!(fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize));
-me_only!(fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize));
+core::unsupported! { "Model Exchange function; this is a Co-Simulation FMU";
+    fmi2EnterEventMode();
+    fmi2NewDiscreteStates(eventInfo: *mut c_void);
+    fmi2EnterContinuousTimeMode();
+    fmi2CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean,
+        terminateSimulation: *mut fmi2Boolean);
+    fmi2SetTime(time: fmi2Real);
+    fmi2SetContinuousStates(x: *const fmi2Real, nx: usize);
+    fmi2GetDerivatives(derivatives: *mut fmi2Real, nx: usize);
+    fmi2GetEventIndicators(eventIndicators: *mut fmi2Real, ni: usize);
+    fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize);
+    fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize);
+}

@@ -1,16 +1,11 @@
 //! The FMI 3.0 Co-Simulation C ABI: every function of `fmi3Functions.h` (Model Exchange, Scheduled Execution,
-//! clocks and the types this FMU does not declare return Error with a message), over [`crate::core::Instance`].
+//! clocks and the types this FMU does not declare return Error with a message). Each function converts its
+//! arguments and calls [`crate::core`] inside the call guard [`core::with_instance`].
 #![allow(non_snake_case, non_camel_case_types)]
 
-use crate::core::{
-    self, st, Category, Instance, Logger, SavedState, Status, INSTANCE_MAGIC, STATE_MAGIC,
-};
-use crate::fmi2::saved;
-use biped_cosim::cosim::model::{Session, SetPhase};
-use biped_cosim::cosim::vars::Causality;
-use biped_cosim::cosim::{CosimError, FmiVersion};
-use std::ffi::{c_char, c_void, CString};
-use std::sync::Arc;
+use crate::core::{self, st, Abi, Instantiate, Logger, StateSlot, Status};
+use biped_cosim::cosim::FmiVersion;
+use std::ffi::{c_char, c_void};
 
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
@@ -23,8 +18,16 @@ pub type fmi3String = *const c_char;
 pub type fmi3Byte = u8;
 pub type fmi3Status = i32;
 
+static ABI: Abi = Abi {
+    version: FmiVersion::Fmi3,
+    token_arg: "instantiationToken",
+    resource_arg: "resourcePath",
+    state_arg: "FMUState",
+    serialized_size_fn: "fmi3SerializedFMUStateSize",
+    discarded_step: st::STEP,
+};
+
 const M_SET_DEBUG: u32 = st::ALIVE;
-const M_FREE: u32 = st::ANY;
 const M_ENTER_INIT: u32 = st::INSTANTIATED;
 const M_EXIT_INIT: u32 = st::INITIALIZATION;
 const M_ENTER_EVENT: u32 = st::STEP;
@@ -35,21 +38,6 @@ const M_SET: u32 = st::INSTANTIATED | st::INITIALIZATION | st::EVENT | st::STEP;
 const M_STATE: u32 = st::ALIVE;
 const M_DO_STEP: u32 = st::STEP;
 const M_EVENT: u32 = st::EVENT;
-
-fn phase(inst: &Instance) -> SetPhase {
-    match inst.state {
-        st::INSTANTIATED => SetPhase::Instantiated,
-        st::INITIALIZATION => SetPhase::Initialization,
-        _ => SetPhase::Stepping,
-    }
-}
-
-fn result(inst: &mut Instance, fname: &str, r: Result<(), CosimError>) -> Status {
-    match r {
-        Ok(()) => Status::Ok,
-        Err(e) => inst.error(fname, &e.to_string()),
-    }
-}
 
 // ------------------------------------------------------------------ inquiry, logging, creation
 
@@ -69,19 +57,11 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     // SAFETY: `instance` comes from fmi3InstantiateCoSimulation (FMI contract); see `with_instance`.
     unsafe {
         core::with_instance(instance, F, M_SET_DEBUG, |inst| {
-            // SAFETY: the host passes `nCategories` valid C strings (FMI contract); NULL is rejected.
-            let Some(ptrs) = core::slice(categories, nCategories) else {
-                return inst.error(F, "categories = NULL with nCategories > 0");
-            };
-            let mut names = Vec::with_capacity(ptrs.len());
-            for p in ptrs {
-                // SAFETY: each entry is a NUL-terminated string of the host (FMI contract).
-                match core::string(*p) {
-                    Some(s) => names.push(s),
-                    None => return inst.error(F, "a category is NULL or not UTF-8"),
-                }
+            // SAFETY: the host passes `nCategories` C strings (FMI contract); NULL is rejected.
+            match core::categories(categories, nCategories) {
+                Ok(names) => inst.set_debug_logging(F, loggingOn, &names),
+                Err(e) => inst.error(F, e),
             }
-            inst.set_debug_logging(F, loggingOn, &names)
         })
     }
 }
@@ -97,17 +77,11 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     logMessage: Option<core::Fmi3LogFn>,
 ) -> fmi3Instance {
     core::guarded(std::ptr::null_mut(), || {
-        let l = Logger::Fmi3 {
+        let logger = Logger::Fmi3 {
             cb: logMessage,
             env: instanceEnvironment,
         };
-        l.send(
-            c"?",
-            Status::Error,
-            "logStatusError",
-            "fmi3InstantiateModelExchange: this FMU supports only Co-Simulation",
-        );
-        std::ptr::null_mut()
+        core::refuse_instantiate(logger, "fmi3InstantiateModelExchange")
     })
 }
 
@@ -125,17 +99,11 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _unlockPreemption: *mut c_void,
 ) -> fmi3Instance {
     core::guarded(std::ptr::null_mut(), || {
-        let l = Logger::Fmi3 {
+        let logger = Logger::Fmi3 {
             cb: logMessage,
             env: instanceEnvironment,
         };
-        l.send(
-            c"?",
-            Status::Error,
-            "logStatusError",
-            "fmi3InstantiateScheduledExecution: this FMU supports only Co-Simulation",
-        );
-        std::ptr::null_mut()
+        core::refuse_instantiate(logger, "fmi3InstantiateScheduledExecution")
     })
 }
 
@@ -147,7 +115,8 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _visible: fmi3Boolean,
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
-    earlyReturnAllowed: fmi3Boolean,
+    // Allowed but never used: doStep always completes or discards.
+    _earlyReturnAllowed: fmi3Boolean,
     _requiredIntermediateVariables: *const fmi3ValueReference,
     _nRequiredIntermediateVariables: usize,
     instanceEnvironment: fmi3InstanceEnvironment,
@@ -155,87 +124,29 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _intermediateUpdate: *mut c_void,
 ) -> fmi3Instance {
     core::guarded(std::ptr::null_mut(), || {
-        let logger = Logger::Fmi3 {
-            cb: logMessage,
-            env: instanceEnvironment,
-        };
-        // SAFETY: instanceName is NULL or a NUL-terminated string (FMI contract).
-        let name = unsafe { core::string(instanceName) }.unwrap_or("");
-        let fail = |msg: String| {
-            let n = CString::new(if name.is_empty() { "?" } else { name }.replace('\0', " "))
-                .expect("no NUL");
-            logger.send(
-                &n,
-                Status::Error,
-                "logStatusError",
-                &format!("fmi3InstantiateCoSimulation: {msg}"),
-            );
-            std::ptr::null_mut()
-        };
-        if name.is_empty() {
-            return fail("instanceName must be a non-empty string".into());
-        }
-        if earlyReturnAllowed {
-            // Allowed but never used: doStep always completes or discards.
-        }
-        // SAFETY: as above.
-        let Some(token) = (unsafe { core::string(instantiationToken) }) else {
-            return fail("instantiationToken = NULL".into());
-        };
-        let (kind, info) = match core::model_for_token(FmiVersion::Fmi3, token) {
-            Ok(x) => x,
-            Err(e) => return fail(e),
-        };
-        // SAFETY: as above.
-        let Some(loc) = (unsafe { core::string(resourcePath) }) else {
-            return fail(
-                "resourcePath = NULL: the robot data is read from the FMU's resources/".into(),
-            );
-        };
-        let dir = match core::resource_dir(loc) {
-            Ok(d) => d,
-            Err(e) => return fail(e),
-        };
-        let model = match kind.instantiate(Arc::new(info), &dir) {
-            Ok(m) => m,
-            Err(e) => return fail(e.to_string()),
-        };
-        let mut inst = Box::new(Instance {
-            magic: INSTANCE_MAGIC,
-            name: CString::new(name).expect("C string has no NUL"),
-            kind,
-            version: FmiVersion::Fmi3,
-            state: st::INSTANTIATED,
-            session: Session::new(model),
-            logger,
+        let args = Instantiate {
+            // SAFETY: the three strings are NULL or NUL-terminated (FMI contract).
+            name: unsafe { core::string(instanceName) }.unwrap_or(""),
+            refused: None,
+            // SAFETY: as above.
+            token: unsafe { core::string(instantiationToken) },
+            // SAFETY: as above.
+            resources: unsafe { core::string(resourcePath) },
+            logger: Logger::Fmi3 {
+                cb: logMessage,
+                env: instanceEnvironment,
+            },
             logging_on: loggingOn,
-            categories: [true; 6],
-            last_step_status: Status::Ok,
             event_mode_used: eventModeUsed,
-            initial_state: Vec::new(),
-        });
-        inst.initial_state = inst.session.save_state();
-        inst.log(
-            Status::Ok,
-            Category::Events,
-            &format!("instantiated {} from {}", kind.identifier(), dir.display()),
-        );
-        Box::into_raw(inst) as fmi3Instance
+        };
+        core::instantiate(&ABI, "fmi3InstantiateCoSimulation", args)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    // SAFETY: see `with_instance`.
-    let s = unsafe { core::with_instance(instance, "fmi3FreeInstance", M_FREE, |_| Status::Ok) };
-    if s == Status::Ok as i32 {
-        // SAFETY: `instance` is a live Box<Instance> from fmi3InstantiateCoSimulation (checked by with_instance);
-        // the host does not use it after this call. The magic is cleared to catch a double free, best effort.
-        unsafe {
-            (*(instance as *mut Instance)).magic = 0;
-            drop(Box::from_raw(instance as *mut Instance));
-        }
-    }
+    // SAFETY: `instance` comes from fmi3InstantiateCoSimulation (FMI contract); see `free_instance`.
+    unsafe { core::free_instance(instance, "fmi3FreeInstance") }
 }
 
 #[no_mangle]
@@ -248,21 +159,14 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stopTime: fmi3Float64,
 ) -> fmi3Status {
     const F: &str = "fmi3EnterInitializationMode";
+    let stop = stopTimeDefined.then_some(stopTime);
     // SAFETY: see `with_instance`.
     unsafe {
         core::with_instance(instance, F, M_ENTER_INIT, |inst| {
-            if !startTime.is_finite() {
-                return inst.error(F, &format!("startTime = {startTime} is not finite"));
+            match inst.setup_experiment(F, startTime, stop) {
+                Status::Ok => inst.enter_initialization(),
+                s => s,
             }
-            if stopTimeDefined && (stopTime.is_nan() || stopTime < startTime) {
-                return inst.error(
-                    F,
-                    &format!("stopTime = {stopTime} s is before startTime = {startTime} s"),
-                );
-            }
-            inst.session.set_start_time(startTime);
-            inst.state = st::INITIALIZATION;
-            Status::Ok
         })
     }
 }
@@ -271,50 +175,21 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     const F: &str = "fmi3ExitInitializationMode";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(instance, F, M_EXIT_INIT, |inst| {
-            match inst.session.initialize() {
-                Ok(()) => {
-                    inst.state = if inst.event_mode_used {
-                        st::EVENT
-                    } else {
-                        st::STEP
-                    };
-                    Status::Ok
-                }
-                Err(e) => inst.error(F, &e.to_string()),
-            }
-        })
-    }
+    unsafe { core::with_instance(instance, F, M_EXIT_INIT, |inst| inst.exit_initialization(F)) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
     const F: &str = "fmi3EnterEventMode";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(instance, F, M_ENTER_EVENT, |inst| {
-            if !inst.event_mode_used {
-                return inst.error(
-                    F,
-                    "Illegal call sequence: the instance was created with eventModeUsed = false",
-                );
-            }
-            inst.state = st::EVENT;
-            Status::Ok
-        })
-    }
+    unsafe { core::with_instance(instance, F, M_ENTER_EVENT, |inst| inst.enter_event_mode(F)) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3EnterStepMode";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(instance, "fmi3EnterStepMode", M_EVENT, |inst| {
-            inst.state = st::STEP;
-            Status::Ok
-        })
-    }
+    unsafe { core::with_instance(instance, F, M_EVENT, |inst| inst.enter_step_mode()) }
 }
 
 #[no_mangle]
@@ -330,7 +205,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     const F: &str = "fmi3UpdateDiscreteStates";
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, M_EVENT, |inst| {
+        core::with_instance(instance, F, M_EVENT, |_| {
             // The models have no events: nothing to update. Each output pointer is the host's variable (FMI
             // contract); NULL ones are skipped.
             for p in [
@@ -347,7 +222,6 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
             if let Some(t) = nextEventTime.as_mut() {
                 *t = 0.0;
             }
-            let _ = inst;
             Status::Ok
         })
     }
@@ -355,180 +229,104 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3EvaluateDiscreteStates";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(
-            instance,
-            "fmi3EvaluateDiscreteStates",
-            M_EVENT | M_DO_STEP,
-            |_| Status::Ok,
-        )
-    }
+    unsafe { core::with_instance(instance, F, M_EVENT | M_DO_STEP, |_| Status::Ok) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3Terminate";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(instance, "fmi3Terminate", M_TERMINATE, |inst| {
-            inst.state = st::TERMINATED;
-            Status::Ok
-        })
-    }
+    unsafe { core::with_instance(instance, F, M_TERMINATE, |inst| inst.terminate()) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3Reset";
     // SAFETY: see `with_instance`.
-    unsafe {
-        core::with_instance(instance, "fmi3Reset", M_RESET, |inst| {
-            inst.reset("fmi3Reset")
-        })
-    }
+    unsafe { core::with_instance(instance, F, M_RESET, |inst| inst.reset(F)) }
 }
 
 // ------------------------------------------------------------------ get / set
 
-macro_rules! getter {
-    ($fname:ident, $ty:ty, $method:ident) => {
+/// Get or set of a declared type: `fname(allowed states, values array type, its conversion, core call)`. The
+/// counts must agree (scalar variables only).
+macro_rules! get_set {
+    ($($fname:ident($mask:ident, $values:ty, $slice:ident, $call:ident);)+) => {$(
         #[no_mangle]
-        pub unsafe extern "C" fn $fname(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut $ty, nValues: usize) -> fmi3Status {
+        pub unsafe extern "C" fn $fname(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: $values,
+            nValues: usize,
+        ) -> fmi3Status {
             const F: &str = stringify!($fname);
             // SAFETY: see `with_instance`.
-            unsafe {
-                core::with_instance(instance, F, M_GET, |inst| {
-                    if nValues != nValueReferences {
-                        return inst.error(F, &format!("expected {nValueReferences} values (scalar variables only), got nValues = {nValues}"));
-                    }
-                    // SAFETY: the host passes the arrays with the given lengths (FMI contract); NULL rejected.
-                    let (Some(vrs), Some(out)) = (core::slice(valueReferences, nValueReferences), core::slice_mut(values, nValues)) else {
-                        return inst.error(F, "valueReferences or values = NULL with a non-zero count");
-                    };
-                    let r = inst.session.$method(vrs, out);
-                    result(inst, F, r)
-                })
-            }
-        }
-    };
-}
-
-getter!(fmi3GetFloat64, fmi3Float64, get_real);
-getter!(fmi3GetInt32, fmi3Int32, get_integer);
-getter!(fmi3GetBoolean, fmi3Boolean, get_boolean);
-
-macro_rules! setter {
-    ($fname:ident, $ty:ty, $method:ident) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fname(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const $ty, nValues: usize) -> fmi3Status {
-            const F: &str = stringify!($fname);
-            // SAFETY: see `with_instance`.
-            unsafe {
-                core::with_instance(instance, F, M_SET, |inst| {
-                    if nValues != nValueReferences {
-                        return inst.error(F, &format!("expected {nValueReferences} values (scalar variables only), got nValues = {nValues}"));
-                    }
-                    // SAFETY: the host passes the arrays with the given lengths (FMI contract); NULL rejected.
-                    let (Some(vrs), Some(vals)) = (core::slice(valueReferences, nValueReferences), core::slice(values, nValues)) else {
-                        return inst.error(F, "valueReferences or values = NULL with a non-zero count");
-                    };
-                    let ph = phase(inst);
-                    let r = inst.session.$method(vrs, vals, ph);
-                    result(inst, F, r)
-                })
-            }
-        }
-    };
-}
-
-setter!(fmi3SetFloat64, fmi3Float64, set_real);
-setter!(fmi3SetInt32, fmi3Int32, set_integer);
-setter!(fmi3SetBoolean, fmi3Boolean, set_boolean);
-
-/// Get/set of a type the models declare no variable of: OK for zero value references, else Error.
-fn no_such_type(inst: &mut Instance, fname: &str, vrs: Option<&[u32]>, type_name: &str) -> Status {
-    match vrs {
-        None => inst.error(fname, "valueReferences = NULL with nValueReferences > 0"),
-        Some([]) => Status::Ok,
-        Some([vr, ..]) => inst.error(
-            fname,
-            &format!(
-                "value reference {vr} is not a {type_name} variable (this model declares none)"
-            ),
-        ),
-    }
-}
-
-macro_rules! absent_type {
-    ($fname:ident, $type_name:literal, $mask:expr, $($arg:ident : $ty:ty),*) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fname(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, $($arg: $ty),*) -> fmi3Status {
-            const F: &str = stringify!($fname);
-            $(let _ = $arg;)*
-            // SAFETY: see `with_instance`; the value references are read as `nValueReferences` elements (FMI
-            // contract), the values are never touched.
             unsafe {
                 core::with_instance(instance, F, $mask, |inst| {
-                    let vrs = core::slice(valueReferences, nValueReferences);
-                    no_such_type(inst, F, vrs, $type_name)
+                    if nValues != nValueReferences {
+                        return inst.error(F, format_args!(
+                            "expected {nValueReferences} values (scalar variables only), got nValues = {nValues}"
+                        ));
+                    }
+                    // SAFETY: the host passes the arrays with the given lengths (FMI contract); NULL rejected.
+                    let (Some(vrs), Some(values)) =
+                        (core::slice(valueReferences, nValueReferences), core::$slice(values, nValues))
+                    else {
+                        return inst.error(F, "valueReferences or values = NULL with a non-zero count");
+                    };
+                    inst.$call(F, vrs, values)
                 })
             }
         }
-    };
+    )+};
 }
 
-absent_type!(fmi3GetFloat32, "Float32", M_GET, values: *mut f32, nValues: usize);
-absent_type!(fmi3GetInt8, "Int8", M_GET, values: *mut i8, nValues: usize);
-absent_type!(fmi3GetUInt8, "UInt8", M_GET, values: *mut u8, nValues: usize);
-absent_type!(fmi3GetInt16, "Int16", M_GET, values: *mut i16, nValues: usize);
-absent_type!(fmi3GetUInt16, "UInt16", M_GET, values: *mut u16, nValues: usize);
-absent_type!(fmi3GetUInt32, "UInt32", M_GET, values: *mut u32, nValues: usize);
-absent_type!(fmi3GetInt64, "Int64", M_GET, values: *mut i64, nValues: usize);
-absent_type!(fmi3GetUInt64, "UInt64", M_GET, values: *mut u64, nValues: usize);
-absent_type!(fmi3GetString, "String", M_GET, values: *mut fmi3String, nValues: usize);
-absent_type!(fmi3GetBinary, "Binary", M_GET, valueSizes: *mut usize, values: *mut *const u8, nValues: usize);
-absent_type!(fmi3GetClock, "Clock", M_GET, values: *mut bool);
-absent_type!(fmi3SetFloat32, "Float32", M_SET, values: *const f32, nValues: usize);
-absent_type!(fmi3SetInt8, "Int8", M_SET, values: *const i8, nValues: usize);
-absent_type!(fmi3SetUInt8, "UInt8", M_SET, values: *const u8, nValues: usize);
-absent_type!(fmi3SetInt16, "Int16", M_SET, values: *const i16, nValues: usize);
-absent_type!(fmi3SetUInt16, "UInt16", M_SET, values: *const u16, nValues: usize);
-absent_type!(fmi3SetUInt32, "UInt32", M_SET, values: *const u32, nValues: usize);
-absent_type!(fmi3SetInt64, "Int64", M_SET, values: *const i64, nValues: usize);
-absent_type!(fmi3SetUInt64, "UInt64", M_SET, values: *const u64, nValues: usize);
-absent_type!(fmi3SetString, "String", M_SET, values: *const fmi3String, nValues: usize);
-absent_type!(fmi3SetBinary, "Binary", M_SET, valueSizes: *const usize, values: *const *const u8, nValues: usize);
-absent_type!(fmi3SetClock, "Clock", M_SET, values: *const bool);
-absent_type!(fmi3GetIntervalDecimal, "Clock", M_GET, intervals: *mut f64, qualifiers: *mut i32);
-absent_type!(fmi3GetIntervalFraction, "Clock", M_GET, counters: *mut u64, resolutions: *mut u64, qualifiers: *mut i32);
-absent_type!(fmi3GetShiftDecimal, "Clock", M_GET, shifts: *mut f64);
-absent_type!(fmi3GetShiftFraction, "Clock", M_GET, counters: *mut u64, resolutions: *mut u64);
-absent_type!(fmi3SetIntervalDecimal, "Clock", M_SET, intervals: *const f64);
-absent_type!(fmi3SetIntervalFraction, "Clock", M_SET, counters: *const u64, resolutions: *const u64);
-absent_type!(fmi3SetShiftDecimal, "Clock", M_SET, shifts: *const f64);
-absent_type!(fmi3SetShiftFraction, "Clock", M_SET, counters: *const u64, resolutions: *const u64);
+get_set! {
+    fmi3GetFloat64(M_GET, *mut fmi3Float64, slice_mut, get);
+    fmi3GetInt32(M_GET, *mut fmi3Int32, slice_mut, get);
+    fmi3GetBoolean(M_GET, *mut fmi3Boolean, slice_mut, get);
+    fmi3SetFloat64(M_SET, *const fmi3Float64, slice, set);
+    fmi3SetInt32(M_SET, *const fmi3Int32, slice, set);
+    fmi3SetBoolean(M_SET, *const fmi3Boolean, slice, set);
+}
+
+core::absent_type! { "valueReferences = NULL with nValueReferences > 0";
+    fmi3GetFloat32("Float32", M_GET, values: *mut f32, nValues: usize);
+    fmi3GetInt8("Int8", M_GET, values: *mut i8, nValues: usize);
+    fmi3GetUInt8("UInt8", M_GET, values: *mut u8, nValues: usize);
+    fmi3GetInt16("Int16", M_GET, values: *mut i16, nValues: usize);
+    fmi3GetUInt16("UInt16", M_GET, values: *mut u16, nValues: usize);
+    fmi3GetUInt32("UInt32", M_GET, values: *mut u32, nValues: usize);
+    fmi3GetInt64("Int64", M_GET, values: *mut i64, nValues: usize);
+    fmi3GetUInt64("UInt64", M_GET, values: *mut u64, nValues: usize);
+    fmi3GetString("String", M_GET, values: *mut fmi3String, nValues: usize);
+    fmi3GetBinary("Binary", M_GET, valueSizes: *mut usize, values: *mut *const u8, nValues: usize);
+    fmi3GetClock("Clock", M_GET, values: *mut bool);
+    fmi3SetFloat32("Float32", M_SET, values: *const f32, nValues: usize);
+    fmi3SetInt8("Int8", M_SET, values: *const i8, nValues: usize);
+    fmi3SetUInt8("UInt8", M_SET, values: *const u8, nValues: usize);
+    fmi3SetInt16("Int16", M_SET, values: *const i16, nValues: usize);
+    fmi3SetUInt16("UInt16", M_SET, values: *const u16, nValues: usize);
+    fmi3SetUInt32("UInt32", M_SET, values: *const u32, nValues: usize);
+    fmi3SetInt64("Int64", M_SET, values: *const i64, nValues: usize);
+    fmi3SetUInt64("UInt64", M_SET, values: *const u64, nValues: usize);
+    fmi3SetString("String", M_SET, values: *const fmi3String, nValues: usize);
+    fmi3SetBinary("Binary", M_SET, valueSizes: *const usize, values: *const *const u8, nValues: usize);
+    fmi3SetClock("Clock", M_SET, values: *const bool);
+    fmi3GetIntervalDecimal("Clock", M_GET, intervals: *mut f64, qualifiers: *mut i32);
+    fmi3GetIntervalFraction("Clock", M_GET, counters: *mut u64, resolutions: *mut u64, qualifiers: *mut i32);
+    fmi3GetShiftDecimal("Clock", M_GET, shifts: *mut f64);
+    fmi3GetShiftFraction("Clock", M_GET, counters: *mut u64, resolutions: *mut u64);
+    fmi3SetIntervalDecimal("Clock", M_SET, intervals: *const f64);
+    fmi3SetIntervalFraction("Clock", M_SET, counters: *const u64, resolutions: *const u64);
+    fmi3SetShiftDecimal("Clock", M_SET, shifts: *const f64);
+    fmi3SetShiftFraction("Clock", M_SET, counters: *const u64, resolutions: *const u64);
+}
 
 // ------------------------------------------------------------------ dependencies
-
-fn output_deps(inst: &mut Instance, fname: &str, vr: u32) -> Result<Option<Vec<u32>>, Status> {
-    let info = inst.session.info();
-    match info.var(vr) {
-        None => Err(inst.error(
-            fname,
-            &format!(
-                "unknown value reference {vr} (the model declares 0..={})",
-                info.max_vr()
-            ),
-        )),
-        Some(v) if v.causality == Causality::Output => Ok(v.depends_on.clone()),
-        Some(v) => Err(inst.error(
-            fname,
-            &format!(
-                "{} (vr {vr}) is not an output: dependencies are declared for outputs only",
-                v.name
-            ),
-        )),
-    }
-}
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
@@ -540,7 +338,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
     // SAFETY: see `with_instance`.
     unsafe {
         core::with_instance(instance, F, st::ALIVE, |inst| {
-            let d = match output_deps(inst, F, valueReference) {
+            let d = match inst.output_dependencies(F, valueReference) {
                 Ok(d) => d,
                 Err(s) => return s,
             };
@@ -568,14 +366,14 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     // SAFETY: see `with_instance`.
     unsafe {
         core::with_instance(instance, F, st::ALIVE, |inst| {
-            let d = match output_deps(inst, F, dependent) {
+            let d = match inst.output_dependencies(F, dependent) {
                 Ok(d) => d.unwrap_or_default(),
                 Err(s) => return s,
             };
             if nDependencies != d.len() {
                 return inst.error(
                     F,
-                    &format!(
+                    format_args!(
                         "nDependencies = {nDependencies}, the output has {}",
                         d.len()
                     ),
@@ -610,29 +408,10 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     const F: &str = "fmi3GetFMUState";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUState is the host's fmi3FMUState variable (FMI contract).
     unsafe {
         core::with_instance(instance, F, M_STATE, |inst| {
-            // SAFETY: FMUState points to the host's fmi3FMUState variable (FMI contract); NULL rejected.
-            let Some(slot) = FMUState.as_mut() else {
-                return inst.error(F, "FMUState = NULL");
-            };
-            let bytes = inst.session.save_state();
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(SavedState {
-                    magic: STATE_MAGIC,
-                    fmi_state: inst.state,
-                    bytes,
-                })) as fmi3FMUState;
-            } else {
-                // SAFETY: a non-NULL *FMUState is a state of this library to overwrite (FMI contract).
-                let Some(s) = saved(*slot) else {
-                    return inst.error(F, "*FMUState is not an FMU state of this FMU");
-                };
-                s.fmi_state = inst.state;
-                s.bytes = bytes;
-            }
-            Status::Ok
+            inst.get_fmu_state(F, StateSlot::new(FMUState))
         })
     }
 }
@@ -643,20 +422,10 @@ pub unsafe extern "C" fn fmi3SetFMUState(
     FMUState: fmi3FMUState,
 ) -> fmi3Status {
     const F: &str = "fmi3SetFMUState";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUState was produced by this library (FMI contract), magic checked.
     unsafe {
         core::with_instance(instance, F, M_STATE, |inst| {
-            // SAFETY: FMUState was produced by this library (FMI contract); magic checked.
-            let Some(s) = saved(FMUState) else {
-                return inst.error(F, "FMUState is NULL or not an FMU state of this FMU");
-            };
-            match inst.session.load_state(&s.bytes) {
-                Ok(()) => {
-                    inst.state = s.fmi_state;
-                    Status::Ok
-                }
-                Err(e) => inst.error(F, &e.to_string()),
-            }
+            inst.set_fmu_state(F, core::saved(FMUState).as_deref())
         })
     }
 }
@@ -667,24 +436,10 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     const F: &str = "fmi3FreeFMUState";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUState is the host's fmi3FMUState variable (FMI contract).
     unsafe {
         core::with_instance(instance, F, M_STATE, |inst| {
-            // SAFETY: FMUState points to the host's fmi3FMUState variable (FMI contract).
-            let Some(slot) = FMUState.as_mut() else {
-                return inst.error(F, "FMUState = NULL");
-            };
-            if slot.is_null() {
-                return Status::Ok;
-            }
-            // SAFETY: *slot was produced by this library (magic checked) and is freed exactly once here.
-            if saved(*slot).is_none() {
-                return inst.error(F, "*FMUState is not an FMU state of this FMU");
-            }
-            (*(*slot as *mut SavedState)).magic = 0;
-            drop(Box::from_raw(*slot as *mut SavedState));
-            *slot = std::ptr::null_mut();
-            Status::Ok
+            inst.free_fmu_state(F, StateSlot::new(FMUState))
         })
     }
 }
@@ -696,18 +451,11 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     size: *mut usize,
 ) -> fmi3Status {
     const F: &str = "fmi3SerializedFMUStateSize";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUState produced by this library (magic checked), size is the host's
+    // variable (FMI contract).
     unsafe {
         core::with_instance(instance, F, M_STATE, |inst| {
-            // SAFETY: FMUState produced by this library (magic checked); size is the host's variable.
-            let Some(s) = saved(FMUState) else {
-                return inst.error(F, "FMUState is NULL or not an FMU state of this FMU");
-            };
-            let Some(out) = size.as_mut() else {
-                return inst.error(F, "size = NULL");
-            };
-            *out = s.serialize().len();
-            Status::Ok
+            inst.serialized_size(F, core::saved(FMUState).as_deref(), size.as_mut())
         })
     }
 }
@@ -720,29 +468,12 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> fmi3Status {
     const F: &str = "fmi3SerializeFMUState";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; FMUState produced by this library (magic checked), `size` writable bytes
+    // (FMI contract).
     unsafe {
         core::with_instance(instance, F, M_STATE, |inst| {
-            // SAFETY: FMUState produced by this library (magic checked).
-            let Some(s) = saved(FMUState) else {
-                return inst.error(F, "FMUState is NULL or not an FMU state of this FMU");
-            };
-            let bytes = s.serialize();
-            if size != bytes.len() {
-                return inst.error(
-                    F,
-                    &format!(
-                        "size {size} bytes, the state needs {} (fmi3SerializedFMUStateSize)",
-                        bytes.len()
-                    ),
-                );
-            }
-            // SAFETY: the host provides `size` writable bytes (FMI contract); NULL rejected.
-            let Some(out) = core::slice_mut(serializedState, size) else {
-                return inst.error(F, "serializedState = NULL");
-            };
-            out.copy_from_slice(&bytes);
-            Status::Ok
+            let buffer = core::slice_mut(serializedState, size);
+            inst.serialize_fmu_state(F, core::saved(FMUState).as_deref(), buffer, size)
         })
     }
 }
@@ -755,70 +486,49 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     const F: &str = "fmi3DeserializeFMUState";
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_instance`; `size` readable bytes and the host's fmi3FMUState variable (FMI contract).
     unsafe {
         core::with_instance(instance, F, M_STATE, |inst| {
-            // SAFETY: the host passes `size` readable bytes and its fmi3FMUState variable (FMI contract).
-            let Some(bytes) = core::slice(serializedState, size) else {
-                return inst.error(F, "serializedState = NULL");
-            };
-            let Some(slot) = FMUState.as_mut() else {
-                return inst.error(F, "FMUState = NULL");
-            };
-            let s = match SavedState::deserialize(bytes) {
-                Ok(s) => s,
-                Err(e) => return inst.error(F, &e),
-            };
-            if let Err(e) = inst.session.validate_state(&s.bytes) {
-                return inst.error(F, &e.to_string());
-            }
-            if !slot.is_null() {
-                // SAFETY: a non-NULL *FMUState is a state of this library to overwrite (FMI contract).
-                let Some(old) = saved(*slot) else {
-                    return inst.error(F, "*FMUState is not an FMU state of this FMU");
-                };
-                *old = s;
-            } else {
-                *slot = Box::into_raw(Box::new(s)) as fmi3FMUState;
-            }
-            Status::Ok
+            let bytes = core::slice(serializedState, size);
+            inst.deserialize_fmu_state(F, bytes, StateSlot::new(FMUState))
         })
     }
 }
 
-// ------------------------------------------------------------------ derivatives, configuration (not provided)
+// ------------------------------------------------------------------ not provided
 
-macro_rules! unsupported {
-    ($fname:ident, $why:literal, $($arg:ident : $ty:ty),*) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fname(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
-            const F: &str = stringify!($fname);
-            $(let _ = $arg;)*
-            // SAFETY: see `with_instance`; no argument is dereferenced.
-            unsafe { core::with_instance(instance, F, st::ALIVE, |inst| inst.unsupported(F, $why)) }
-        }
-    };
+core::unsupported! { "providesDirectionalDerivatives=\"false\"";
+    fmi3GetDirectionalDerivative(unknowns: *const u32, nUnknowns: usize, knowns: *const u32, nKnowns: usize,
+        seed: *const f64, nSeed: usize, sensitivity: *mut f64, nSensitivity: usize);
 }
-
-unsupported!(fmi3GetDirectionalDerivative, "providesDirectionalDerivatives=\"false\"", unknowns: *const u32, nUnknowns: usize, knowns: *const u32, nKnowns: usize, seed: *const f64, nSeed: usize, sensitivity: *mut f64, nSensitivity: usize);
-unsupported!(fmi3GetAdjointDerivative, "providesAdjointDerivatives=\"false\"", unknowns: *const u32, nUnknowns: usize, knowns: *const u32, nKnowns: usize, seed: *const f64, nSeed: usize, sensitivity: *mut f64, nSensitivity: usize);
-unsupported!(fmi3EnterConfigurationMode, "no structural parameters",);
-unsupported!(fmi3ExitConfigurationMode, "no structural parameters",);
-unsupported!(fmi3GetOutputDerivatives, "maxOutputDerivativeOrder=\"0\"", valueReferences: *const u32, nValueReferences: usize, orders: *const i32, values: *mut f64, nValues: usize);
-unsupported!(
-    fmi3EnterContinuousTimeMode,
-    "Model Exchange function; this is a Co-Simulation FMU",
-);
-unsupported!(fmi3CompletedIntegratorStep, "Model Exchange function; this is a Co-Simulation FMU", noSetFMUStatePriorToCurrentPoint: bool, enterEventMode: *mut bool, terminateSimulation: *mut bool);
-unsupported!(fmi3SetTime, "Model Exchange function; this is a Co-Simulation FMU", time: f64);
-unsupported!(fmi3SetContinuousStates, "Model Exchange function; this is a Co-Simulation FMU", continuousStates: *const f64, nContinuousStates: usize);
-unsupported!(fmi3GetContinuousStateDerivatives, "Model Exchange function; this is a Co-Simulation FMU", derivatives: *mut f64, nContinuousStates: usize);
-unsupported!(fmi3GetEventIndicators, "Model Exchange function; this is a Co-Simulation FMU", eventIndicators: *mut f64, nEventIndicators: usize);
-unsupported!(fmi3GetContinuousStates, "Model Exchange function; this is a Co-Simulation FMU", continuousStates: *mut f64, nContinuousStates: usize);
-unsupported!(fmi3GetNominalsOfContinuousStates, "Model Exchange function; this is a Co-Simulation FMU", nominals: *mut f64, nContinuousStates: usize);
-unsupported!(fmi3GetNumberOfEventIndicators, "Model Exchange function; this is a Co-Simulation FMU", nEventIndicators: *mut usize);
-unsupported!(fmi3GetNumberOfContinuousStates, "Model Exchange function; this is a Co-Simulation FMU", nContinuousStates: *mut usize);
-unsupported!(fmi3ActivateModelPartition, "Scheduled Execution function; this is a Co-Simulation FMU", clockReference: u32, activationTime: f64);
+core::unsupported! { "providesAdjointDerivatives=\"false\"";
+    fmi3GetAdjointDerivative(unknowns: *const u32, nUnknowns: usize, knowns: *const u32, nKnowns: usize,
+        seed: *const f64, nSeed: usize, sensitivity: *mut f64, nSensitivity: usize);
+}
+core::unsupported! { "no structural parameters";
+    fmi3EnterConfigurationMode();
+    fmi3ExitConfigurationMode();
+}
+core::unsupported! { "maxOutputDerivativeOrder=\"0\"";
+    fmi3GetOutputDerivatives(valueReferences: *const u32, nValueReferences: usize, orders: *const i32,
+        values: *mut f64, nValues: usize);
+}
+core::unsupported! { "Model Exchange function; this is a Co-Simulation FMU";
+    fmi3EnterContinuousTimeMode();
+    fmi3CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint: bool, enterEventMode: *mut bool,
+        terminateSimulation: *mut bool);
+    fmi3SetTime(time: f64);
+    fmi3SetContinuousStates(continuousStates: *const f64, nContinuousStates: usize);
+    fmi3GetContinuousStateDerivatives(derivatives: *mut f64, nContinuousStates: usize);
+    fmi3GetEventIndicators(eventIndicators: *mut f64, nEventIndicators: usize);
+    fmi3GetContinuousStates(continuousStates: *mut f64, nContinuousStates: usize);
+    fmi3GetNominalsOfContinuousStates(nominals: *mut f64, nContinuousStates: usize);
+    fmi3GetNumberOfEventIndicators(nEventIndicators: *mut usize);
+    fmi3GetNumberOfContinuousStates(nContinuousStates: *mut usize);
+}
+core::unsupported! { "Scheduled Execution function; this is a Co-Simulation FMU";
+    fmi3ActivateModelPartition(clockReference: u32, activationTime: f64);
+}
 
 // ------------------------------------------------------------------ stepping
 
@@ -850,24 +560,8 @@ pub unsafe extern "C" fn fmi3DoStep(
             *ev = false;
             *term = false;
             *early = false;
-            if let Err(e) = inst.session.check_step(t, h) {
-                *lst = inst.session.last_successful_time;
-                return inst.error(F, &e);
-            }
-            let s = match inst.session.do_step(t, h) {
-                Ok(_) => Status::Ok,
-                Err(CosimError::StepFailed {
-                    last_successful_time,
-                    reason,
-                    ..
-                }) => {
-                    inst.log(Status::Discard, Category::Discard, &format!("{F}: step from {t} s with h = {h} s discarded at {last_successful_time} s: {reason}"));
-                    Status::Discard
-                }
-                Err(e) => inst.error(F, &e.to_string()),
-            };
-            *lst = inst.session.last_successful_time;
-            inst.last_step_status = s;
+            let s = inst.do_step(F, t, h);
+            *lst = inst.last_successful_time();
             s
         })
     }

@@ -1,5 +1,5 @@
 //! The FMI layer of biped-cosim: FMI 2.0 and FMI 3.0 Co-Simulation C ABI exports written once over the safe
-//! model trait [`biped_cosim::cosim::CosimModel`]. This crate holds the only `unsafe` code of the workspace.
+//! model trait [`biped_cosim::cosim::CosimModel`]. With `importer/`, this crate holds the only `unsafe` code.
 //!
 //! One shared library serves every model and both standards: instantiate chooses the model by the GUID
 //! (FMI 2) / instantiationToken (FMI 3), a hash of the model description, so packaging copies the same
@@ -15,6 +15,8 @@
 //!   no concurrent calls on one instance).
 #![allow(clippy::missing_safety_doc)]
 #![deny(unsafe_op_in_unsafe_fn)]
+// The model error travels only on the cold path (a refused call), boxed into a message for the host there.
+#![allow(clippy::result_large_err)]
 
 pub mod core;
 pub mod fmi2;

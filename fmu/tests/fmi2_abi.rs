@@ -10,11 +10,6 @@ use common::*;
 use std::ffi::CString;
 use std::path::Path;
 
-const OK: i32 = 0;
-const DISCARD: i32 = 2;
-const ERROR: i32 = 3;
-const FATAL: i32 = 4;
-
 /// One instance with its logger; freed on drop.
 struct Fmu {
     c: fmi2Component,

@@ -6,10 +6,6 @@ use biped_cosim_fmu::fmi3::*;
 use common::*;
 use std::ffi::{c_void, CString};
 
-const OK: i32 = 0;
-const DISCARD: i32 = 2;
-const ERROR: i32 = 3;
-
 struct Fmu {
     c: fmi3Instance,
     log: Box<Log>,
@@ -84,6 +80,33 @@ impl Fmu {
             unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) };
         assert_eq!(s, OK, "{}", dump(&self.log));
         out
+    }
+    /// The independents of an output: its count, then the arrays of that length.
+    fn dependencies(&self, vr: u32) -> Vec<u32> {
+        let mut n = 0usize;
+        // SAFETY: live instance; output arrays sized from the count.
+        unsafe {
+            assert_eq!(fmi3GetNumberOfVariableDependencies(self.c, vr, &mut n), OK);
+            let (mut e, mut ind, mut ei, mut k) = (
+                vec![0usize; n],
+                vec![0u32; n],
+                vec![0usize; n],
+                vec![0i32; n],
+            );
+            assert_eq!(
+                fmi3GetVariableDependencies(
+                    self.c,
+                    vr,
+                    e.as_mut_ptr(),
+                    ind.as_mut_ptr(),
+                    ei.as_mut_ptr(),
+                    k.as_mut_ptr(),
+                    n
+                ),
+                OK
+            );
+            ind
+        }
     }
 }
 
@@ -240,35 +263,14 @@ fn variable_dependencies_are_the_declared_ones() {
     let va = kubir_arm::vrs();
     let f = Fmu::new(ModelKind::KubirArm, false);
     let mut n = 99usize;
-    // SAFETY: live instance; output arrays sized from the count.
+    // SAFETY: live instance, valid output pointer.
     unsafe {
         assert_eq!(
             fmi3GetNumberOfVariableDependencies(f.c, va.q[0], &mut n),
             OK
         );
         assert_eq!(n, 0, "joint angles have no direct feedthrough");
-        assert_eq!(
-            fmi3GetNumberOfVariableDependencies(f.c, va.reaction_force[2], &mut n),
-            OK
-        );
-        let (mut e, mut ind, mut ei, mut k) = (
-            vec![0usize; n],
-            vec![0u32; n],
-            vec![0usize; n],
-            vec![0i32; n],
-        );
-        assert_eq!(
-            fmi3GetVariableDependencies(
-                f.c,
-                va.reaction_force[2],
-                e.as_mut_ptr(),
-                ind.as_mut_ptr(),
-                ei.as_mut_ptr(),
-                k.as_mut_ptr(),
-                n
-            ),
-            OK
-        );
+        let ind = f.dependencies(va.reaction_force[2]);
         let mut expected = va.q_set.to_vec();
         expected.extend(va.base_acc);
         expected.extend(va.base_omega);
@@ -278,28 +280,7 @@ fn variable_dependencies_are_the_declared_ones() {
             ind, expected,
             "the reaction wrench responds at once to every input"
         );
-        assert_eq!(
-            fmi3GetNumberOfVariableDependencies(f.c, va.grip_deflection[2], &mut n),
-            OK
-        );
-        let (mut e, mut ind, mut ei, mut k) = (
-            vec![0usize; n],
-            vec![0u32; n],
-            vec![0usize; n],
-            vec![0i32; n],
-        );
-        assert_eq!(
-            fmi3GetVariableDependencies(
-                f.c,
-                va.grip_deflection[2],
-                e.as_mut_ptr(),
-                ind.as_mut_ptr(),
-                ei.as_mut_ptr(),
-                k.as_mut_ptr(),
-                n
-            ),
-            OK
-        );
+        let ind = f.dependencies(va.grip_deflection[2]);
         let mut expected = va.base_acc.to_vec();
         expected.push(va.payload);
         assert_eq!(ind, expected);

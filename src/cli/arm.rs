@@ -87,13 +87,6 @@ fn run_dynamics(m: &ArmModel, states: &Path, out: &Path, payload: f64) -> CliRes
     Ok(())
 }
 
-/// `biped-cosim urdf arm`: the URDF of the built-in arm (no payload) on stdout.
-pub fn print_urdf() -> CliResult {
-    let m = aio::builtin_model()?;
-    print!("{}", aio::urdf(&m, 0.0));
-    Ok(())
-}
-
 fn run_load_torque(m: &ArmModel, out: &Path) -> CliResult {
     use biped_cosim::arm::load_torque::{
         default_lift, max_ratios, range_sweep, trajectory_loads, LoadSample,

@@ -1,16 +1,16 @@
 //! `biped-cosim cosim payload --out DIR` (issue 6, item 1): the KUBIR-2 payload study of seed 001 ch. 5 run
-//! through the packaged KubirArm FMU, loaded from disk by the crate's FMI 2 host (`cosim::host`), not by calling
+//! through the packaged KubirArm FMU, loaded from disk by the FMI 2 importer (`fmi_importer`), not by calling
 //! the model directly. See `biped_cosim::cosim::payload` for what is computed.
 //!
 //! Writes `DIR/payload.csv`, `DIR/payload.svg`, `DIR/summary.txt` and (unless `--fmu` is given) the FMU it ran,
 //! `DIR/fmu/KubirArm.fmu`; nothing is written before every case has settled.
 use super::CliResult;
 use biped_cosim::arm::io as aio;
-use biped_cosim::cosim::host::Fmu;
 use biped_cosim::cosim::payload::{self, LibraryCase, PayloadStudy, Settle};
 use biped_cosim::cosim::{package, FmiVersion, ModelKind};
 use biped_cosim::io::csv::{Cell, Table};
 use biped_cosim::io::svg::{Plot, Series};
+use fmi_importer::Fmu;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]

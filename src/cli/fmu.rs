@@ -4,13 +4,18 @@
 //! tests compare an FMU run against).
 use super::CliResult;
 use biped_cosim::cosim::{package, reference, ModelKind};
-use std::path::{Path, PathBuf};
+use biped_cosim::studies::system;
+use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Output directory: writes DIR/fmi2/<Model>.fmu and DIR/fmi3/<Model>.fmu.
     #[arg(long, required_unless_present_any = ["write_descriptions", "reference"])]
     pub out: Option<PathBuf>,
+    /// Package only MODEL (repeatable; any registered model, e.g. the example Oscillator). Default: the shipped
+    /// models.
+    #[arg(long = "model", value_parser = parse_model)]
+    pub models: Vec<ModelKind>,
     /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
     #[arg(long)]
     pub lib: Option<PathBuf>,
@@ -20,7 +25,7 @@ pub struct Args {
     /// Repository root for --write-descriptions.
     #[arg(long, default_value = ".")]
     pub root: PathBuf,
-    /// Run the library's own computation of MODEL (BipedGait or KubirArm) and write it to --csv.
+    /// Run the library's own computation of MODEL (any registered model) and write it to --csv.
     #[arg(long, value_parser = parse_model, requires = "csv")]
     pub reference: Option<ModelKind>,
     /// Stop time of --reference (s).
@@ -44,22 +49,14 @@ pub struct Args {
 }
 
 fn parse_model(s: &str) -> Result<ModelKind, String> {
-    ModelKind::ALL
-        .into_iter()
-        .find(|k| k.identifier() == s)
-        .ok_or_else(|| format!("unknown model {s:?}: BipedGait or KubirArm"))
+    ModelKind::find(s).ok_or_else(|| {
+        let known: Vec<&str> = ModelKind::registered().map(|k| k.identifier()).collect();
+        format!("unknown model {s:?}: {}", known.join(", "))
+    })
 }
 
 fn parse_start(s: &str) -> Result<(String, f64), String> {
-    let (n, v) = s
-        .split_once('=')
-        .ok_or_else(|| format!("expected NAME=VALUE, got {s:?}"))?;
-    let v = match v.trim() {
-        "true" => 1.0,
-        "false" => 0.0,
-        x => x.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))?,
-    };
-    Ok((n.trim().to_string(), v))
+    super::parse_assignment(s, "NAME=VALUE")
 }
 
 pub fn run(a: Args) -> CliResult {
@@ -86,35 +83,18 @@ pub fn run(a: Args) -> CliResult {
             }
         };
         let traj = reference::run(kind, &res, &a.starts, &signals, a.stop_time, a.interval)?;
-        std::fs::write(csv, traj.to_csv()).map_err(|e| format!("{}: {e}", csv.display()))?;
+        biped_cosim::io::write_atomic(csv, traj.to_csv().as_bytes())?;
         println!("wrote {} ({} samples)", csv.display(), traj.rows.len());
     }
     let Some(out) = a.out else { return Ok(()) };
-    let lib = find_lib(a.lib.as_deref())?;
-    for p in package::package_all(&lib, &out)? {
+    let lib = system::fmi_library(a.lib.as_deref())?;
+    let models = if a.models.is_empty() {
+        ModelKind::ALL.to_vec()
+    } else {
+        a.models
+    };
+    for p in package::package(&models, &lib, &out)? {
         println!("wrote {}", p.display());
     }
     Ok(())
-}
-
-/// The FMI cdylib: `--lib` or the one next to this executable.
-pub fn find_lib(lib: Option<&Path>) -> Result<PathBuf, super::CliError> {
-    let lib = match lib {
-        Some(l) => l.to_path_buf(),
-        None => {
-            let exe = std::env::current_exe()?;
-            exe.parent()
-                .map(|d| d.join(package::CDYLIB_NAME))
-                .ok_or("cannot locate the directory of this executable")?
-        }
-    };
-    if !lib.is_file() {
-        return Err(format!(
-            "FMI library {} not found: build it with `cargo build --release --workspace` (the cdylib is built only \
-             when the biped-cosim-fmu package is built), or pass --lib PATH",
-            lib.display()
-        )
-        .into());
-    }
-    Ok(lib)
 }

@@ -1,4 +1,5 @@
-//! BipedGait: the gait of seed 000 as a co-simulation unit, computed by the model of [`crate::gait`].
+//! BipedGait: the gait of Kim & Kim, "A study on the motion trajectory planning and dynamic simulation of biped
+//! walking robot", as a co-simulation unit, computed by the model of [`crate::gait`].
 //!
 //! At initialisation the walk is planned from the parameters and solved once ([`SolvedGait::solve`]: foot and
 //! hip trajectories, leg IK, the trunk equation (3.5) with (3.6) for `continuous` walking — one two-step cycle,
@@ -19,12 +20,12 @@
 //! applies $|g|$ along its own −z (KubirArm does) sees the exact specific force of a tilting, accelerating trunk;
 //! it equals the plain acceleration while the trunk is upright on level ground.
 use super::error::CosimError;
-use super::model::{CosimModel, StepOutcome, Values};
+use super::model::{read_resource, CosimModel, Model, Resource, StepOutcome, Values};
 use super::state::{fnv1a, StateReader, StateWriter};
-use super::vars::{Declare, DefaultExperiment, ModelInfo};
+use super::vars::{Array, Bool, DefaultExperiment, Int, ModelInfo, Real, Reals, VarSet};
 use crate::gait::eval::{ShoulderLoad, Snapshot, SolvedGait};
 use crate::gait::plan::Phase;
-use crate::gait::{BipedRobot, GaitPlan, Side, WalkingParams, ZmpDesign};
+use crate::gait::{experiment, BipedRobot, GaitPlan, Side, WalkingParams, ZmpDesign};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 use std::path::Path;
@@ -35,102 +36,75 @@ pub const DEFAULT_RESOURCE: &str = crate::gait::robot::DEFAULT_ROBOT_TOML;
 /// Sample spacing of the solved gait (s).
 pub const SOLVE_DT: f64 = 1e-3;
 
-/// Value references of BipedGait.
-#[derive(Debug, Clone, Copy)]
-pub struct GaitVrs {
-    /// S_x, S_θ, H_a, H_b, H_θ, H_h, α_d, α_p, g_θ, S_h, T_d, T_s, T_p.
-    pub walk: [u32; 13],
-    pub n_steps: u32,
-    pub continuous: u32,
-    pub t_stand: u32,
-    pub payload: u32,
-    /// Centre of the expected mass from each shoulder, x y z in the shoulder frame.
-    pub payload_offset: [u32; 3],
-    /// Shoulder wrench inputs [left, right] × [fx fy fz mx my mz], shoulder frame.
-    pub wrench: [[u32; 6]; 2],
-    /// Joint outputs [L1..L6, R1..R6, T1, T2].
-    pub q: [u32; 14],
-    pub qd: [u32; 14],
-    pub tau: [u32; 14],
-    pub zmp_planned: [u32; 2],
-    pub zmp_actual: [u32; 2],
-    pub zmp_margin: u32,
-    pub support: u32,
-    pub step_phase: u32,
-    /// Foot poses [left, right] × [x y z yaw pitch], inertial frame.
-    pub foot: [[u32; 5]; 2],
-    /// Hip (TB) pose x y z yaw, inertial frame.
-    pub hip: [u32; 4],
-    /// Ground reaction [left, right] × [x y z], inertial frame.
-    pub grf: [[u32; 3]; 2],
-    /// Shoulder motion [left, right] × acc xyz, ω xyz, α xyz, shoulder frame.
-    pub shoulder: [[u32; 9]; 2],
+/// One walking parameter of Kim & Kim Table 1 as an FMU parameter: name, unit, range (those of
+/// [`WalkingParams::validate`]), description, and the field of [`WalkingParams`] it is. Its start value is
+/// experiment 1 of Table 4.
+pub struct WalkParam {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub description: &'static str,
+    /// The value of the field.
+    pub get: fn(&WalkingParams) -> f64,
+    /// Sets the field.
+    pub set: fn(&mut WalkingParams, f64),
 }
 
-/// Walking parameters of seed 000 Table 1/4 with experiment 1 as default: (name, unit, start, min, max,
-/// description); the limits are those of [`WalkingParams::validate`].
-const WALK: [(&str, &str, f64, f64, f64, &str); 13] = [
-    ("S_x", "m", 0.4, -2.0, 2.0, "Step length"),
-    (
-        "S_theta",
-        "rad",
-        0.0,
-        -PI / 2.0,
-        PI / 2.0,
-        "Walking rotation angle per two-step cycle (turning; not on a slope)",
-    ),
-    ("H_a", "m", 0.0, -1.0, 1.0, "Hip lag displacement"),
-    (
-        "H_b",
-        "m",
-        -0.03,
-        -1.0,
-        1.0,
-        "Hip lateral displacement (negative: toward the supporting foot)",
-    ),
-    ("H_theta", "rad", 0.0, -0.5, 0.5, "Hip rotation angle"),
-    ("H_h", "m", 1.0, 1e-3, 5.0, "Hip (trunk base TB) height"),
-    (
-        "alpha_d",
-        "rad",
-        0.34907,
-        -1.2,
-        1.2,
-        "Departure angle of the foot",
-    ),
-    (
-        "alpha_p",
-        "rad",
-        -0.17453,
-        -1.2,
-        1.2,
-        "Contact angle of the foot",
-    ),
-    (
-        "g_theta",
-        "rad",
-        0.0,
-        -0.6,
-        0.6,
-        "Slope angle of the ground (walked uphill)",
-    ),
-    (
-        "S_h",
-        "m",
-        0.05,
-        0.0,
-        1.0,
-        "Maximum height of the swinging foot",
-    ),
-    ("T_d", "s", 0.2, 1e-3, 100.0, "Duration of the depart phase"),
-    ("T_s", "s", 0.2, 1e-3, 100.0, "Duration of the swing phase"),
-    ("T_p", "s", 0.2, 1e-3, 100.0, "Duration of the place phase"),
-];
+/// One [`WalkParam`] per row: FMU name, unit, min, max, description, field of [`WalkingParams`].
+macro_rules! walk_table {
+    ($($name:literal $unit:literal [$min:expr, $max:expr] $desc:literal $field:ident;)*) => {
+        [$(WalkParam {
+            name: $name,
+            unit: $unit,
+            min: $min,
+            max: $max,
+            description: $desc,
+            get: |p| p.$field,
+            set: |p, x| p.$field = x,
+        },)*]
+    };
+}
+
+/// The walking parameters in FMU order: S_x, S_θ, H_a, H_b, H_θ, H_h, α_d, α_p, g_θ, S_h, T_d, T_s, T_p.
+pub const WALK: [WalkParam; 13] = walk_table! {
+    "S_x" "m" [-2.0, 2.0] "Step length" s_x;
+    "S_theta" "rad" [-PI / 2.0, PI / 2.0]
+        "Walking rotation angle per two-step cycle (turning; not on a slope)" s_theta;
+    "H_a" "m" [-1.0, 1.0] "Hip lag displacement" h_a;
+    "H_b" "m" [-1.0, 1.0] "Hip lateral displacement (negative: toward the supporting foot)" h_b;
+    "H_theta" "rad" [-0.5, 0.5] "Hip rotation angle" h_theta;
+    "H_h" "m" [1e-3, 5.0] "Hip (trunk base TB) height" h_h;
+    "alpha_d" "rad" [-1.2, 1.2] "Departure angle of the foot" alpha_d;
+    "alpha_p" "rad" [-1.2, 1.2] "Contact angle of the foot" alpha_p;
+    "g_theta" "rad" [-0.6, 0.6] "Slope angle of the ground (walked uphill)" g_theta;
+    "S_h" "m" [0.0, 1.0] "Maximum height of the swinging foot" s_h;
+    "T_d" "s" [1e-3, 100.0] "Duration of the depart phase" t_d;
+    "T_s" "s" [1e-3, 100.0] "Duration of the swing phase" t_s;
+    "T_p" "s" [1e-3, 100.0] "Duration of the place phase" t_p;
+};
+
+/// Experiment 1 of Table 4: the start values of the walking parameters.
+fn default_walk() -> WalkingParams {
+    experiment(1)
+        .expect("data/gait_experiments.toml has experiment 1 (tests/gait.rs reads it)")
+        .params
+}
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
 const SIDES: [&str; 2] = ["L", "R"];
+const SIDE_WORDS: [&str; 2] = ["left", "right"];
+/// Prefix of the expected payload's centre parameters (`payload_offset.x`, ...).
+const PAYLOAD_OFFSET: &str = "payload_offset";
+/// Components of a wrench: force then moment.
+const WRENCH: [&str; 6] = [
+    "force.x", "force.y", "force.z", "moment.x", "moment.y", "moment.z",
+];
+/// Components of a pose: position, then yaw and pitch.
+const POSE: [&str; 5] = ["x", "y", "z", "yaw", "pitch"];
 
-fn joint_names() -> [String; 14] {
+/// Names of the joints in output order: L1..L6, R1..R6, T1, T2.
+pub fn joint_names() -> [String; 14] {
     std::array::from_fn(|i| match i {
         0..=5 => format!("L{}", i + 1),
         6..=11 => format!("R{}", i - 5),
@@ -138,238 +112,251 @@ fn joint_names() -> [String; 14] {
     })
 }
 
-fn declare() -> (Declare, GaitVrs) {
-    let mut d = Declare::new();
-    let walk = std::array::from_fn(|i| {
-        let (name, unit, start, min, max, desc) = WALK[i];
-        d.param(
-            name,
-            unit,
-            start,
-            (Some(min), Some(max)),
-            &format!("{desc} (seed 000 Table 1); default: Table 4, experiment 1"),
-        )
-    });
-    let n_steps = d.param_int(
-        "n_steps",
-        4,
-        (Some(1.0), Some(2000.0)),
-        "Number of steps of a walk from standing to standing, left support first (ignored when continuous)",
-    );
-    let continuous = d.param_bool(
-        "continuous",
-        false,
-        "Walk continuously (the periodic two-step cycle of (3.6), repeated) instead of n_steps steps",
-    );
-    let t_stand = d.param(
-        "T_stand",
-        "s",
-        0.5,
-        (Some(1e-3), Some(100.0)),
-        "Standing time before and after a walk of n_steps steps (ignored when continuous)",
-    );
-    let payload = d.param(
-        "payload_expected",
-        "kg",
-        0.0,
-        (Some(0.0), Some(100.0)),
-        "Expected mass carried at the shoulders (half on each), which the trunk motion is planned to balance; the actual load comes from the wrench inputs",
-    );
-    let payload_offset = std::array::from_fn(|k| {
-        d.param(
-            &format!("payload_offset.{}", XYZ[k]),
-            "m",
-            0.0,
-            (Some(-5.0), Some(5.0)),
-            &format!("Centre of the expected mass of each side relative to its shoulder, {} in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose", XYZ[k]),
-        )
-    });
-    let comp = [
-        "force.x", "force.y", "force.z", "moment.x", "moment.y", "moment.z",
-    ];
-    let wrench = std::array::from_fn(|s| {
-        std::array::from_fn(|k| {
-            let unit = if k < 3 { "N" } else { "N.m" };
-            d.input(
-                &format!("wrench_{}.{}", SIDES[s], comp[k]),
-                unit,
-                0.0,
-                (None, None),
-                &format!("{} the {} arm exerts on the trunk at its shoulder{}, {} in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)", if k < 3 { "Force" } else { "Moment" }, if s == 0 { "left" } else { "right" }, if k < 3 { "" } else { " (about the shoulder point)" }, XYZ[k % 3]),
-            )
-        })
-    });
-    let all_wrench: Vec<u32> = wrench.iter().flatten().copied().collect();
-    let names = joint_names();
-    let q = std::array::from_fn(|i| {
-        d.output(
-            &format!("q_{}", names[i]),
-            "rad",
-            &[],
-            &format!("Angle of joint {} (seed 000 DH numbering)", names[i]),
-        )
-    });
-    let qd = std::array::from_fn(|i| {
-        d.output(
-            &format!("qd_{}", names[i]),
-            "rad/s",
-            &[],
-            &format!("Rate of joint {}", names[i]),
-        )
-    });
-    let tau = std::array::from_fn(|i| {
-        d.output(
-            &format!("tau_{}", names[i]),
-            "N.m",
-            &all_wrench,
-            &format!(
-                "Torque of joint {} (on link i from link i-1 about its axis)",
-                names[i]
-            ),
-        )
-    });
-    let zmp_planned = std::array::from_fn(|i| {
-        d.output(
-            &format!("zmp.planned.{}", XYZ[i]),
-            "m",
-            &[],
-            &format!("Planned ZMP, {} in the inertial frame", XYZ[i]),
-        )
-    });
-    let zmp_actual = std::array::from_fn(|i| {
-        d.output(
-            &format!("zmp.actual.{}", XYZ[i]),
-            "m",
-            &all_wrench,
-            &format!(
-                "Actual ZMP with the shoulder wrenches, {} in the inertial frame",
-                XYZ[i]
-            ),
-        )
-    });
-    let zmp_margin = d.output("zmp.margin", "m", &all_wrench, "ZMP stability margin: signed distance of the actual ZMP to the support polygon edge (> 0 inside)");
-    let support = d.output_int(
-        "support_phase",
-        &[],
-        "Supporting foot: 1 left, 2 right, 0 both (standing)",
-    );
-    let step_phase = d.output_int(
-        "step_phase",
-        &[],
-        "Phase of the swinging foot: 1 depart, 2 swing, 3 place, 0 standing",
-    );
-    let pose = ["x", "y", "z", "yaw", "pitch"];
-    let foot = std::array::from_fn(|s| {
-        std::array::from_fn(|k| {
-            let unit = if k < 3 { "m" } else { "rad" };
-            d.output(
-                &format!("foot_{}.{}", SIDES[s], pose[k]),
-                unit,
-                &[],
-                &format!(
-                    "Pose of the {} foot base frame: {} in the inertial frame",
-                    if s == 0 { "left" } else { "right" },
-                    pose[k]
-                ),
-            )
-        })
-    });
-    let hip = std::array::from_fn(|k| {
-        let unit = if k < 3 { "m" } else { "rad" };
-        d.output(
-            &format!("hip.{}", pose[k]),
-            unit,
-            &[],
-            &format!(
-                "Pose of the trunk base frame TB (hip): {} in the inertial frame",
-                pose[k]
-            ),
-        )
-    });
-    let grf = std::array::from_fn(|s| {
-        std::array::from_fn(|k| {
-            d.output(
-                &format!("grf_{}.{}", SIDES[s], XYZ[k]),
-                "N",
-                &all_wrench,
-                &format!(
-                    "Ground reaction on the {} foot, {} in the inertial frame",
-                    if s == 0 { "left" } else { "right" },
-                    XYZ[k]
-                ),
-            )
-        })
-    });
-    let shoulder = std::array::from_fn(|s| {
-        std::array::from_fn(|k| {
-            let (what, unit) = match k / 3 {
-                0 => ("acc", "m/s2"),
-                1 => ("omega", "rad/s"),
-                _ => ("alpha", "rad/s2"),
-            };
-            let long = match k / 3 {
-                0 => "Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|),",
-                1 => "Angular velocity",
-                _ => "Angular acceleration",
-            };
-            d.output(
-                &format!("shoulder_{}.{what}.{}", SIDES[s], XYZ[k % 3]),
-                unit,
-                &[],
-                &format!(
-                    "{long} of the {} shoulder, {} in the shoulder frame (for KubirArm's base inputs)",
-                    if s == 0 { "left" } else { "right" },
-                    XYZ[k % 3]
-                ),
-            )
-        })
-    });
-    let vrs = GaitVrs {
-        walk,
-        n_steps,
-        continuous,
-        t_stand,
-        payload,
-        payload_offset,
-        wrench,
-        q,
-        qd,
-        tau,
-        zmp_planned,
-        zmp_actual,
-        zmp_margin,
-        support,
-        step_phase,
-        foot,
-        hip,
-        grf,
-        shoulder,
-    };
-    (d, vrs)
+fn all_wrench(wrench: &Array<Reals<6>, 2>) -> Vec<u32> {
+    wrench.iter().flat_map(|w| w.vrs()).collect()
 }
 
-/// The declarations of BipedGait.
-pub fn model_info() -> ModelInfo {
-    let (d, _) = declare();
-    ModelInfo::new(
-        "BipedGait",
-        "Biped gait of seed 000 (Kim & Kim) from ten walking parameters: trunk motion that keeps the ZMP on plan, leg and trunk joint motion and torques under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms.",
-        env!("CARGO_PKG_VERSION"),
-        d.vars,
-        DefaultExperiment { start_time: 0.0, stop_time: 3.4, tolerance: 1e-6, step_size: 1e-3 },
-        "BipedGait.toml",
-    )
+crate::declare_variables! {
+    /// The variables of BipedGait, in value-reference order.
+    pub struct GaitVars / GaitVrs (d) {
+        /// The walking parameters of [`WALK`].
+        walk: Reals<13> = {
+            let start = default_walk();
+            Array::from_fn(|i| {
+                let w = &WALK[i];
+                d.param(
+                    w.name,
+                    w.unit,
+                    (w.get)(&start),
+                    (Some(w.min), Some(w.max)),
+                    &format!("{} (seed 000 Table 1); default: Table 4, experiment 1", w.description),
+                )
+            })
+        },
+        /// Steps of a walk from standing to standing.
+        n_steps: Int = d.param_int(
+            "n_steps",
+            4,
+            (Some(1.0), Some(2000.0)),
+            "Number of steps of a walk from standing to standing, left support first (ignored when continuous)",
+        ),
+        /// Continuous walking instead of `n_steps` steps.
+        continuous: Bool = d.param_bool(
+            "continuous",
+            false,
+            "Walk continuously (the periodic two-step cycle of (3.6), repeated) instead of n_steps steps",
+        ),
+        /// Standing time before and after a walk.
+        t_stand: Real = d.param(
+            "T_stand",
+            "s",
+            0.5,
+            (Some(1e-3), Some(100.0)),
+            "Standing time before and after a walk of n_steps steps (ignored when continuous)",
+        ),
+        /// Expected mass at the shoulders, which the trunk plan balances.
+        payload: Real = d.param(
+            "payload_expected",
+            "kg",
+            0.0,
+            (Some(0.0), Some(100.0)),
+            "Expected mass carried at the shoulders (half on each), which the trunk motion is planned to balance; the actual load comes from the wrench inputs",
+        ),
+        /// Centre of the expected mass from each shoulder, x y z in the shoulder frame.
+        payload_offset: Reals<3> = Array::from_fn(|k| {
+            d.param(
+                &format!("{PAYLOAD_OFFSET}.{}", XYZ[k]),
+                "m",
+                0.0,
+                (Some(-5.0), Some(5.0)),
+                &format!("Centre of the expected mass of each side relative to its shoulder, {} in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose", XYZ[k]),
+            )
+        }),
+        /// Shoulder wrench inputs [left, right] × [fx fy fz mx my mz], shoulder frame.
+        wrench: Array<Reals<6>, 2> = Array::from_fn(|s| {
+            Array::from_fn(|k| {
+                let unit = if k < 3 { "N" } else { "N.m" };
+                d.input(
+                    &format!("wrench_{}.{}", SIDES[s], WRENCH[k]),
+                    unit,
+                    0.0,
+                    (None, None),
+                    &format!("{} the {} arm exerts on the trunk at its shoulder{}, {} in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)", if k < 3 { "Force" } else { "Moment" }, SIDE_WORDS[s], if k < 3 { "" } else { " (about the shoulder point)" }, XYZ[k % 3]),
+                )
+            })
+        }),
+        /// Joint angles [L1..L6, R1..R6, T1, T2].
+        q: Reals<14> = {
+            let names = joint_names();
+            Array::from_fn(|i| {
+                d.output(
+                    &format!("q_{}", names[i]),
+                    "rad",
+                    &[],
+                    &format!("Angle of joint {} (seed 000 DH numbering)", names[i]),
+                )
+            })
+        },
+        /// Joint rates.
+        qd: Reals<14> = {
+            let names = joint_names();
+            Array::from_fn(|i| {
+                d.output(
+                    &format!("qd_{}", names[i]),
+                    "rad/s",
+                    &[],
+                    &format!("Rate of joint {}", names[i]),
+                )
+            })
+        },
+        /// Joint torques.
+        tau: Reals<14> = {
+            let names = joint_names();
+            Array::from_fn(|i| {
+                d.output(
+                    &format!("tau_{}", names[i]),
+                    "N.m",
+                    &all_wrench(&wrench),
+                    &format!(
+                        "Torque of joint {} (on link i from link i-1 about its axis)",
+                        names[i]
+                    ),
+                )
+            })
+        },
+        /// Planned ZMP x y, inertial frame.
+        zmp_planned: Reals<2> = Array::from_fn(|i| {
+            d.output(
+                &format!("zmp.planned.{}", XYZ[i]),
+                "m",
+                &[],
+                &format!("Planned ZMP, {} in the inertial frame", XYZ[i]),
+            )
+        }),
+        /// Actual ZMP x y with the shoulder wrenches, inertial frame.
+        zmp_actual: Reals<2> = Array::from_fn(|i| {
+            d.output(
+                &format!("zmp.actual.{}", XYZ[i]),
+                "m",
+                &all_wrench(&wrench),
+                &format!(
+                    "Actual ZMP with the shoulder wrenches, {} in the inertial frame",
+                    XYZ[i]
+                ),
+            )
+        }),
+        /// ZMP stability margin.
+        zmp_margin: Real = d.output("zmp.margin", "m", &all_wrench(&wrench), "ZMP stability margin: signed distance of the actual ZMP to the support polygon edge (> 0 inside)"),
+        /// Supporting foot: 1 left, 2 right, 0 both.
+        support: Int = d.output_int(
+            "support_phase",
+            &[],
+            "Supporting foot: 1 left, 2 right, 0 both (standing)",
+        ),
+        /// Phase of the swinging foot.
+        step_phase: Int = d.output_int(
+            "step_phase",
+            &[],
+            "Phase of the swinging foot: 1 depart, 2 swing, 3 place, 0 standing",
+        ),
+        /// Foot poses [left, right] × [x y z yaw pitch], inertial frame.
+        foot: Array<Reals<5>, 2> = Array::from_fn(|s| {
+            Array::from_fn(|k| {
+                let unit = if k < 3 { "m" } else { "rad" };
+                d.output(
+                    &format!("foot_{}.{}", SIDES[s], POSE[k]),
+                    unit,
+                    &[],
+                    &format!(
+                        "Pose of the {} foot base frame: {} in the inertial frame",
+                        SIDE_WORDS[s],
+                        POSE[k]
+                    ),
+                )
+            })
+        }),
+        /// Hip (TB) pose x y z yaw, inertial frame.
+        hip: Reals<4> = Array::from_fn(|k| {
+            let unit = if k < 3 { "m" } else { "rad" };
+            d.output(
+                &format!("hip.{}", POSE[k]),
+                unit,
+                &[],
+                &format!(
+                    "Pose of the trunk base frame TB (hip): {} in the inertial frame",
+                    POSE[k]
+                ),
+            )
+        }),
+        /// Ground reaction [left, right] × [x y z], inertial frame.
+        grf: Array<Reals<3>, 2> = Array::from_fn(|s| {
+            Array::from_fn(|k| {
+                d.output(
+                    &format!("grf_{}.{}", SIDES[s], XYZ[k]),
+                    "N",
+                    &all_wrench(&wrench),
+                    &format!(
+                        "Ground reaction on the {} foot, {} in the inertial frame",
+                        SIDE_WORDS[s],
+                        XYZ[k]
+                    ),
+                )
+            })
+        }),
+        /// Shoulder motion [left, right] × acc xyz, ω xyz, α xyz, shoulder frame.
+        shoulder: Array<Reals<9>, 2> = Array::from_fn(|s| {
+            Array::from_fn(|k| {
+                let (what, unit) = match k / 3 {
+                    0 => ("acc", "m/s2"),
+                    1 => ("omega", "rad/s"),
+                    _ => ("alpha", "rad/s2"),
+                };
+                let long = match k / 3 {
+                    0 => "Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|),",
+                    1 => "Angular velocity",
+                    _ => "Angular acceleration",
+                };
+                d.output(
+                    &format!("shoulder_{}.{what}.{}", SIDES[s], XYZ[k % 3]),
+                    unit,
+                    &[],
+                    &format!(
+                        "{long} of the {} shoulder, {} in the shoulder frame (for KubirArm's base inputs)",
+                        SIDE_WORDS[s],
+                        XYZ[k % 3]
+                    ),
+                )
+            })
+        }),
+    }
+}
+
+impl GaitVars {
+    /// The walking parameters whose FMU values `value` gives (e.g. the values of an instance, or of an SSP
+    /// parameter set).
+    pub fn walking_params(&self, value: impl Fn(&Real) -> f64) -> WalkingParams {
+        let mut p = default_walk();
+        for (h, w) in self.walk.iter().zip(&WALK) {
+            (w.set)(&mut p, value(h));
+        }
+        p
+    }
+}
+
+/// The handles of BipedGait's variables.
+pub fn vars() -> &'static GaitVars {
+    BipedGait::vars()
 }
 
 /// Value references of BipedGait, for hosts written in Rust (tests, benchmarks).
 pub fn vrs() -> GaitVrs {
-    declare().1
+    vars().vrs()
 }
 
 /// The gait model instance.
 pub struct BipedGait {
     info: Arc<ModelInfo>,
-    vrs: GaitVrs,
+    vars: &'static GaitVars,
     robot: BipedRobot,
     resource_hash: u64,
     values: Values,
@@ -397,18 +384,36 @@ fn yaw_pitch(r: &nalgebra::Rotation3<f64>) -> (f64, f64) {
     )
 }
 
-impl BipedGait {
-    /// A new gait with the robot data `text` (read from `path`, named in errors).
-    pub fn new(info: Arc<ModelInfo>, text: &str, path: &Path) -> Result<Self, CosimError> {
-        let robot = BipedRobot::from_toml(text, &path.display().to_string()).map_err(|e| {
+/// Name of the robot data file in `resources/`.
+pub const DATA_FILE: &str = "BipedGait.toml";
+
+impl Model for BipedGait {
+    const IDENTIFIER: &'static str = "BipedGait";
+    const DESCRIPTION: &'static str = "Biped gait of seed 000 (Kim & Kim) from ten walking parameters: trunk motion that keeps the ZMP on plan, leg and trunk joint motion and torques under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms.";
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 3.4,
+        tolerance: 1e-6,
+        step_size: 1e-3,
+    };
+    const RESOURCE: Option<Resource> = Some(Resource {
+        file: DATA_FILE,
+        default: DEFAULT_RESOURCE,
+    });
+    type Vars = GaitVars;
+
+    /// A new gait with the robot data of `resource_dir`.
+    fn new(info: Arc<ModelInfo>, resource_dir: &Path) -> Result<Self, CosimError> {
+        let (path, text) = read_resource(resource_dir, DATA_FILE)?;
+        let robot = BipedRobot::from_toml(&text, &path.display().to_string()).map_err(|e| {
             CosimError::ResourceInvalid {
-                path: path.into(),
-                message: e.to_string(),
+                path: path.clone(),
+                source: Box::new(e),
             }
         })?;
         let values = Values::from_starts(&info);
         Ok(BipedGait {
-            vrs: vrs(),
+            vars: Self::vars(),
             info,
             robot,
             resource_hash: fnv1a(text.as_bytes()),
@@ -418,33 +423,61 @@ impl BipedGait {
         })
     }
 
-    fn r(&self, vr: u32) -> f64 {
-        self.values.reals[self.info.variables[vr as usize].index]
-    }
-    fn set(&mut self, vr: u32, x: f64) {
-        let i = self.info.variables[vr as usize].index;
-        self.values.reals[i] = x;
-    }
-    fn set_int(&mut self, vr: u32, x: i32) {
-        let i = self.info.variables[vr as usize].index;
-        self.values.ints[i] = x;
-    }
-    fn int(&self, vr: u32) -> i32 {
-        self.values.ints[self.info.variables[vr as usize].index]
-    }
-    fn boolean(&self, vr: u32) -> bool {
-        self.values.bools[self.info.variables[vr as usize].index]
+    fn equations() -> String {
+        let v = Self::vars();
+        let [t_d, t_s, t_p] = [10, 11, 12].map(|i| v.walk.name(i));
+        format!("<p>The seed 000 gait model of <code>biped_cosim::gait</code> (Kim &amp; Kim), solved once when
+initialisation ends and evaluated at every communication point:</p>
+<ul>
+<li>Plan: foot and hip trajectories of eqs. (2.4)&ndash;(2.10) from the ten walking parameters and {t_d}, {t_s}, {t_p};
+<code>{continuous}</code>: the periodic two-step cycle (3.6), repeated with its displacement (turning walks go
+round); otherwise <code>{n_steps}</code> steps (left support first) between two standing phases of {t_stand}, trunk at
+rest at both ends, then standing still. Desired ZMP 25 mm ahead of and 40 mm inward of each foot base origin,
+moved by a C&sup2; cycloid between the feet.</li>
+<li>Legs: closed-form 6-DOF IK of Table 2 with rates and accelerations from the geometric Jacobian.</li>
+<li>Trunk: the ZMP equation (3.5), K<sub>1</sub>(q<sub>T</sub>) q&#776;<sub>T</sub> + K<sub>2</sub> = &phi;,
+solved without linearisation by RK4 + multiple shooting + Newton on a 1 ms grid, for the robot carrying
+<code>{payload}</code> (half at each shoulder, at <code>{PAYLOAD_OFFSET}</code>); between grid points the angles
+and rates are quintic Hermite interpolants and the accelerations come from (3.5) itself.</li>
+<li>Loads: the shoulder wrench inputs act on the trunk; ground reaction = &Sigma; m (r&#776; &minus; g) (+ the
+rate of angular momentum) &minus; shoulder wrenches; actual ZMP where its horizontal moment vanishes; shared by the
+feet by (4.2); joint torques by Newton&ndash;Euler (4.3)&ndash;(4.4); ZMP margin = signed distance of the actual
+ZMP to the support polygon.</li>
+<li>Shoulder outputs, shoulder frame: acc = R<sup>T</sup>(r&#776; &minus; g) + (0, 0, &minus;|g|) (gravity tilt
+folded in for an arm that applies |g| along its own &minus;z), &omega;, &alpha;.</li>
+</ul>",
+            continuous = v.continuous.name(),
+            n_steps = v.n_steps.name(),
+            t_stand = v.t_stand.name(),
+            payload = v.payload.name(),
+        )
     }
 
+    fn example() -> String {
+        let v = Self::vars();
+        format!(
+            "import numpy as np\nfrom fmpy import simulate_fmu\nres = simulate_fmu('BipedGait.fmu', stop_time=3.4, output_interval=1e-3,\n                   start_values={{'{s_x}': 0.3, '{n_steps}': 4, '{payload}': 10.0}},\n                   output=['{hip_x}', '{zmp_x}', '{tau}', '{acc}'])\nprint(res['{zmp_x}'][-1])",
+            s_x = v.walk.name(0),
+            n_steps = v.n_steps.name(),
+            payload = v.payload.name(),
+            hip_x = v.hip.name(0),
+            zmp_x = v.zmp_actual.name(0),
+            tau = v.tau.name(2),
+            acc = v.shoulder[0].name(0),
+        )
+    }
+}
+
+impl BipedGait {
     /// The parameter values, as bits (the key of the solved walk).
     fn parameter_key(&self) -> Vec<u64> {
-        let v = &self.vrs;
-        let mut k: Vec<u64> = v.walk.iter().map(|&x| self.r(x).to_bits()).collect();
-        k.push(self.r(v.t_stand).to_bits());
-        k.push(self.r(v.payload).to_bits());
-        k.extend(v.payload_offset.iter().map(|&x| self.r(x).to_bits()));
-        k.push(self.int(v.n_steps) as u64);
-        k.push(self.boolean(v.continuous) as u64);
+        let (v, x) = (self.vars, &self.values);
+        let mut k: Vec<u64> = v.walk.get(x).iter().map(|w| w.to_bits()).collect();
+        k.push(v.t_stand.get(x).to_bits());
+        k.push(v.payload.get(x).to_bits());
+        k.extend(v.payload_offset.get(x).iter().map(|w| w.to_bits()));
+        k.push(v.n_steps.get(x) as u64);
+        k.push(v.continuous.get(x) as u64);
         k
     }
 
@@ -456,33 +489,22 @@ impl BipedGait {
                 return Ok(s.clone());
             }
         }
-        let v = self.vrs;
-        let w = v.walk.map(|x| self.r(x));
-        let params = WalkingParams {
-            s_x: w[0],
-            s_theta: w[1],
-            h_a: w[2],
-            h_b: w[3],
-            h_theta: w[4],
-            h_h: w[5],
-            alpha_d: w[6],
-            alpha_p: w[7],
-            g_theta: w[8],
-            s_h: w[9],
-            t_d: w[10],
-            t_s: w[11],
-            t_p: w[12],
-        };
-        let bad = |e: crate::gait::GaitError| CosimError::InvalidParameters(e.to_string());
+        let (v, x) = (self.vars, &self.values);
+        let params = v.walking_params(|h| h.get(x));
         let zmp = ZmpDesign::default();
-        let plan = if self.boolean(v.continuous) {
+        let plan = if v.continuous.get(x) {
             GaitPlan::cyclic(&self.robot, &params, 1, zmp)
         } else {
-            let n = self.int(v.n_steps);
+            let n = v.n_steps.get(x);
             if !(1..=2000).contains(&n) {
-                return Err(CosimError::InvalidParameters(format!(
-                    "n_steps = {n}: must lie in 1..=2000 (or set continuous = true)"
-                )));
+                return Err(CosimError::InvalidValue {
+                    name: v.n_steps.name().into(),
+                    value: n as f64,
+                    limit: format!(
+                        "must lie in 1..=2000 (or set {} = true)",
+                        v.continuous.name()
+                    ),
+                });
             }
             // left support first: the right foot lands S_x ahead of the left one (turned by S_theta, as in the
             // cyclic gait), then the left S_x ahead of the right one, ...
@@ -502,91 +524,85 @@ impl BipedGait {
                 &params,
                 &steps,
                 Side::Left,
-                self.r(v.t_stand),
+                v.t_stand.get(x),
                 zmp,
             )
-        }
-        .map_err(bad)?;
-        let solved = Arc::new(
-            SolvedGait::solve(
-                &self.robot,
-                plan,
-                SOLVE_DT,
-                self.r(v.payload),
-                Vector3::from(v.payload_offset.map(|x| self.r(x))),
-            )
-            .map_err(bad)?,
-        );
+        }?;
+        let solved = Arc::new(SolvedGait::solve(
+            &self.robot,
+            plan,
+            SOLVE_DT,
+            v.payload.get(x),
+            Vector3::from(v.payload_offset.get(x)),
+        )?);
         self.solved = Some((key, solved.clone()));
         Ok(solved)
     }
 
     fn loads(&self) -> [ShoulderLoad; 2] {
-        let w = self.vrs.wrench;
-        std::array::from_fn(|s| ShoulderLoad {
-            force: Vector3::new(self.r(w[s][0]), self.r(w[s][1]), self.r(w[s][2])),
-            moment: Vector3::new(self.r(w[s][3]), self.r(w[s][4]), self.r(w[s][5])),
+        let (w, x) = (&self.vars.wrench, &self.values);
+        std::array::from_fn(|s| {
+            let c = w[s].get(x);
+            ShoulderLoad {
+                force: Vector3::new(c[0], c[1], c[2]),
+                moment: Vector3::new(c[3], c[4], c[5]),
+            }
         })
     }
 
     fn snapshot(&self, t: f64) -> Result<Snapshot, CosimError> {
         let Some((_, solved)) = &self.solved else {
-            return Err(CosimError::InvalidParameters(
-                "the walk is not solved before initialisation".into(),
-            ));
+            return Err(CosimError::NotInitialized);
         };
         for (s, l) in self.loads().iter().enumerate() {
             if !(l.force.iter().chain(l.moment.iter()).all(|x| x.is_finite())) {
-                return Err(CosimError::InvalidParameters(format!(
-                    "shoulder wrench input of the {} arm is not finite: force {:?} N, moment {:?} N·m",
-                    if s == 0 { "left" } else { "right" },
-                    l.force.as_slice(),
-                    l.moment.as_slice()
-                )));
+                return Err(CosimError::NonFiniteWrench {
+                    side: SIDE_WORDS[s],
+                    force: l.force.into(),
+                    moment: l.moment.into(),
+                });
             }
         }
-        solved
-            .at(t - self.t0, &self.loads())
-            .map_err(|e| CosimError::InvalidParameters(e.to_string()))
+        Ok(solved.at(t - self.t0, &self.loads())?)
     }
 
     fn write_outputs(&mut self, snap: &Snapshot) {
-        let v = self.vrs;
+        let (v, x) = (self.vars, &mut self.values);
         let s = &snap.sample;
         for i in 0..14 {
-            self.set(v.q[i], s.q[i]);
-            self.set(v.qd[i], s.qd[i]);
-            self.set(v.tau[i], s.tau[i]);
+            v.q[i].set(x, s.q[i]);
+            v.qd[i].set(x, s.qd[i]);
+            v.tau[i].set(x, s.tau[i]);
         }
-        self.set(v.zmp_planned[0], s.zmp_plan.0);
-        self.set(v.zmp_planned[1], s.zmp_plan.1);
-        self.set(v.zmp_actual[0], s.zmp.0);
-        self.set(v.zmp_actual[1], s.zmp.1);
-        self.set(v.zmp_margin, snap.actual_margin);
-        self.set_int(
-            v.support,
+        v.zmp_planned[0].set(x, s.zmp_plan.0);
+        v.zmp_planned[1].set(x, s.zmp_plan.1);
+        v.zmp_actual[0].set(x, s.zmp.0);
+        v.zmp_actual[1].set(x, s.zmp.1);
+        v.zmp_margin.set(x, snap.actual_margin);
+        v.support.set(
+            x,
             match s.support {
                 Some(Side::Left) => 1,
                 Some(Side::Right) => 2,
                 None => 0,
             },
         );
-        self.set_int(v.step_phase, phase_code(s.phase));
+        v.step_phase.set(x, phase_code(s.phase));
         for (k, f) in [&s.left_foot, &s.right_foot].into_iter().enumerate() {
             let p = f.pose.translation.vector;
             let (yaw, pitch) = yaw_pitch(&f.pose.rotation);
-            for (j, x) in [p.x, p.y, p.z, yaw, pitch].into_iter().enumerate() {
-                self.set(v.foot[k][j], x);
+            for (j, c) in [p.x, p.y, p.z, yaw, pitch].into_iter().enumerate() {
+                v.foot[k][j].set(x, c);
             }
         }
         let p = s.hip.pose.translation.vector;
         let (yaw, _) = yaw_pitch(&s.hip.pose.rotation);
-        for (j, x) in [p.x, p.y, p.z, yaw].into_iter().enumerate() {
-            self.set(v.hip[j], x);
+        for (j, c) in [p.x, p.y, p.z, yaw].into_iter().enumerate() {
+            v.hip[j].set(x, c);
         }
         for (k, w) in [&s.left_wrench, &s.right_wrench].into_iter().enumerate() {
             for j in 0..3 {
-                self.set(v.grf[k][j], w.0[j]);
+                v.grf[k][j].set(x, w.0[j]);
             }
         }
         let g0 = Vector3::new(0.0, 0.0, -self.robot.gravity);
@@ -596,9 +612,9 @@ impl BipedGait {
             let acc = snap.specific_force(k) + g0;
             let (w, dw) = (rt * f.w, rt * f.dw);
             for j in 0..3 {
-                self.set(v.shoulder[k][j], acc[j]);
-                self.set(v.shoulder[k][3 + j], w[j]);
-                self.set(v.shoulder[k][6 + j], dw[j]);
+                v.shoulder[k][j].set(x, acc[j]);
+                v.shoulder[k][3 + j].set(x, w[j]);
+                v.shoulder[k][6 + j].set(x, dw[j]);
             }
         }
     }
@@ -638,7 +654,7 @@ impl CosimModel for BipedGait {
                 t,
                 h,
                 last_successful_time: t,
-                reason: e.to_string(),
+                reason: Box::new(e),
             }),
         }
     }

@@ -1,6 +1,7 @@
-//! KubirArm: one KUBIR-2 arm of seed 001 as a co-simulation unit (instantiate twice for two arms).
+//! KubirArm: one KUBIR-2 arm of Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot" (2007), as a
+//! co-simulation unit (instantiate twice for two arms).
 //!
-//! The adapter wraps the servo-driven arm of [`crate::arm::sim::ArmSim`] (position loops through motor,
+//! The model wraps the servo-driven arm of [`crate::arm::sim::ArmSim`] (position loops through motor,
 //! reduction, ball screw and slider-crank; rigid-body dynamics on a moving base, integrated inside each
 //! communication step by the method of `servo.integrator`, by default the exponential ETD2 with one internal
 //! step per 1 ms; shoulder reaction wrench by Newton–Euler). The robot data is
@@ -9,17 +10,19 @@
 //!
 //! Structural deflection of the gripper: `δ = C · m_payload (g − a_base)` with the translational gripper
 //! compliance `C` (3×3, m/N) that the `fea` crate computes for the arm of `data/kubir2_structure.toml` in the
-//! ch. 5 load-test posture (calibrated to Table 5.3); packaging writes it to `resources/kubir2_compliance.toml`.
-//! It is posture-independent here (the FE model is solved once, in the load-test posture). Frames: the arm base
-//! frame is the shoulder frame 0 of Table 3.1, taken aligned with the trunk frame TB (z up).
+//! load-test posture of Lim (2007) ch. 5 (calibrated to Table 5.3); packaging writes it to
+//! `resources/kubir2_compliance.toml`. It is posture-independent here (the FE model is solved once, in the
+//! load-test posture). Frames: the arm base frame is the shoulder frame 0 of Table 3.1, taken aligned with the
+//! trunk frame TB (z up).
 use super::error::CosimError;
-use super::model::{CosimModel, StepOutcome, Values};
+use super::model::{read_resource, CosimModel, Model, Resource, StepOutcome, Values};
 use super::state::{fnv1a, StateReader, StateWriter};
-use super::vars::{Declare, DefaultExperiment, ModelInfo};
+use super::vars::{Array, DefaultExperiment, ModelInfo, Real, Reals, VarSet};
 use crate::arm::sim::{ArmInputs, ArmOutputs, ArmSim, LinearizationPoint};
 use crate::arm::{io as arm_io, ArmModel, Vector5};
 use crate::dynamics::BaseMotion;
 use nalgebra::Vector3;
+use std::f64::consts::PI;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -30,23 +33,26 @@ const N: usize = 5;
 const SCREW_JOINTS: [usize; 3] = [1, 2, 3];
 const SCREW_NAMES: [&str; 3] = ["shoulder", "elbow", "wrist"];
 const XYZ: [&str; 3] = ["x", "y", "z"];
-/// Start posture: the ch. 5 load-test posture of data/kubir2.toml (arm stretched forward), in rad.
+/// Start posture: the load-test posture of Lim (2007) ch. 5 (data/kubir2.toml) (arm stretched forward), in rad.
 const Q_START: [f64; N] = [0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0];
 /// The structural model the compliance is computed from (shipped only through its result).
 pub const STRUCTURE_DATA: &str = include_str!("../../data/kubir2_structure.toml");
 /// Layout of the arm's part of a saved FMU state (2: with the integrator's linearisation point).
 const ARM_STATE_LAYOUT: u32 = 2;
+/// Name of the arm data file in `resources/`.
+pub const DATA_FILE: &str = "kubir2.toml";
 /// Name of the compliance file in `resources/`.
 pub const COMPLIANCE_FILE: &str = "kubir2_compliance.toml";
 
 /// `resources/kubir2_compliance.toml`: the translational block of the fea gripper compliance (m/N).
 pub fn compliance_resource() -> Result<String, CosimError> {
-    let fe = |m: String| {
-        CosimError::InvalidParameters(format!("fea compliance of data/kubir2_structure.toml: {m}"))
-    };
     let geo: fea::kubir2::Geometry =
-        toml::from_str(STRUCTURE_DATA).map_err(|e| fe(e.to_string()))?;
-    let c = fea::kubir2::gripper_compliance(&geo).map_err(|e| fe(e.to_string()))?;
+        toml::from_str(STRUCTURE_DATA).map_err(|e| CosimError::Compliance {
+            source: Box::new(e),
+        })?;
+    let c = fea::kubir2::gripper_compliance(&geo).map_err(|e| CosimError::Compliance {
+        source: Box::new(e),
+    })?;
     let row = |i: usize| format!("[{:e}, {:e}, {:e}]", c[(i, 0)], c[(i, 1)], c[(i, 2)]);
     Ok(format!(
         "# Translational gripper compliance of the KUBIR-2 arm (m/N), arm base frame, rows ux uy uz per Fx Fy Fz:\n\
@@ -65,282 +71,255 @@ struct ComplianceFile {
     translational: [[f64; 3]; 3],
 }
 
-/// Value references of the arm (dense, in declaration order).
-#[derive(Debug, Clone, Copy)]
-pub struct ArmVrs {
-    pub q0: [u32; N],
-    pub q_set: [u32; N],
-    pub base_acc: [u32; 3],
-    pub base_omega: [u32; 3],
-    pub base_alpha: [u32; 3],
-    pub payload: u32,
-    pub q: [u32; N],
-    pub qd: [u32; N],
-    pub joint_torque: [u32; N],
-    pub torque_ratio: [u32; N],
-    pub stroke: [u32; 3],
-    pub force: [u32; 3],
-    pub motor_torque: [u32; 3],
-    pub servo_error: [u32; 3],
-    pub grip_rigid: [u32; 3],
-    pub grip_deflection: [u32; 3],
-    pub grip_total: [u32; 3],
-    pub reaction_force: [u32; 3],
-    pub reaction_moment: [u32; 3],
+/// The inputs a drive of joint `i` (0-based) reacts to at once: its set-point; the screw loops also the payload
+/// (the motor damping is tuned to the current payload).
+fn drive_deps(q_set: &Reals<N>, payload: &Real, i: usize) -> Vec<u32> {
+    if SCREW_JOINTS.contains(&i) {
+        vec![q_set.vr(i), payload.vr()]
+    } else {
+        vec![q_set.vr(i)]
+    }
 }
 
-fn declare() -> (Declare, ArmVrs) {
-    let mut d = Declare::new();
-    let pi = std::f64::consts::PI;
-    let q0 = std::array::from_fn(|i| {
-        d.param(
-            &format!("q0[{}]", i + 1),
-            "rad",
-            Q_START[i],
-            (Some(-pi), Some(pi)),
-            &format!("Initial angle of joint {} (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)", i + 1),
-        )
-    });
-    let q_set = std::array::from_fn(|i| {
-        d.input(
-            &format!("q_set[{}]", i + 1),
-            "rad",
-            Q_START[i],
-            (None, None),
-            &format!("Set-point of joint {}", i + 1),
-        )
-    });
-    let base_acc = std::array::from_fn(|i| {
-        d.input(
-            &format!("base.acc.{}", XYZ[i]),
-            "m/s2",
+crate::declare_variables! {
+    /// The variables of KubirArm, in value-reference order.
+    pub struct ArmVars / ArmVrs (d) {
+        /// Initial joint angles (DH θ of Table 3.1).
+        q0: Reals<N> = Array::from_fn(|i| {
+            d.param(
+                &format!("q0[{}]", i + 1),
+                "rad",
+                Q_START[i],
+                (Some(-PI), Some(PI)),
+                &format!("Initial angle of joint {} (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)", i + 1),
+            )
+        }),
+        /// Joint set-points.
+        q_set: Reals<N> = Array::from_fn(|i| {
+            d.input(
+                &format!("q_set[{}]", i + 1),
+                "rad",
+                Q_START[i],
+                (None, None),
+                &format!("Set-point of joint {}", i + 1),
+            )
+        }),
+        /// Linear acceleration of the arm base (without gravity), arm base frame.
+        base_acc: Reals<3> = Array::from_fn(|i| {
+            d.input(
+                &format!("base.acc.{}", XYZ[i]),
+                "m/s2",
+                0.0,
+                (None, None),
+                &format!("Linear acceleration of the shoulder (arm base, without gravity), {} in the arm base frame (from BipedGait)", XYZ[i]),
+            )
+        }),
+        /// Angular velocity of the arm base, arm base frame.
+        base_omega: Reals<3> = Array::from_fn(|i| {
+            d.input(
+                &format!("base.omega.{}", XYZ[i]),
+                "rad/s",
+                0.0,
+                (None, None),
+                &format!(
+                    "Angular velocity of the arm base, {} in the arm base frame (from BipedGait)",
+                    XYZ[i]
+                ),
+            )
+        }),
+        /// Angular acceleration of the arm base, arm base frame.
+        base_alpha: Reals<3> = Array::from_fn(|i| {
+            d.input(
+                &format!("base.alpha.{}", XYZ[i]),
+                "rad/s2",
+                0.0,
+                (None, None),
+                &format!(
+                    "Angular acceleration of the arm base, {} in the arm base frame (from BipedGait)",
+                    XYZ[i]
+                ),
+            )
+        }),
+        /// Payload mass at the gripper centre.
+        payload: Real = d.input(
+            "payload.mass",
+            "kg",
             0.0,
-            (None, None),
-            &format!("Linear acceleration of the shoulder (arm base, without gravity), {} in the arm base frame (from BipedGait)", XYZ[i]),
-        )
-    });
-    let base_omega = std::array::from_fn(|i| {
-        d.input(
-            &format!("base.omega.{}", XYZ[i]),
-            "rad/s",
-            0.0,
-            (None, None),
-            &format!(
-                "Angular velocity of the arm base, {} in the arm base frame (from BipedGait)",
-                XYZ[i]
-            ),
-        )
-    });
-    let base_alpha = std::array::from_fn(|i| {
-        d.input(
-            &format!("base.alpha.{}", XYZ[i]),
-            "rad/s2",
-            0.0,
-            (None, None),
-            &format!(
-                "Angular acceleration of the arm base, {} in the arm base frame (from BipedGait)",
-                XYZ[i]
-            ),
-        )
-    });
-    let payload = d.input(
-        "payload.mass",
-        "kg",
-        0.0,
-        (Some(0.0), Some(50.0)),
-        "Payload mass held at the gripper centre",
-    );
-    let q = std::array::from_fn(|i| {
-        d.output(
-            &format!("q[{}]", i + 1),
-            "rad",
-            &[],
-            &format!("Angle of joint {}", i + 1),
-        )
-    });
-    let qd = std::array::from_fn(|i| {
-        d.output(
-            &format!("qd[{}]", i + 1),
-            "rad/s",
-            &[],
-            &format!("Rate of joint {}", i + 1),
-        )
-    });
-    // The drive of joint i reacts at once to its set-point; the screw loops also to the payload (the motor
-    // damping is tuned to the current payload).
-    let drive_deps = |i: usize| -> Vec<u32> {
-        if SCREW_JOINTS.contains(&i) {
-            vec![q_set[i], payload]
-        } else {
-            vec![q_set[i]]
-        }
-    };
-    let joint_torque = std::array::from_fn(|i| {
-        d.output(
-            &format!("joint_torque[{}]", i + 1),
-            "N.m",
-            &drive_deps(i),
-            &format!("Torque the drive applies at joint {}", i + 1),
-        )
-    });
-    let torque_ratio = std::array::from_fn(|i| {
-        d.output(
-            &format!("torque_ratio[{}]", i + 1),
-            "1",
-            &drive_deps(i),
-            &format!("Motor torque of joint {} over its rated continuous torque (screw joints: Table 4.1)", i + 1),
-        )
-    });
-    let stroke = std::array::from_fn(|k| {
-        let vr = d.output(
-            &format!("ballscrew.{}.stroke", SCREW_NAMES[k]),
-            "m",
-            &[],
-            &format!(
-                "Ball-screw stroke of the {} slider-crank (eq. 3.8)",
-                SCREW_NAMES[k]
-            ),
-        );
-        d.display(vr, "mm");
-        vr
-    });
-    let force = std::array::from_fn(|k| {
-        d.output(
-            &format!("ballscrew.{}.force", SCREW_NAMES[k]),
-            "N",
-            &drive_deps(SCREW_JOINTS[k]),
-            &format!("Axial force of the {} ball screw", SCREW_NAMES[k]),
-        )
-    });
-    let motor_torque = std::array::from_fn(|k| {
-        let vr = d.output(
-            &format!("ballscrew.{}.motor_torque", SCREW_NAMES[k]),
-            "N.m",
-            &drive_deps(SCREW_JOINTS[k]),
-            &format!(
-                "Motor torque driving the {} ball screw (eq. 4.5)",
-                SCREW_NAMES[k]
-            ),
-        );
-        d.display(vr, "N.mm");
-        vr
-    });
-    let servo_error = std::array::from_fn(|k| {
-        d.output(
-            &format!("ballscrew.{}.servo_error", SCREW_NAMES[k]),
-            "pulse",
-            &[q_set[SCREW_JOINTS[k]]],
-            &format!(
-                "Servo error of the {} motor in encoder pulses (set-point minus actual, Table 5.5)",
-                SCREW_NAMES[k]
-            ),
-        )
-    });
-    let grip_rigid = std::array::from_fn(|i| {
-        d.output(
-            &format!("gripper.rigid.{}", XYZ[i]),
-            "m",
-            &[],
-            &format!(
-                "Gripper centre of the rigid arm, {} in the arm base frame",
-                XYZ[i]
-            ),
-        )
-    });
-    let mut load_deps: Vec<u32> = base_acc.to_vec();
-    load_deps.push(payload);
-    let grip_deflection = std::array::from_fn(|i| {
-        let vr = d.output(
-            &format!("gripper.deflection.{}", XYZ[i]),
-            "m",
-            &load_deps,
-            &format!(
-                "Structural deflection of the gripper centre, {} in the arm base frame",
-                XYZ[i]
-            ),
-        );
-        d.display(vr, "mm");
-        vr
-    });
-    let grip_total = std::array::from_fn(|i| {
-        d.output(
-            &format!("gripper.total.{}", XYZ[i]),
-            "m",
-            &load_deps,
-            &format!(
-                "Gripper centre with structural deflection, {} in the arm base frame",
-                XYZ[i]
-            ),
-        )
-    });
-    // The reaction includes the inertial forces of the links, which respond at once to every input.
-    let mut all: Vec<u32> = q_set.to_vec();
-    all.extend(base_acc);
-    all.extend(base_omega);
-    all.extend(base_alpha);
-    all.push(payload);
-    let reaction_force = std::array::from_fn(|i| {
-        d.output(
-            &format!("shoulder.force.{}", XYZ[i]),
-            "N",
-            &all,
-            &format!("Force the arm exerts on the trunk at the shoulder, {} in the arm base frame (for BipedGait)", XYZ[i]),
-        )
-    });
-    let reaction_moment = std::array::from_fn(|i| {
-        d.output(
-            &format!("shoulder.moment.{}", XYZ[i]),
-            "N.m",
-            &all,
-            &format!("Moment the arm exerts on the trunk about the shoulder, {} in the arm base frame (for BipedGait)", XYZ[i]),
-        )
-    });
-    let vrs = ArmVrs {
-        q0,
-        q_set,
-        base_acc,
-        base_omega,
-        base_alpha,
-        payload,
-        q,
-        qd,
-        joint_torque,
-        torque_ratio,
-        stroke,
-        force,
-        motor_torque,
-        servo_error,
-        grip_rigid,
-        grip_deflection,
-        grip_total,
-        reaction_force,
-        reaction_moment,
-    };
-    (d, vrs)
+            (Some(0.0), Some(50.0)),
+            "Payload mass held at the gripper centre",
+        ),
+        /// Joint angles.
+        q: Reals<N> = Array::from_fn(|i| {
+            d.output(
+                &format!("q[{}]", i + 1),
+                "rad",
+                &[],
+                &format!("Angle of joint {}", i + 1),
+            )
+        }),
+        /// Joint rates.
+        qd: Reals<N> = Array::from_fn(|i| {
+            d.output(
+                &format!("qd[{}]", i + 1),
+                "rad/s",
+                &[],
+                &format!("Rate of joint {}", i + 1),
+            )
+        }),
+        /// Torque each drive applies at its joint.
+        joint_torque: Reals<N> = Array::from_fn(|i| {
+            d.output(
+                &format!("joint_torque[{}]", i + 1),
+                "N.m",
+                &drive_deps(&q_set, &payload, i),
+                &format!("Torque the drive applies at joint {}", i + 1),
+            )
+        }),
+        /// Motor torque of each joint over its rated continuous torque.
+        torque_ratio: Reals<N> = Array::from_fn(|i| {
+            d.output(
+                &format!("torque_ratio[{}]", i + 1),
+                "1",
+                &drive_deps(&q_set, &payload, i),
+                &format!("Motor torque of joint {} over its rated continuous torque (screw joints: Table 4.1)", i + 1),
+            )
+        }),
+        /// Ball-screw strokes [shoulder, elbow, wrist].
+        stroke: Reals<3> = Array::from_fn(|k| {
+            let h = d.output(
+                &format!("ballscrew.{}.stroke", SCREW_NAMES[k]),
+                "m",
+                &[],
+                &format!(
+                    "Ball-screw stroke of the {} slider-crank (eq. 3.8)",
+                    SCREW_NAMES[k]
+                ),
+            );
+            d.display(h, "mm")
+        }),
+        /// Axial ball-screw forces.
+        force: Reals<3> = Array::from_fn(|k| {
+            d.output(
+                &format!("ballscrew.{}.force", SCREW_NAMES[k]),
+                "N",
+                &drive_deps(&q_set, &payload, SCREW_JOINTS[k]),
+                &format!("Axial force of the {} ball screw", SCREW_NAMES[k]),
+            )
+        }),
+        /// Motor torques of the ball screws.
+        motor_torque: Reals<3> = Array::from_fn(|k| {
+            let h = d.output(
+                &format!("ballscrew.{}.motor_torque", SCREW_NAMES[k]),
+                "N.m",
+                &drive_deps(&q_set, &payload, SCREW_JOINTS[k]),
+                &format!(
+                    "Motor torque driving the {} ball screw (eq. 4.5)",
+                    SCREW_NAMES[k]
+                ),
+            );
+            d.display(h, "N.mm")
+        }),
+        /// Servo errors of the screw motors in encoder pulses.
+        servo_error: Reals<3> = Array::from_fn(|k| {
+            d.output(
+                &format!("ballscrew.{}.servo_error", SCREW_NAMES[k]),
+                "pulse",
+                &[q_set.vr(SCREW_JOINTS[k])],
+                &format!(
+                    "Servo error of the {} motor in encoder pulses (set-point minus actual, Table 5.5)",
+                    SCREW_NAMES[k]
+                ),
+            )
+        }),
+        /// Gripper centre of the rigid arm, arm base frame.
+        grip_rigid: Reals<3> = Array::from_fn(|i| {
+            d.output(
+                &format!("gripper.rigid.{}", XYZ[i]),
+                "m",
+                &[],
+                &format!(
+                    "Gripper centre of the rigid arm, {} in the arm base frame",
+                    XYZ[i]
+                ),
+            )
+        }),
+        /// Structural deflection of the gripper centre, arm base frame.
+        grip_deflection: Reals<3> = Array::from_fn(|i| {
+            let h = d.output(
+                &format!("gripper.deflection.{}", XYZ[i]),
+                "m",
+                &load_deps(&base_acc, &payload),
+                &format!(
+                    "Structural deflection of the gripper centre, {} in the arm base frame",
+                    XYZ[i]
+                ),
+            );
+            d.display(h, "mm")
+        }),
+        /// Gripper centre with the structural deflection, arm base frame.
+        grip_total: Reals<3> = Array::from_fn(|i| {
+            d.output(
+                &format!("gripper.total.{}", XYZ[i]),
+                "m",
+                &load_deps(&base_acc, &payload),
+                &format!(
+                    "Gripper centre with structural deflection, {} in the arm base frame",
+                    XYZ[i]
+                ),
+            )
+        }),
+        /// Force the arm exerts on the trunk at the shoulder, arm base frame.
+        reaction_force: Reals<3> = Array::from_fn(|i| {
+            d.output(
+                &format!("shoulder.force.{}", XYZ[i]),
+                "N",
+                &all_inputs(&q_set, [&base_acc, &base_omega, &base_alpha], &payload),
+                &format!("Force the arm exerts on the trunk at the shoulder, {} in the arm base frame (for BipedGait)", XYZ[i]),
+            )
+        }),
+        /// Moment the arm exerts on the trunk about the shoulder, arm base frame.
+        reaction_moment: Reals<3> = Array::from_fn(|i| {
+            d.output(
+                &format!("shoulder.moment.{}", XYZ[i]),
+                "N.m",
+                &all_inputs(&q_set, [&base_acc, &base_omega, &base_alpha], &payload),
+                &format!("Moment the arm exerts on the trunk about the shoulder, {} in the arm base frame (for BipedGait)", XYZ[i]),
+            )
+        }),
+    }
 }
 
-/// The declarations of KubirArm.
-pub fn model_info() -> ModelInfo {
-    let (d, _) = declare();
-    ModelInfo::new(
-        "KubirArm",
-        "One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench.",
-        env!("CARGO_PKG_VERSION"),
-        d.vars,
-        DefaultExperiment { start_time: 0.0, stop_time: 2.0, tolerance: 1e-6, step_size: 1e-3 },
-        "kubir2.toml",
-    )
+/// What the structural deflection responds to at once: the base acceleration and the payload.
+fn load_deps(base_acc: &Reals<3>, payload: &Real) -> Vec<u32> {
+    let mut deps: Vec<u32> = base_acc.vrs().to_vec();
+    deps.push(payload.vr());
+    deps
+}
+
+/// The reaction includes the inertial forces of the links, which respond at once to every input.
+fn all_inputs(q_set: &Reals<N>, base: [&Reals<3>; 3], payload: &Real) -> Vec<u32> {
+    let mut deps: Vec<u32> = q_set.vrs().to_vec();
+    for b in base {
+        deps.extend(b.vrs());
+    }
+    deps.push(payload.vr());
+    deps
+}
+
+/// The handles of KubirArm's variables.
+pub fn vars() -> &'static ArmVars {
+    KubirArm::vars()
 }
 
 /// Value references of KubirArm, for hosts written in Rust (tests, benchmarks).
 pub fn vrs() -> ArmVrs {
-    declare().1
+    vars().vrs()
 }
 
 /// The arm model instance.
 pub struct KubirArm {
     info: Arc<ModelInfo>,
-    vrs: ArmVrs,
+    vars: &'static ArmVars,
     model: ArmModel,
     sim: Option<ArmSim>,
     /// Translational gripper compliance (m/N), base frame.
@@ -349,43 +328,53 @@ pub struct KubirArm {
     values: Values,
 }
 
-fn arm_err(e: crate::arm::ArmError) -> CosimError {
-    CosimError::InvalidParameters(e.to_string())
-}
+impl Model for KubirArm {
+    const IDENTIFIER: &'static str = "KubirArm";
+    const DESCRIPTION: &'static str = "One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench.";
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 2.0,
+        tolerance: 1e-6,
+        step_size: 1e-3,
+    };
+    const RESOURCE: Option<Resource> = Some(Resource {
+        file: DATA_FILE,
+        default: DEFAULT_RESOURCE,
+    });
+    type Vars = ArmVars;
 
-impl KubirArm {
-    /// A new arm with the robot data `text` (read from `path`, named in errors).
-    pub fn new(info: Arc<ModelInfo>, text: &str, path: &Path) -> Result<Self, CosimError> {
-        let invalid = |message: String| CosimError::ResourceInvalid {
-            path: path.into(),
-            message,
+    /// A new arm with the robot data and the compliance of `resource_dir`.
+    fn new(info: Arc<ModelInfo>, resource_dir: &Path) -> Result<Self, CosimError> {
+        let (path, text) = read_resource(resource_dir, DATA_FILE)?;
+        let invalid = |e: crate::arm::ArmError| CosimError::ResourceInvalid {
+            path: path.clone(),
+            source: Box::new(e),
         };
-        let params = arm_io::params_from_toml(text, &path.display().to_string())
-            .map_err(|e| invalid(e.to_string()))?;
-        let model = ArmModel::from_params(&params).map_err(|e| invalid(e.to_string()))?;
-        let cpath = path.with_file_name(COMPLIANCE_FILE);
-        let ctext =
-            std::fs::read_to_string(&cpath).map_err(|source| CosimError::ResourceMissing {
-                path: cpath.clone(),
-                source,
-            })?;
+        let params =
+            arm_io::params_from_toml(&text, &path.display().to_string()).map_err(invalid)?;
+        let model = ArmModel::from_params(&params).map_err(invalid)?;
+        let (cpath, ctext) = read_resource(resource_dir, COMPLIANCE_FILE)?;
         let cf: ComplianceFile =
             toml::from_str(&ctext).map_err(|e| CosimError::ResourceInvalid {
                 path: cpath.clone(),
-                message: e.to_string(),
+                source: Box::new(e),
             })?;
-        if cf.translational.iter().flatten().any(|x| !x.is_finite()) {
-            return Err(CosimError::ResourceInvalid {
-                path: cpath,
-                message: "non-finite compliance".into(),
-            });
+        for (row, r) in cf.translational.iter().enumerate() {
+            if let Some(column) = r.iter().position(|x| !x.is_finite()) {
+                return Err(CosimError::NonFiniteCompliance {
+                    path: cpath,
+                    row: row + 1,
+                    column: column + 1,
+                    value: r[column],
+                });
+            }
         }
         let compliance = nalgebra::Matrix3::from_fn(|i, j| cf.translational[i][j]);
         let values = Values::from_starts(&info);
         let mut hashed = text.as_bytes().to_vec();
         hashed.extend_from_slice(ctext.as_bytes());
         Ok(KubirArm {
-            vrs: vrs(),
+            vars: Self::vars(),
             info,
             model,
             sim: None,
@@ -395,56 +384,89 @@ impl KubirArm {
         })
     }
 
-    fn r(&self, vr: u32) -> f64 {
-        self.values.reals[self.info.variables[vr as usize].index]
-    }
-    fn set(&mut self, vr: u32, x: f64) {
-        let i = self.info.variables[vr as usize].index;
-        self.values.reals[i] = x;
+    /// The packaged files: the arm data and the compliance the fea crate computes now.
+    fn resources() -> Result<Vec<(String, String)>, CosimError> {
+        Ok(vec![
+            (DATA_FILE.to_string(), DEFAULT_RESOURCE.to_string()),
+            (COMPLIANCE_FILE.to_string(), compliance_resource()?),
+        ])
     }
 
+    fn equations() -> String {
+        format!("<p>The servo-driven arm of <code>biped_cosim::arm::sim</code> (seed 001):</p>
+<ul>
+<li>Standard DH of Table 3.1, A = Rz(&theta;) Tz(d) Tx(a) Rx(&alpha;), lengths and masses from
+<code>resources/{DATA_FILE}</code>.</li>
+<li>Screw joints 2&ndash;4: stroke d(q) of the slider-crank (eq. 3.8); encoder error
+e = (d<sub>set</sub> &minus; d) A N / l<sub>b</sub> counts; motor torque &tau;<sub>m</sub> = k<sub>p</sub> e &minus;
+b<sub>m</sub> &omega;<sub>m</sub>; screw force F = 2&pi; &eta; A &tau;<sub>m</sub> / l<sub>b</sub> (eq. 4.5);
+joint torque &tau; = F &part;d/&part;q. Joints 1 and 5: joint-space PD.</li>
+<li>Rigid-body dynamics on the moving shoulder (base acceleration, angular velocity and acceleration),
+integrated by the method of <code>servo.integrator</code> (default <code>etd2</code>: the linearised servo loops
+solved exactly through a matrix exponential, the rest explicitly, one internal step per 1 ms); shoulder reaction
+wrench by Newton&ndash;Euler.</li>
+<li>Deflection &delta; = C m<sub>payload</sub> (g &minus; a<sub>base</sub>), C the translational gripper
+compliance computed by the fea crate at packaging (<code>resources/{COMPLIANCE_FILE}</code>, load-test
+posture, calibrated to Table 5.3).</li>
+</ul>")
+    }
+
+    fn example() -> String {
+        let v = Self::vars();
+        format!(
+            "import numpy as np\nfrom fmpy import simulate_fmu\nsig = np.array([(0.0, 0.0, 0.0), (2.0, 0.3, 2.0)],\n               dtype=[('time', float), ('{q_set}', float), ('{payload}', float)])\nres = simulate_fmu('KubirArm.fmu', stop_time=2.0, output_interval=1e-3, input=sig,\n                   output=['{q}', '{servo}', '{grip}', '{force}'])\nprint(res['{q}'][-1])",
+            q_set = v.q_set.name(1),
+            payload = v.payload.name(),
+            q = v.q.name(1),
+            servo = v.servo_error.name(0),
+            grip = v.grip_total.name(2),
+            force = v.reaction_force.name(2),
+        )
+    }
+}
+
+impl KubirArm {
     fn inputs(&self) -> ArmInputs {
-        let v = &self.vrs;
-        let vec3 = |a: [u32; 3]| Vector3::new(self.r(a[0]), self.r(a[1]), self.r(a[2]));
+        let (v, x) = (self.vars, &self.values);
         ArmInputs {
-            q_set: Vector5::from_fn(|i, _| self.r(v.q_set[i])),
+            q_set: Vector5::from(v.q_set.get(x)),
             base: BaseMotion {
                 v: Vector3::zeros(),
-                a: vec3(v.base_acc),
-                w: vec3(v.base_omega),
-                dw: vec3(v.base_alpha),
+                a: Vector3::from(v.base_acc.get(x)),
+                w: Vector3::from(v.base_omega.get(x)),
+                dw: Vector3::from(v.base_alpha.get(x)),
             },
-            payload: self.r(v.payload),
+            payload: v.payload.get(x),
         }
     }
 
     fn write_outputs(&mut self, o: &ArmOutputs, inp: &ArmInputs) {
-        let v = self.vrs;
+        let (v, x) = (self.vars, &mut self.values);
         for i in 0..N {
-            self.set(v.q[i], o.q[i]);
-            self.set(v.qd[i], o.qd[i]);
-            self.set(v.joint_torque[i], o.joint_torque[i]);
+            v.q[i].set(x, o.q[i]);
+            v.qd[i].set(x, o.qd[i]);
+            v.joint_torque[i].set(x, o.joint_torque[i]);
         }
         // ArmOutputs orders the ratios screws (joints 2, 3, 4) then yaw (1) and roll (5).
         let joint_of_ratio = [1usize, 2, 3, 0, 4];
         for (k, j) in joint_of_ratio.iter().enumerate() {
-            self.set(v.torque_ratio[*j], o.torque_ratio[k]);
+            v.torque_ratio[*j].set(x, o.torque_ratio[k]);
         }
         for k in 0..3 {
-            self.set(v.stroke[k], o.stroke[k]);
-            self.set(v.force[k], o.screw_force[k]);
-            self.set(v.motor_torque[k], o.motor_torque[k]);
-            self.set(v.servo_error[k], o.servo_error_counts[k]);
+            v.stroke[k].set(x, o.stroke[k]);
+            v.force[k].set(x, o.screw_force[k]);
+            v.motor_torque[k].set(x, o.motor_torque[k]);
+            v.servo_error[k].set(x, o.servo_error_counts[k]);
         }
         let g_eff = Vector3::new(0.0, 0.0, -self.model.gravity) - inp.base.a;
         let deflection = self.compliance * (g_eff * inp.payload);
         for a in 0..3 {
             let defl = deflection[a];
-            self.set(v.grip_rigid[a], o.gripper[a]);
-            self.set(v.grip_deflection[a], defl);
-            self.set(v.grip_total[a], o.gripper[a] + defl);
-            self.set(v.reaction_force[a], o.shoulder_wrench.force[a]);
-            self.set(v.reaction_moment[a], o.shoulder_wrench.moment[a]);
+            v.grip_rigid[a].set(x, o.gripper[a]);
+            v.grip_deflection[a].set(x, defl);
+            v.grip_total[a].set(x, o.gripper[a] + defl);
+            v.reaction_force[a].set(x, o.shoulder_wrench.force[a]);
+            v.reaction_moment[a].set(x, o.shoulder_wrench.moment[a]);
         }
     }
 }
@@ -460,11 +482,11 @@ impl CosimModel for KubirArm {
         &mut self.values
     }
     fn initialize(&mut self, t0: f64) -> Result<(), CosimError> {
-        let q0 = Vector5::from_fn(|i, _| self.r(self.vrs.q0[i]));
-        let mut sim = ArmSim::new(self.model.clone(), q0).map_err(arm_err)?;
-        sim.set_state(t0, q0, Vector5::zeros()).map_err(arm_err)?;
+        let q0 = Vector5::from(self.vars.q0.get(&self.values));
+        let mut sim = ArmSim::new(self.model.clone(), q0)?;
+        sim.set_state(t0, q0, Vector5::zeros())?;
         let inp = self.inputs();
-        let o = sim.outputs(&inp).map_err(arm_err)?;
+        let o = sim.outputs(&inp)?;
         self.write_outputs(&o, &inp);
         self.sim = Some(sim);
         Ok(())
@@ -501,7 +523,7 @@ impl CosimModel for KubirArm {
                     t,
                     h,
                     last_successful_time: t,
-                    reason: e.to_string(),
+                    reason: Box::new(e),
                 })
             }
         }
@@ -555,11 +577,11 @@ impl CosimModel for KubirArm {
         let mut sim = match self.sim.take() {
             Some(s) => s,
             None => ArmSim::new(self.model.clone(), q)
-                .map_err(|e| CosimError::BadState(e.to_string()))?,
+                .map_err(|source| CosimError::StateRejected { source })?,
         };
         sim.set_state(t, q, qd)
             .and_then(|_| sim.set_linearization_point(lin))
-            .map_err(|e| CosimError::BadState(e.to_string()))?;
+            .map_err(|source| CosimError::StateRejected { source })?;
         self.sim = Some(sim);
         Ok(())
     }

@@ -2,18 +2,23 @@
 //! the only code of the workspace outside safe Rust).
 //!
 //! Owned here:
-//! - [`model`]: the [`model::CosimModel`] trait a model adapter fills (variables declared once, start values,
-//!   get/set by value reference, `do_step` with internal sub-steps, state to versioned pointer-free bytes);
+//! - [`model`]: the [`model::Model`] trait a model type implements (identifier, description, resources,
+//!   constructor, variables as typed handles declared once) and the [`model::CosimModel`] calls an instance
+//!   answers (start values, get/set by value reference, `do_step` with internal sub-steps, state to versioned
+//!   pointer-free bytes), with the [`model::Session`] around an instance;
+//! - [`registry`]: the models that exist ([`ModelKind`]): the shipped ones and the examples;
 //! - [`vars`]: the variable declarations (name, value reference, type, causality, variability, initial, unit,
-//!   display unit, min/max/nominal, description, start, direct dependencies) and the units;
+//!   display unit, min/max/nominal, description, start, direct dependencies), the typed handles and
+//!   [`declare_variables!`](crate::declare_variables), and the units;
 //! - [`xml`]: modelDescription.xml of FMI 2.0 and FMI 3.0 generated from those declarations (quick-xml + serde),
 //!   with the GUID / instantiationToken as a hash of the description;
 //! - [`package`]: the `.fmu` zip files (binaries, resources with the robot TOML, documentation);
+//! - [`ssp`]: the walking system as an SSP 1.0 file, its connectors and connections named by the handles;
+//! - [`reference`]: the library's own run of a case, what host tests compare an FMU against;
 //! - [`state`]: the versioned byte format of a saved FMU state;
-//! - [`biped_gait`], [`kubir_arm`]: the two model adapters (BipedGait of seed 000, KubirArm of seed 001);
-//! - [`host`]: the other side of the ABI, a small FMI 2.0 Co-Simulation *importer* that loads any packaged
-//!   `.fmu` from disk (the crate's only `unsafe` code, allowed for that module alone);
-//! - [`payload`]: the payload study of seed 001 ch. 5 run through the packaged KubirArm FMU with [`host`].
+//! - the models: [`biped_gait`] (Kim & Kim), [`kubir_arm`] (Lim 2007), and the example [`oscillator`];
+//! - [`payload`]: the payload study of Lim (2007) ch. 5 run through the packaged KubirArm FMU, loaded from disk
+//!   by the FMI 2 importer crate [`fmi_importer`] (the other side of the ABI).
 //!
 //! No FMI type appears in the models: the FMI layer maps the standard's calls onto [`model::CosimModel`].
 
@@ -22,21 +27,21 @@
 
 pub mod biped_gait;
 pub mod error;
-// Loads and calls foreign FMU binaries: cannot be safe Rust. Every block says why it holds.
-#[allow(unsafe_code)]
-pub mod host;
 pub mod kubir_arm;
 pub mod model;
+pub mod oscillator;
 pub mod package;
 pub mod payload;
 pub mod reference;
+pub mod registry;
 pub mod ssp;
 pub mod state;
 pub mod vars;
 pub mod xml;
 
 pub use error::CosimError;
-pub use model::{CosimModel, ModelKind, StepOutcome};
+pub use model::{CosimModel, Model, StepOutcome};
+pub use registry::ModelKind;
 pub use vars::{Causality, Initial, ModelInfo, VarType, Variability, Variable};
 
 /// The FMI standard a description, token or package is made for.

@@ -1,37 +1,13 @@
-//! The contract a model adapter fills, and the values store shared by all adapters.
+//! What a model is: the [`Model`] trait a model type implements (identifier, description, resources,
+//! constructor, its variables as typed handles declared once), the [`CosimModel`] calls the FMI layer drives an
+//! instance with, and the [`Session`] that wraps an instance with its time and the causality rules. Which models
+//! exist is the registry's business ([`super::registry`]), not this module's.
 use super::error::CosimError;
 use super::state::{StateReader, StateWriter};
-use super::vars::{Causality, ModelInfo, VarType, Variability};
-use std::path::Path;
+pub use super::vars::Values;
+use super::vars::{Causality, DefaultExperiment, ModelInfo, VarSet, VarType, Variability};
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
-
-/// Values of all variables of one instance, by type, indexed by [`super::Variable::index`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct Values {
-    pub reals: Vec<f64>,
-    pub ints: Vec<i32>,
-    pub bools: Vec<bool>,
-}
-
-impl Values {
-    /// Start values of the declarations (variables without a start value are 0 / false).
-    pub fn from_starts(info: &ModelInfo) -> Self {
-        let mut v = Values {
-            reals: vec![0.0; info.counts[0]],
-            ints: vec![0; info.counts[1]],
-            bools: vec![false; info.counts[2]],
-        };
-        for var in &info.variables {
-            let s = var.start.unwrap_or(0.0);
-            match var.ty {
-                VarType::Real => v.reals[var.index] = s,
-                VarType::Integer => v.ints[var.index] = s as i32,
-                VarType::Boolean => v.bools[var.index] = s != 0.0,
-            }
-        }
-        v
-    }
-}
 
 /// When a set happens, for the causality/variability rules of both standards.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -86,92 +62,69 @@ pub trait CosimModel: Send {
     fn resource_hash(&self) -> u64;
 }
 
-/// The models this crate ships as FMUs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum ModelKind {
-    /// Seed 000: gait, trunk motion, joint torques.
-    BipedGait,
-    /// Seed 001: one KUBIR-2 arm.
-    KubirArm,
+/// A data file of `resources/`: its name and the default contents packaging ships.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Resource {
+    pub file: &'static str,
+    pub default: &'static str,
 }
 
-impl ModelKind {
-    /// Every model, in packaging order.
-    pub const ALL: [ModelKind; 2] = [ModelKind::BipedGait, ModelKind::KubirArm];
+/// One model type: everything packaging, the FMI layer and the documentation need to know about it. A model is
+/// added by one file implementing this trait (its variables declared with [`crate::declare_variables!`]) and one
+/// line in [`super::registry`].
+pub trait Model: CosimModel + Sized + 'static {
+    /// `modelName` and `modelIdentifier` (binary and `.fmu` name).
+    const IDENTIFIER: &'static str;
+    /// The description of modelDescription.xml.
+    const DESCRIPTION: &'static str;
+    /// The default experiment of modelDescription.xml.
+    const DEFAULT_EXPERIMENT: DefaultExperiment;
+    /// The data file the constructor reads from `resources/`, if any.
+    const RESOURCE: Option<Resource>;
+    /// The variables, as a struct of handles.
+    type Vars: VarSet;
 
-    /// The model identifier (binary and `.fmu` name).
-    pub fn identifier(self) -> &'static str {
-        match self {
-            ModelKind::BipedGait => "BipedGait",
-            ModelKind::KubirArm => "KubirArm",
-        }
+    /// A new instance with the data in `resource_dir` (the FMU's `resources/`).
+    fn new(info: Arc<ModelInfo>, resource_dir: &Path) -> Result<Self, CosimError>;
+
+    /// The equations and notes of `documentation/index.html` (HTML).
+    fn equations() -> String;
+
+    /// A Python example (FMPy) for `documentation/index.html`.
+    fn example() -> String;
+
+    /// Every file of `resources/`: (name, contents). Default: [`Model::RESOURCE`] alone.
+    fn resources() -> Result<Vec<(String, String)>, CosimError> {
+        Ok(Self::RESOURCE
+            .iter()
+            .map(|r| (r.file.to_string(), r.default.to_string()))
+            .collect())
+    }
+
+    /// The handles of the variables (declared once per process).
+    fn vars() -> &'static Self::Vars {
+        &Self::Vars::declared().vars
     }
 
     /// The declarations of the model.
-    pub fn info(self) -> ModelInfo {
-        match self {
-            ModelKind::BipedGait => super::biped_gait::model_info(),
-            ModelKind::KubirArm => super::kubir_arm::model_info(),
-        }
+    fn model_info() -> ModelInfo {
+        ModelInfo::new(
+            Self::IDENTIFIER,
+            Self::DESCRIPTION,
+            env!("CARGO_PKG_VERSION"),
+            Self::Vars::declared().variables.clone(),
+            Self::DEFAULT_EXPERIMENT,
+            Self::RESOURCE.map(|r| r.file),
+        )
     }
+}
 
-    /// The default robot TOML shipped in `resources/` (from the repository's data files).
-    pub fn default_resource(self) -> &'static str {
-        match self {
-            ModelKind::BipedGait => super::biped_gait::DEFAULT_RESOURCE,
-            ModelKind::KubirArm => super::kubir_arm::DEFAULT_RESOURCE,
-        }
-    }
-
-    /// Every file of `resources/`: (name, contents). KubirArm adds the fea compliance, computed here.
-    pub fn resources(self) -> Result<Vec<(String, String)>, CosimError> {
-        let mut r = vec![(
-            self.info().resource_file.to_string(),
-            self.default_resource().to_string(),
-        )];
-        if self == ModelKind::KubirArm {
-            r.push((
-                super::kubir_arm::COMPLIANCE_FILE.to_string(),
-                super::kubir_arm::compliance_resource()?,
-            ));
-        }
-        Ok(r)
-    }
-
-    /// Writes [`ModelKind::resources`] into `dir`.
-    pub fn write_resources(self, dir: &Path) -> Result<(), CosimError> {
-        std::fs::create_dir_all(dir).map_err(|source| CosimError::Io {
-            path: dir.into(),
-            source,
-        })?;
-        for (name, text) in self.resources()? {
-            let p = dir.join(name);
-            std::fs::write(&p, text).map_err(|source| CosimError::Io {
-                path: p.clone(),
-                source,
-            })?;
-        }
-        Ok(())
-    }
-
-    /// Instantiates the model with the robot data from `resource_dir` (the FMU's `resources/`).
-    pub fn instantiate(
-        self,
-        info: Arc<ModelInfo>,
-        resource_dir: &Path,
-    ) -> Result<Box<dyn CosimModel>, CosimError> {
-        let path = resource_dir.join(info.resource_file);
-        let text =
-            std::fs::read_to_string(&path).map_err(|source| CosimError::ResourceMissing {
-                path: path.clone(),
-                source,
-            })?;
-        Ok(match self {
-            ModelKind::BipedGait => {
-                Box::new(super::biped_gait::BipedGait::new(info, &text, &path)?)
-            }
-            ModelKind::KubirArm => Box::new(super::kubir_arm::KubirArm::new(info, &text, &path)?),
-        })
+/// Reads the data file `name` of `resource_dir`: (its path, its text).
+pub fn read_resource(resource_dir: &Path, name: &str) -> Result<(PathBuf, String), CosimError> {
+    let path = resource_dir.join(name);
+    match std::fs::read_to_string(&path) {
+        Ok(text) => Ok((path, text)),
+        Err(source) => Err(CosimError::ResourceMissing { path, source }),
     }
 }
 
@@ -366,24 +319,28 @@ impl Session {
     }
 
     /// Checks the communication point against the model time (relative tolerance [`TIME_TOLERANCE`]).
-    pub fn check_step(&self, t: f64, h: f64) -> Result<(), String> {
+    pub fn check_communication_point(&self, t: f64, h: f64) -> Result<(), CosimError> {
         if !(h > 0.0) || !h.is_finite() {
-            return Err(format!(
-                "communication step size h = {h} s must be > 0 and finite"
-            ));
+            return Err(CosimError::StepSize { h });
         }
         if !t.is_finite() {
-            return Err(format!("communication point {t} s is not finite"));
+            return Err(CosimError::NonFiniteTime { t });
         }
-        let tol = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
-        if (t - self.time).abs() > tol {
-            return Err(format!(
-                "communication point {t} s differs from the FMU time {} s by {:e} s (tolerance {tol:e} s)",
-                self.time,
-                t - self.time
-            ));
+        let tolerance = TIME_TOLERANCE * self.time.abs().max(h).max(1.0);
+        if (t - self.time).abs() > tolerance {
+            return Err(CosimError::TimeMismatch {
+                t,
+                time: self.time,
+                tolerance,
+            });
         }
         Ok(())
+    }
+
+    /// [`Session::check_communication_point`] as the message the FMI layer logs.
+    pub fn check_step(&self, t: f64, h: f64) -> Result<(), String> {
+        self.check_communication_point(t, h)
+            .map_err(|e| e.to_string())
     }
 
     /// One communication step from `t` (already checked with [`Session::check_step`]).

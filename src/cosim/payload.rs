@@ -1,5 +1,5 @@
 //! The payload study of seed 001 ch. 5 as a co-simulation: the packaged KubirArm FMU, loaded from disk by the
-//! FMI 2 host of [`super::host`], holds the load-test pose (arm stretched forward, Table 5.5's posture) with a
+//! FMI 2 importer [`fmi_importer`], holds the load-test pose (arm stretched forward, Table 5.5's posture) with a
 //! payload at the gripper centre until it is at rest; the gripper drop is what the payload adds to the drop
 //! of the unloaded arm:
 //!
@@ -16,8 +16,8 @@
 //! [`library_case`] is the library's own computation of the same case, without the FMU: the static forward
 //! model of [`crate::arm::servo::payload_sag`] (payload torque → counts through the identified gains → joint
 //! droop → gripper through the forward kinematics) plus `C_zz m g` from the same compliance file.
-use super::host::{Fmu, HostError, Instance};
 use crate::arm::{io as arm_io, servo, ArmModel, Vector5};
+use fmi_importer::{Fmu, HostError, Instance};
 use nalgebra::Matrix3;
 use std::path::Path;
 

@@ -4,7 +4,8 @@
 //! step, outputs sampled after initialisation and after every step). Host tests compare an FMU run in a real
 //! host against this.
 use super::error::CosimError;
-use super::model::{ModelKind, Session, SetPhase};
+use super::model::{Session, SetPhase};
+use super::registry::ModelKind;
 use super::vars::{Causality, VarType};
 use std::path::Path;
 use std::sync::Arc;
@@ -128,10 +129,11 @@ pub fn run(
 ) -> Result<Trajectory, CosimError> {
     let info = Arc::new(kind.info());
     let mut s = Session::new(kind.instantiate(info.clone(), resource_dir)?);
-    let bad = |m: String| CosimError::InvalidParameters(m);
     let vr = |name: &str| {
-        info.vr_of(name)
-            .ok_or_else(|| bad(format!("{} has no variable {name:?}", kind.identifier())))
+        info.vr_of(name).ok_or_else(|| CosimError::UnknownVariable {
+            model: kind.identifier(),
+            name: name.to_string(),
+        })
     };
     s.set_start_time(0.0);
     for (name, value) in starts {
@@ -187,7 +189,7 @@ pub fn run(
         let next = (n + 1) as f64 * interval;
         let h = next - t;
         apply(&mut s, t, SetPhase::Stepping)?;
-        s.check_step(t, h).map_err(bad)?;
+        s.check_communication_point(t, h)?;
         s.do_step(t, h)?;
         t = next;
         n += 1;

@@ -1,6 +1,6 @@
 //! The walking system as an SSP 1.0 file (System Structure and Parameterization, Modelica Association 2019):
 //! BipedGait with two KubirArm instances (`left`, `right`) carrying a payload while walking an experiment of
-//! seed 000 Table 4.
+//! Kim & Kim, Table 4.
 //!
 //! `CarryPayload.ssp` is a zip with
 //! - `SystemStructure.ssd`: one system `CarryPayload` with the components `gait` (`resources/BipedGait.fmu`),
@@ -17,13 +17,15 @@
 //! - `resources/BipedGait.fmu`, `resources/KubirArm.fmu`: the FMUs of [`super::package`], FMI 2.0 (or FMI 3.0
 //!   for the `_fmi3` variant).
 //!
-//! The XML is generated with quick-xml + serde from the model declarations, so a renamed variable changes the
-//! SSD with it; [`Scenario::check`] rejects connections or parameters the FMUs do not declare.
+//! The XML is generated with quick-xml + serde from the model declarations, and every variable the system names
+//! (connections, parameters) is named by its handle ([`super::biped_gait::vars`], [`super::kubir_arm::vars`]),
+//! so a renamed variable changes the SSD with it; [`Scenario::check`] rejects connections or parameters the FMUs
+//! do not declare.
 use super::error::CosimError;
-use super::model::ModelKind;
-use super::vars::{Causality, ModelInfo, VarType, Variable};
-use super::{package, xml, FmiVersion};
-use crate::gait::params::{experiment, WalkingParams};
+use super::registry::ModelKind;
+use super::vars::{Causality, ModelInfo, Reals, VarType, Variable};
+use super::{biped_gait, kubir_arm, package, xml, FmiVersion};
+use crate::gait::params::experiment;
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
@@ -41,24 +43,6 @@ const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
-
-/// FMU parameter names of the Table 4 walking parameters, with the value of each in a [`WalkingParams`].
-type WalkField = fn(&WalkingParams) -> f64;
-const WALK_PARAMS: [(&str, WalkField); 13] = [
-    ("S_x", |p| p.s_x),
-    ("S_theta", |p| p.s_theta),
-    ("H_a", |p| p.h_a),
-    ("H_b", |p| p.h_b),
-    ("H_theta", |p| p.h_theta),
-    ("H_h", |p| p.h_h),
-    ("alpha_d", |p| p.alpha_d),
-    ("alpha_p", |p| p.alpha_p),
-    ("g_theta", |p| p.g_theta),
-    ("S_h", |p| p.s_h),
-    ("T_d", |p| p.t_d),
-    ("T_s", |p| p.t_s),
-    ("T_p", |p| p.t_p),
-];
 
 /// A parameter value of the ParameterSet.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -81,7 +65,7 @@ impl Value {
 /// What the SSP describes: the experiment, the payload and any further parameter values.
 #[derive(Clone, Debug)]
 pub struct Scenario {
-    /// Experiment of seed 000 Table 4 (1 flat, 2 slope, 3 turning).
+    /// Experiment of Kim & Kim, Table 4 (1 flat, 2 slope, 3 turning).
     pub experiment: u32,
     /// Total payload carried by the two arms (kg), split equally (`payload.mass` of each arm).
     pub payload: f64,
@@ -148,33 +132,30 @@ pub struct SystemSpec {
     pub description: String,
 }
 
-const XYZ: [&str; 3] = ["x", "y", "z"];
-
 /// The connections of the walking system: for each side S (L, R) and arm A (left, right)
 /// `gait.shoulder_S.{acc,omega,alpha}.{x,y,z} → A.base.{acc,omega,alpha}.{x,y,z}` and
 /// `A.shoulder.{force,moment}.{x,y,z} → gait.wrench_S.{force,moment}.{x,y,z}`.
 pub fn connections() -> Vec<ConnectionSpec> {
+    let (gait, arm) = (biped_gait::vars(), kubir_arm::vars());
+    let base: [&Reals<3>; 3] = [&arm.base_acc, &arm.base_omega, &arm.base_alpha];
+    let reaction: [&Reals<3>; 2] = [&arm.reaction_force, &arm.reaction_moment];
     let mut c = Vec::new();
-    for (side, arm) in ["L", "R"].iter().zip(ARMS) {
-        for what in ["acc", "omega", "alpha"] {
-            for a in XYZ {
-                c.push(ConnectionSpec {
-                    start_element: GAIT,
-                    start_connector: format!("shoulder_{side}.{what}.{a}"),
-                    end_element: arm,
-                    end_connector: format!("base.{what}.{a}"),
-                });
-            }
+    for (side, arm_name) in ARMS.into_iter().enumerate() {
+        for k in 0..9 {
+            c.push(ConnectionSpec {
+                start_element: GAIT,
+                start_connector: gait.shoulder[side].name(k).to_string(),
+                end_element: arm_name,
+                end_connector: base[k / 3].name(k % 3).to_string(),
+            });
         }
-        for what in ["force", "moment"] {
-            for a in XYZ {
-                c.push(ConnectionSpec {
-                    start_element: arm,
-                    start_connector: format!("shoulder.{what}.{a}"),
-                    end_element: GAIT,
-                    end_connector: format!("wrench_{side}.{what}.{a}"),
-                });
-            }
+        for k in 0..6 {
+            c.push(ConnectionSpec {
+                start_element: arm_name,
+                start_connector: reaction[k / 3].name(k % 3).to_string(),
+                end_element: GAIT,
+                end_connector: gait.wrench[side].name(k).to_string(),
+            });
         }
     }
     c
@@ -185,15 +166,10 @@ pub fn connections() -> Vec<ConnectionSpec> {
 /// from the arm data the FMU ships (`data/kubir2.toml`). This is what BipedGait's trunk plan should balance
 /// (`payload_expected`, `payload_offset`); the actual load reaches the gait through the wrench inputs.
 pub fn arm_load(arm_info: &ModelInfo, payload: f64) -> Result<(f64, [f64; 3]), CosimError> {
-    let model = crate::arm::io::builtin_model()
-        .map_err(|e| CosimError::InvalidParameters(format!("arm data: {e}")))?;
+    let model = crate::arm::io::builtin_model().map_err(|source| CosimError::ArmData { source })?;
+    let q0 = &kubir_arm::vars().q0;
     let q = crate::arm::Vector5::from_fn(|i, _| {
-        arm_info
-            .variables
-            .iter()
-            .find(|v| v.name == format!("q0[{}]", i + 1))
-            .and_then(|v| v.start)
-            .unwrap_or(0.0)
+        arm_info.var(q0.vr(i)).and_then(|v| v.start).unwrap_or(0.0)
     });
     let frames = model.frames(&q);
     let mut m = payload;
@@ -208,7 +184,11 @@ pub fn arm_load(arm_info: &ModelInfo, payload: f64) -> Result<(f64, [f64; 3]), C
 }
 
 fn bad(name: &str, value: f64, limit: String) -> CosimError {
-    CosimError::InvalidParameters(format!("{name} = {value}: {limit}"))
+    CosimError::InvalidValue {
+        name: name.to_string(),
+        value,
+        limit,
+    }
 }
 
 fn value_for(v: &Variable, x: f64) -> Value {
@@ -255,8 +235,7 @@ impl Scenario {
     /// against the ranges the FMUs declare; what only the models can judge (a step the legs cannot reach) is
     /// left to the FMUs, which report it through the master's log.
     pub fn check(&self) -> Result<SystemSpec, CosimError> {
-        let exp = experiment(self.experiment)
-            .map_err(|e| CosimError::InvalidParameters(e.to_string()))?;
+        let exp = experiment(self.experiment)?;
         let walk = exp.params;
         if !(self.payload >= 0.0) || !self.payload.is_finite() {
             return Err(bad(
@@ -271,6 +250,7 @@ impl Scenario {
         if self.n_steps < 0 {
             return Err(bad("n_steps", self.n_steps as f64, "must be >= 0".into()));
         }
+        let (gv, av) = (biped_gait::vars(), kubir_arm::vars());
         let gait_info = ModelKind::BipedGait.info();
         let arm_info = ModelKind::KubirArm.info();
         let (side_mass, side_com) = arm_load(&arm_info, self.payload / 2.0)?;
@@ -278,21 +258,27 @@ impl Scenario {
             Some(m) => (m, side_com),
             None => (2.0 * side_mass, side_com),
         };
-        let mut gait_params: Vec<(String, f64)> = WALK_PARAMS
+        let name = |h: &super::vars::Real| h.name().to_string();
+        let mut gait_params: Vec<(String, f64)> = gv
+            .walk
             .iter()
-            .map(|(n, f)| (n.to_string(), f(&walk)))
+            .zip(&biped_gait::WALK)
+            .map(|(h, w)| (name(h), (w.get)(&walk)))
             .collect();
-        gait_params.push(("n_steps".into(), self.n_steps as f64));
-        if let Some(t) = self.t_stand {
-            gait_params.push(("T_stand".into(), t));
-        } else if let Some(v) = gait_info.variables.iter().find(|v| v.name == "T_stand") {
-            gait_params.push(("T_stand".into(), v.start.unwrap_or(0.0)));
+        gait_params.push((gv.n_steps.name().into(), self.n_steps as f64));
+        let t_stand = match self.t_stand {
+            Some(t) => t,
+            None => gait_info
+                .var(gv.t_stand.vr())
+                .and_then(|v| v.start)
+                .unwrap_or(0.0),
+        };
+        gait_params.push((name(&gv.t_stand), t_stand));
+        gait_params.push((name(&gv.payload), expected));
+        for (k, h) in gv.payload_offset.iter().enumerate() {
+            gait_params.push((name(h), offset[k]));
         }
-        gait_params.push(("payload_expected".into(), expected));
-        for (k, a) in XYZ.iter().enumerate() {
-            gait_params.push((format!("payload_offset.{a}"), offset[k]));
-        }
-        let arm_params = vec![("payload.mass".to_string(), self.payload / 2.0)];
+        let arm_params = vec![(name(&av.payload), self.payload / 2.0)];
 
         let mut components = vec![(GAIT, ModelKind::BipedGait, gait_info, gait_params)];
         for arm in ARMS {
@@ -305,10 +291,11 @@ impl Scenario {
         }
         for (comp, var, x) in &self.overrides {
             let Some(c) = components.iter_mut().find(|c| c.0 == comp.as_str()) else {
-                return Err(CosimError::InvalidParameters(format!(
-                    "unknown component {comp:?} in {comp}.{var}: the system has {GAIT}, {}, {}",
-                    ARMS[0], ARMS[1]
-                )));
+                return Err(CosimError::UnknownComponent {
+                    component: comp.clone(),
+                    context: format!(" in {comp}.{var}"),
+                    known: format!("{GAIT}, {}, {}", ARMS[0], ARMS[1]),
+                });
             };
             match c.3.iter_mut().find(|p| p.0 == *var) {
                 Some(p) => p.1 = *x,
@@ -324,18 +311,18 @@ impl Scenario {
                     .variables
                     .iter()
                     .find(|v| v.name == var)
-                    .ok_or_else(|| {
-                        CosimError::InvalidParameters(format!(
-                            "{name}.{var}: {} declares no variable {var:?}",
-                            kind.identifier()
-                        ))
+                    .ok_or_else(|| CosimError::UndeclaredParameter {
+                        component: name.to_string(),
+                        model: kind.identifier(),
+                        name: var.clone(),
                     })?;
                 if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-                    return Err(CosimError::InvalidParameters(format!(
-                        "{name}.{var} is an {} of {}: only parameters and inputs take values",
-                        v.causality.as_str(),
-                        kind.identifier()
-                    )));
+                    return Err(CosimError::NotAParameter {
+                        component: name.to_string(),
+                        model: kind.identifier(),
+                        name: var.clone(),
+                        causality: v.causality.as_str(),
+                    });
                 }
                 check_value(name, v, x)?;
                 parameters.push((var, value_for(v, x)));
@@ -361,15 +348,13 @@ impl Scenario {
                     .iter()
                     .any(|v| v.name == *conn && v.causality == want);
                 if !ok {
-                    return Err(CosimError::InvalidParameters(format!(
-                        "connection {}.{} -> {}.{}: {} declares no {} {conn:?}",
-                        c.start_element,
-                        c.start_connector,
-                        c.end_element,
-                        c.end_connector,
-                        comp.kind.identifier(),
-                        want.as_str()
-                    )));
+                    return Err(CosimError::BadConnection {
+                        start: format!("{}.{}", c.start_element, c.start_connector),
+                        end: format!("{}.{}", c.end_element, c.end_connector),
+                        model: comp.kind.identifier(),
+                        causality: want.as_str(),
+                        name: conn.clone(),
+                    });
                 }
             }
         }
@@ -390,12 +375,11 @@ impl Scenario {
                         .and_then(|v| v.start)
                 })
         };
-        let t_step = ["T_d", "T_s", "T_p"]
-            .iter()
-            .map(|n| gval(n).unwrap_or(0.0))
-            .sum::<f64>();
-        let n = gval("n_steps").unwrap_or(self.n_steps as f64);
-        let t_stand = gval("T_stand").unwrap_or(0.0);
+        let t_step = gv
+            .walking_params(|h| gval(h.name()).unwrap_or(0.0))
+            .step_time();
+        let n = gval(gv.n_steps.name()).unwrap_or(self.n_steps as f64);
+        let t_stand = gval(gv.t_stand.name()).unwrap_or(0.0);
         // Rounded to the ns, so `t += h` hosts and integer-time hosts (libcosim) agree on the last step.
         let mut stop_time = ((n * t_step + 2.0 * t_stand) * 1e9).round() / 1e9;
         if !(stop_time > 0.0) {
@@ -405,7 +389,7 @@ impl Scenario {
             .parameters
             .iter()
             .chain(specs[2].parameters.iter())
-            .filter(|p| p.0 == "payload.mass")
+            .filter(|p| p.0 == av.payload.name())
             .map(|p| p.1.as_f64())
             .sum::<f64>();
         let description = format!(
@@ -414,7 +398,7 @@ impl Scenario {
              at the shoulders",
             self.experiment,
             exp.description,
-            gval("payload_expected").unwrap_or(expected)
+            gval(gv.payload.name()).unwrap_or(expected)
         );
         Ok(SystemSpec {
             components: specs,
@@ -681,8 +665,7 @@ fn to_xml<T: Serialize>(doc: &T) -> Result<String, CosimError> {
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
-    doc.serialize(ser)
-        .map_err(|e| CosimError::Xml(e.to_string()))?;
+    doc.serialize(ser).map_err(CosimError::Xml)?;
     Ok(format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
     ))
@@ -846,7 +829,16 @@ impl SystemSpec {
             .components
             .iter()
             .find(|c| c.name == component)
-            .ok_or_else(|| CosimError::InvalidParameters(format!("no component {component:?}")))?;
+            .ok_or_else(|| CosimError::UnknownComponent {
+                component: component.to_string(),
+                context: String::new(),
+                known: self
+                    .components
+                    .iter()
+                    .map(|c| c.name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })?;
         let mut used: Vec<&str> = Vec::new();
         let parameters = c
             .parameters
@@ -922,9 +914,9 @@ impl SystemSpec {
             let opts = zip::write::SimpleFileOptions::default()
                 .compression_method(zip::CompressionMethod::Deflated)
                 .unix_permissions(0o644);
-            let zerr = |e: zip::result::ZipError| CosimError::Zip {
+            let zerr = |source: zip::result::ZipError| CosimError::Zip {
                 path: path.into(),
-                message: e.to_string(),
+                source,
             };
             let mut add = |name: &str, bytes: &[u8]| -> Result<(), CosimError> {
                 z.start_file(name, opts).map_err(zerr)?;

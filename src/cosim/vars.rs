@@ -1,5 +1,11 @@
 //! Variable declarations: the one place each FMU variable is written down. The XML, the value-reference
 //! dispatch and the GUID / instantiationToken all derive from a [`ModelInfo`].
+//!
+//! A model declares its variables once, with [`declare_variables!`]: a struct of typed handles ([`Real`],
+//! [`Int`], [`Bool`], [`Array`] of them), each field with the [`Declare`] call that makes it. The handle carries
+//! the value reference, the slot in [`Values`] and the name, so the model reads and writes its values, and SSP,
+//! the CLI and tests name its variables, through the handle (`vars.torque_ratio.name(0)` is `torque_ratio[1]`);
+//! no name is spelled twice.
 
 /// Type of a variable (FMI 2 name / FMI 3 name).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -140,7 +146,7 @@ pub struct UnitDef {
     pub display: Vec<DisplayUnit>,
 }
 
-/// The units the two FMUs use.
+/// The units the FMUs use (a description lists only those its variables use).
 pub fn standard_units() -> Vec<UnitDef> {
     let u = |name, kg, m, s, rad, display: Vec<DisplayUnit>| UnitDef {
         name,
@@ -166,6 +172,8 @@ pub fn standard_units() -> Vec<UnitDef> {
         u("m/N", -1, 0, 2, 0, vec![d("mm/N", 1e-3)]),
         u("N.m/rad", 1, 2, -2, -1, vec![]),
         u("N.m.s/rad", 1, 2, -1, -1, vec![]),
+        u("N/m", 1, 0, -2, 0, vec![]),
+        u("N.s/m", 1, 0, -1, 0, vec![]),
         u("1", 0, 0, 0, 0, vec![]),
         u("pulse", 0, 0, 0, 0, vec![]),
         u("pulse/rev", 0, 0, 0, 0, vec![]),
@@ -179,7 +187,7 @@ pub struct LogCategory {
     pub description: &'static str,
 }
 
-/// The log categories both FMUs declare and honour.
+/// The log categories every FMU declares and honours.
 pub fn standard_log_categories() -> Vec<LogCategory> {
     vec![
         LogCategory {
@@ -229,8 +237,8 @@ pub struct ModelInfo {
     pub units: Vec<UnitDef>,
     pub log_categories: Vec<LogCategory>,
     pub default_experiment: DefaultExperiment,
-    /// Name of the robot TOML in `resources/`.
-    pub resource_file: &'static str,
+    /// Name of the data file (TOML) in `resources/` the model reads at instantiation; `None`: it reads none.
+    pub resource_file: Option<&'static str>,
     /// `(type, index)` of each value reference.
     lookup: Vec<(VarType, usize)>,
     /// Number of variables of each type: Real, Integer, Boolean.
@@ -248,7 +256,7 @@ impl ModelInfo {
         version: &'static str,
         mut variables: Vec<Variable>,
         default_experiment: DefaultExperiment,
-        resource_file: &'static str,
+        resource_file: Option<&'static str>,
     ) -> Self {
         let mut counts = [0usize; 3];
         let mut lookup = Vec::with_capacity(variables.len());
@@ -313,17 +321,279 @@ pub fn type_slot(ty: VarType) -> usize {
     }
 }
 
-/// Incremental declaration of variables with dense value references.
+/// Values of all variables of one instance, by type, indexed by [`Variable::index`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub ints: Vec<i32>,
+    pub bools: Vec<bool>,
+}
+
+impl Values {
+    /// Start values of the declarations (variables without a start value are 0 / false).
+    pub fn from_starts(info: &ModelInfo) -> Self {
+        let mut v = Values {
+            reals: vec![0.0; info.counts[0]],
+            ints: vec![0; info.counts[1]],
+            bools: vec![false; info.counts[2]],
+        };
+        for var in &info.variables {
+            let s = var.start.unwrap_or(0.0);
+            match var.ty {
+                VarType::Real => v.reals[var.index] = s,
+                VarType::Integer => v.ints[var.index] = s as i32,
+                VarType::Boolean => v.bools[var.index] = s != 0.0,
+            }
+        }
+        v
+    }
+}
+
+// ---------------------------------------------------------------- typed handles
+
+/// A declared scalar variable: what every handle gives (value reference and name).
+pub trait Scalar {
+    /// Value reference.
+    fn vr(&self) -> u32;
+    /// Name as the host shows it.
+    fn name(&self) -> &str;
+}
+
+/// The value-reference view of a handle (plain `u32`s, arrays of them), for hosts written in Rust.
+pub trait Handle {
+    /// `u32` for a scalar, `[u32; N]` for an [`Array`].
+    type Vrs: Copy + std::fmt::Debug;
+    /// The value references of the handle.
+    fn vrs(&self) -> Self::Vrs;
+}
+
+macro_rules! scalar_handle {
+    ($(#[$m:meta])* $name:ident, $t:ty, $slot:ident) => {
+        $(#[$m])*
+        #[derive(Clone, Debug, PartialEq, Eq)]
+        pub struct $name {
+            vr: u32,
+            index: usize,
+            name: String,
+        }
+
+        impl $name {
+            /// Value reference.
+            pub fn vr(&self) -> u32 {
+                self.vr
+            }
+            /// Name as the host shows it.
+            pub fn name(&self) -> &str {
+                &self.name
+            }
+            /// The current value in `values`.
+            pub fn get(&self, values: &Values) -> $t {
+                values.$slot[self.index]
+            }
+            /// Writes the value into `values`.
+            pub fn set(&self, values: &mut Values, x: $t) {
+                values.$slot[self.index] = x;
+            }
+        }
+
+        impl Scalar for $name {
+            fn vr(&self) -> u32 {
+                self.vr
+            }
+            fn name(&self) -> &str {
+                &self.name
+            }
+        }
+
+        impl Handle for $name {
+            type Vrs = u32;
+            fn vrs(&self) -> u32 {
+                self.vr
+            }
+        }
+    };
+}
+
+scalar_handle!(
+    /// A declared real variable: value reference, slot in [`Values::reals`], name.
+    Real, f64, reals
+);
+scalar_handle!(
+    /// A declared integer variable: value reference, slot in [`Values::ints`], name.
+    Int, i32, ints
+);
+scalar_handle!(
+    /// A declared boolean variable: value reference, slot in [`Values::bools`], name.
+    Bool, bool, bools
+);
+
+/// `N` handles declared together: the components of a vector, the joints of a chain, the two sides.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Array<H, const N: usize>([H; N]);
+
+/// `N` real variables.
+pub type Reals<const N: usize> = Array<Real, N>;
+
+impl<H, const N: usize> Array<H, N> {
+    /// Element `i` is `f(i)` (0-based), declared in that order.
+    pub fn from_fn(f: impl FnMut(usize) -> H) -> Self {
+        Array(std::array::from_fn(f))
+    }
+    /// The handles in declaration order.
+    pub fn iter(&self) -> std::slice::Iter<'_, H> {
+        self.0.iter()
+    }
+}
+
+impl<H: Scalar, const N: usize> Array<H, N> {
+    /// Value reference of element `i` (0-based).
+    pub fn vr(&self, i: usize) -> u32 {
+        self.0[i].vr()
+    }
+    /// Name of element `i` (0-based): `torque_ratio.name(0)` is `torque_ratio[1]`.
+    pub fn name(&self, i: usize) -> &str {
+        self.0[i].name()
+    }
+    /// The value references in declaration order.
+    pub fn vrs(&self) -> [u32; N] {
+        std::array::from_fn(|i| self.0[i].vr())
+    }
+}
+
+impl<const N: usize> Array<Real, N> {
+    /// The current values in `values`.
+    pub fn get(&self, values: &Values) -> [f64; N] {
+        std::array::from_fn(|i| self.0[i].get(values))
+    }
+}
+
+impl<H, const N: usize> std::ops::Index<usize> for Array<H, N> {
+    type Output = H;
+    fn index(&self, i: usize) -> &H {
+        &self.0[i]
+    }
+}
+
+impl<'a, H, const N: usize> IntoIterator for &'a Array<H, N> {
+    type Item = &'a H;
+    type IntoIter = std::slice::Iter<'a, H>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl<H: Handle, const N: usize> Handle for Array<H, N> {
+    type Vrs = [H::Vrs; N];
+    fn vrs(&self) -> Self::Vrs {
+        std::array::from_fn(|i| self.0[i].vrs())
+    }
+}
+
+/// The variables of one model as a struct of handles, declared once per process by [`declare_variables!`].
+pub trait VarSet: Sized + Send + Sync + 'static {
+    /// The same struct with plain value references (`u32`, `[u32; N]`) in place of the handles.
+    type Vrs: Copy + std::fmt::Debug;
+    /// Declares every variable, in value-reference order, after `time` (vr 0).
+    fn declare(d: &mut Declare) -> Self;
+    /// The value-reference view.
+    fn vrs(&self) -> Self::Vrs;
+    /// The declarations and the handles, made once per process.
+    fn declared() -> &'static Declared<Self>;
+}
+
+/// What [`VarSet::declare`] made: the variables (for [`ModelInfo`]) and the handles.
+#[derive(Debug)]
+pub struct Declared<V> {
+    pub variables: Vec<Variable>,
+    pub vars: V,
+}
+
+impl<V: VarSet> Declared<V> {
+    /// Runs the declaration (what [`VarSet::declared`] caches).
+    pub fn make() -> Self {
+        let mut d = Declare::new();
+        let vars = V::declare(&mut d);
+        Declared {
+            variables: d.vars,
+            vars,
+        }
+    }
+}
+
+/// Declares the variables of a model once: a struct of handles (`$name`), the same struct of plain value
+/// references (`$vrs`, for hosts written in Rust), and the declaration that fills both. Each field is written
+/// once, with its handle type and the [`Declare`] call that makes it; a field's expression may use the fields
+/// above it (their value references, for direct dependencies) and the declarer named in parentheses.
+///
+/// ```
+/// use biped_cosim::cosim::vars::{Array, Real, Reals, VarSet};
+/// biped_cosim::declare_variables! {
+///     /// Handles of a two-mass toy model.
+///     pub struct ToyVars / ToyVrs (d) {
+///         /// Input force.
+///         force: Real = d.input("force", "N", 0.0, (None, None), "Force on the first mass"),
+///         /// Positions.
+///         x: Reals<2> = Array::from_fn(|i| {
+///             d.output(&format!("x[{}]", i + 1), "m", &[], &format!("Position of mass {}", i + 1))
+///         }),
+///     }
+/// }
+/// let v = ToyVars::declared();
+/// assert_eq!(v.vars.x.name(1), "x[2]");
+/// assert_eq!(v.vars.vrs().force, 1);
+/// assert_eq!(v.variables.len(), 4); // with time
+/// ```
+#[macro_export]
+macro_rules! declare_variables {
+    (
+        $(#[$meta:meta])*
+        $vis:vis struct $name:ident / $vrs:ident ($d:ident) {
+            $( $(#[$fmeta:meta])* $field:ident : $ty:ty = $init:expr ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug)]
+        $vis struct $name {
+            $( $(#[$fmeta])* pub $field: $ty, )*
+        }
+
+        /// The value references of the variables (plain `u32`s), in the layout of the handles.
+        #[derive(Debug, Clone, Copy)]
+        $vis struct $vrs {
+            $( $(#[$fmeta])* pub $field: <$ty as $crate::cosim::vars::Handle>::Vrs, )*
+        }
+
+        impl $crate::cosim::vars::VarSet for $name {
+            type Vrs = $vrs;
+            fn declare($d: &mut $crate::cosim::vars::Declare) -> Self {
+                $( let $field: $ty = $init; )*
+                $name { $( $field, )* }
+            }
+            fn vrs(&self) -> $vrs {
+                $vrs { $( $field: $crate::cosim::vars::Handle::vrs(&self.$field), )* }
+            }
+            fn declared() -> &'static $crate::cosim::vars::Declared<Self> {
+                static DECLARED: ::std::sync::OnceLock<$crate::cosim::vars::Declared<$name>> =
+                    ::std::sync::OnceLock::new();
+                DECLARED.get_or_init($crate::cosim::vars::Declared::make)
+            }
+        }
+    };
+}
+
+/// Incremental declaration of variables with dense value references; every call returns the handle.
 #[derive(Debug, Default)]
 pub struct Declare {
     pub vars: Vec<Variable>,
+    /// Variables of each type so far: Real, Integer, Boolean (the next slot of each).
+    counts: [usize; 3],
 }
 
 impl Declare {
     /// Starts with the independent variable `time` (vr 0), required by FMI 3 and allowed by FMI 2.
     pub fn new() -> Self {
-        let mut d = Declare { vars: Vec::new() };
-        let vr = d.push(Variable {
+        let mut d = Declare::default();
+        let (vr, _) = d.push(Variable {
             name: "time".into(),
             vr: 0,
             ty: VarType::Real,
@@ -344,11 +614,27 @@ impl Declare {
         d
     }
 
-    fn push(&mut self, mut v: Variable) -> u32 {
+    /// Appends `v` with the next value reference and the next slot of its type: (vr, slot).
+    fn push(&mut self, mut v: Variable) -> (u32, usize) {
         v.vr = self.vars.len() as u32;
-        let vr = v.vr;
+        let k = type_slot(v.ty);
+        v.index = self.counts[k];
+        self.counts[k] += 1;
+        let at = (v.vr, v.index);
         self.vars.push(v);
-        vr
+        at
+    }
+
+    fn real(&mut self, v: Variable) -> Real {
+        let name = v.name.clone();
+        let (vr, index) = self.push(v);
+        Real { vr, index, name }
+    }
+
+    fn int(&mut self, v: Variable) -> Int {
+        let name = v.name.clone();
+        let (vr, index) = self.push(v);
+        Int { vr, index, name }
     }
 
     fn base(
@@ -392,7 +678,7 @@ impl Declare {
         start: f64,
         range: (Option<f64>, Option<f64>),
         desc: &str,
-    ) -> u32 {
+    ) -> Real {
         let mut v = Self::base(
             name,
             VarType::Real,
@@ -404,7 +690,7 @@ impl Declare {
         v.initial = Some(Initial::Exact);
         v.start = Some(start);
         (v.min, v.max) = range;
-        self.push(v)
+        self.real(v)
     }
 
     /// A fixed integer parameter.
@@ -414,7 +700,7 @@ impl Declare {
         start: i32,
         range: (Option<f64>, Option<f64>),
         desc: &str,
-    ) -> u32 {
+    ) -> Int {
         let mut v = Self::base(
             name,
             VarType::Integer,
@@ -426,11 +712,11 @@ impl Declare {
         v.initial = Some(Initial::Exact);
         v.start = Some(start as f64);
         (v.min, v.max) = range;
-        self.push(v)
+        self.int(v)
     }
 
     /// A fixed boolean parameter.
-    pub fn param_bool(&mut self, name: &str, start: bool, desc: &str) -> u32 {
+    pub fn param_bool(&mut self, name: &str, start: bool, desc: &str) -> Bool {
         let mut v = Self::base(
             name,
             VarType::Boolean,
@@ -441,7 +727,9 @@ impl Declare {
         );
         v.initial = Some(Initial::Exact);
         v.start = Some(if start { 1.0 } else { 0.0 });
-        self.push(v)
+        let name = v.name.clone();
+        let (vr, index) = self.push(v);
+        Bool { vr, index, name }
     }
 
     /// A continuous real input with its start value.
@@ -452,7 +740,7 @@ impl Declare {
         start: f64,
         range: (Option<f64>, Option<f64>),
         desc: &str,
-    ) -> u32 {
+    ) -> Real {
         let mut v = Self::base(
             name,
             VarType::Real,
@@ -463,7 +751,7 @@ impl Declare {
         );
         v.start = Some(start);
         (v.min, v.max) = range;
-        self.push(v)
+        self.real(v)
     }
 
     /// A continuous real output, calculated, depending directly on the inputs `depends_on`.
@@ -473,7 +761,7 @@ impl Declare {
         unit: &'static str,
         depends_on: &[u32],
         desc: &str,
-    ) -> u32 {
+    ) -> Real {
         let mut v = Self::base(
             name,
             VarType::Real,
@@ -484,11 +772,11 @@ impl Declare {
         );
         v.initial = Some(Initial::Calculated);
         v.depends_on = Some(depends_on.to_vec());
-        self.push(v)
+        self.real(v)
     }
 
     /// A discrete integer output (e.g. the support phase).
-    pub fn output_int(&mut self, name: &str, depends_on: &[u32], desc: &str) -> u32 {
+    pub fn output_int(&mut self, name: &str, depends_on: &[u32], desc: &str) -> Int {
         let mut v = Self::base(
             name,
             VarType::Integer,
@@ -499,16 +787,12 @@ impl Declare {
         );
         v.initial = Some(Initial::Calculated);
         v.depends_on = Some(depends_on.to_vec());
-        self.push(v)
+        self.int(v)
     }
 
-    /// Sets the display unit of the last declared variable (mm for deflections).
-    pub fn display(&mut self, vr: u32, display_unit: &'static str) {
-        self.vars[vr as usize].display_unit = Some(display_unit);
-    }
-
-    /// Sets the unit of an integer variable for documentation (encoder counts).
-    pub fn nominal(&mut self, vr: u32, nominal: f64) {
-        self.vars[vr as usize].nominal = Some(nominal);
+    /// Sets the display unit of a declared variable (mm for deflections); returns the handle.
+    pub fn display<H: Scalar>(&mut self, handle: H, display_unit: &'static str) -> H {
+        self.vars[handle.vr() as usize].display_unit = Some(display_unit);
+        handle
     }
 }

@@ -643,8 +643,7 @@ fn to_xml<T: Serialize>(doc: &T) -> Result<String, CosimError> {
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
-    doc.serialize(ser)
-        .map_err(|e| CosimError::Xml(e.to_string()))?;
+    doc.serialize(ser).map_err(CosimError::Xml)?;
     Ok(format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
     ))

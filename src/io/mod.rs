@@ -1,23 +1,21 @@
-//! File formats: TOML configs, CSV, URDF, SVG plots. Numerics never see these.
+//! File formats, each written once: TOML configs (with the models), [`csv`] (reader and writer), [`urdf`]
+//! (the one URDF writer), [`plot`] (SVG figures) and [`atomic`] output (nothing half-written is ever left
+//! behind). Numerics never see these.
 
+pub mod atomic;
 pub mod csv;
-pub mod gait_output;
-pub mod svg;
+pub mod error;
+pub mod plot;
 pub mod urdf;
 
-use std::path::{Path, PathBuf};
+/// The SVG plots under their former path (`io::svg`).
+pub use plot::svg;
 
-/// Writes `files` (name, contents) into directory `dir`, creating it, each through a temporary file and a
-/// rename so that no half-written file is ever left behind. Called only after every result is computed.
-pub fn write_outputs(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir)?;
-    let mut written = Vec::with_capacity(files.len());
-    for (name, bytes) in files {
-        let path = dir.join(name);
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, bytes)?;
-        std::fs::rename(&tmp, &path)?;
-        written.push(path);
-    }
-    Ok(written)
+pub use atomic::{write_atomic, write_outputs, Staging};
+pub use error::IoError;
+
+/// Pretty JSON text of `value` with the keys of every object in sorted order (as every `summary.json` of the
+/// studies is written), without a trailing newline.
+pub fn json_sorted_pretty<T: serde::Serialize>(value: &T) -> Result<String, serde_json::Error> {
+    serde_json::to_string_pretty(&serde_json::to_value(value)?)
 }

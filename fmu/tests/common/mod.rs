@@ -6,6 +6,12 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+/// FMI status codes as the C functions return them.
+pub const OK: i32 = 0;
+pub const DISCARD: i32 = 2;
+pub const ERROR: i32 = 3;
+pub const FATAL: i32 = 4;
+
 /// A fresh directory with both robot TOMLs, as the FMU's resources/ would be.
 pub fn resources() -> PathBuf {
     static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);

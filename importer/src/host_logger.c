@@ -1,11 +1,11 @@
-/* The fmi2CallbackLogger of the FMI 2 host in host.rs (the only C of the crate; see build.rs for why).
+/* The fmi2CallbackLogger of the FMI 2 importer (the only C of the crate; see build.rs for why).
  *
  * FMI 2.0 declares the logger as
  *   void logger(fmi2ComponentEnvironment env, fmi2String instanceName, fmi2Status status,
  *               fmi2String category, fmi2String message, ...);
  * where `message` is a printf format and the variadic arguments are its values. This function formats the
  * message with vsnprintf (any length: it measures first, on a copy of the argument list) and hands the text
- * to the Rust sink stored in the environment, which the host passes as componentEnvironment.
+ * to the Rust sink stored in the environment, which the importer passes as componentEnvironment.
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -14,7 +14,7 @@
 typedef void (*biped_cosim_log_sink)(void *ctx, const char *instance_name, int status,
                                      const char *category, const char *message);
 
-/* Layout shared with `LogEnv` in host.rs (#[repr(C)]). */
+/* Layout shared with `LogEnv` in ffi.rs (#[repr(C)]). */
 typedef struct {
     biped_cosim_log_sink sink;
     void *ctx;

@@ -1,0 +1,523 @@
+//! The walking system run: BipedGait (Kim & Kim, Table 4 experiments) with two KubirArm arms (Lim 2007)
+//! holding a payload, written as an SSP 1.0 system (`crate::cosim::ssp`) and run by an existing co-simulation
+//! master (ecospy or libcosim, through the driver `scripts/cosim_system.py`, embedded here), twice: with the
+//! payload (compensated by the trunk plan) and without it (the trunk plan balancing the empty arms).
+//!
+//! [`run`] works in a directory the caller provides and returns a [`SystemStudy`]: the figures
+//! ([`SystemSummary`], `summary.json`: ZMP margins overall, during the walk and standing after it, the largest
+//! joint torques, the largest arm motor-torque ratios) and the files ([`SystemStudy::files`]: `system.csv` and
+//! the four plots); the master's own result tables and the SSP that ran stay in the work directory under
+//! [`SystemStudy::staged`].
+
+use super::StudyError;
+use crate::cosim::package;
+use crate::cosim::ssp::{self, Scenario, SystemSpec};
+use crate::cosim::{biped_gait, kubir_arm, FmiVersion};
+use crate::io::csv::{self, Cell, NumTable, Table};
+use crate::io::plot::{Plot, Series};
+use crate::io::IoError;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The master driver, shipped inside the binary.
+pub const DRIVER: &str = include_str!("../../scripts/cosim_system.py");
+/// Environment variable naming the Python interpreter that has the masters installed.
+pub const PYTHON_ENV: &str = "BIPED_COSIM_PYTHON";
+
+/// The leg joints of BipedGait.
+pub const LEG_JOINTS: [&str; 12] = [
+    "L1", "L2", "L3", "L4", "L5", "L6", "R1", "R2", "R3", "R4", "R5", "R6",
+];
+/// The trunk joints of BipedGait.
+pub const TRUNK_JOINTS: [&str; 2] = ["T1", "T2"];
+
+/// The master's result tables, as named in the output directory.
+pub const MASTER_OUTPUTS: [&str; 2] = ["outputs_payload.csv", "outputs_no_payload.csv"];
+
+/// The FMI cdylib to package: `explicit`, or [`package::CDYLIB_NAME`] next to the running executable.
+pub fn fmi_library(explicit: Option<&Path>) -> Result<PathBuf, StudyError> {
+    let lib = match explicit {
+        Some(l) => l.to_path_buf(),
+        None => std::env::current_exe()
+            .map_err(|e| StudyError::NoExecutableDir { source: Some(e) })?
+            .parent()
+            .map(|d| d.join(package::CDYLIB_NAME))
+            .ok_or(StudyError::NoExecutableDir { source: None })?,
+    };
+    if !lib.is_file() {
+        return Err(StudyError::LibraryNotFound { path: lib });
+    }
+    Ok(lib)
+}
+
+/// Writes `scenario` as one SSP per FMI version into `out`, with the cdylib `lib`; returns the paths.
+pub fn write_ssp(
+    scenario: &Scenario,
+    versions: &[FmiVersion],
+    lib: &Path,
+    out: &Path,
+) -> Result<Vec<PathBuf>, StudyError> {
+    let spec = scenario.check()?;
+    let bytes = std::fs::read(lib).map_err(|e| IoError::file(lib, e))?;
+    let mut written = Vec::new();
+    for &v in versions {
+        let path = out.join(ssp::ssp_file_name(v));
+        spec.write_ssp(v, &bytes, &path)?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// The Python to run the driver with: `explicit`, `$BIPED_COSIM_PYTHON`, `./.venv/bin/python`, or the `.venv`
+/// of the checkout the executable was built in (`target/release/..`).
+pub fn find_python(explicit: Option<&Path>) -> Result<PathBuf, StudyError> {
+    let exists = |given: String, p: PathBuf| {
+        if p.is_file() {
+            Ok(p)
+        } else {
+            Err(StudyError::PythonMissing { given, path: p })
+        }
+    };
+    if let Some(p) = explicit {
+        return exists("--python".into(), p.to_path_buf());
+    }
+    if let Some(p) = std::env::var_os(PYTHON_ENV) {
+        return exists(format!("${PYTHON_ENV} ="), PathBuf::from(p));
+    }
+    let mut tried = vec![PathBuf::from(".venv/bin/python")];
+    if let Some(root) = std::env::current_exe()
+        .ok()
+        .as_deref()
+        .and_then(Path::parent)
+        .and_then(Path::parent)
+        .and_then(Path::parent)
+    {
+        tried.push(root.join(".venv/bin/python"));
+    }
+    tried
+        .iter()
+        .find(|p| p.is_file())
+        .cloned()
+        .ok_or_else(|| StudyError::NoPython {
+            tried: tried
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            env: PYTHON_ENV,
+        })
+}
+
+/// A system run to do.
+#[derive(Clone, Debug)]
+pub struct SystemRun {
+    /// The scenario with the payload; the second run sets the payload to zero.
+    pub scenario: Scenario,
+    /// `ecospy` or `libcosim`.
+    pub master: String,
+    pub version: FmiVersion,
+    /// Python with the master installed.
+    pub python: PathBuf,
+    /// The FMI cdylib packaged into the SSP.
+    pub lib: PathBuf,
+}
+
+impl SystemRun {
+    /// Checks what can be checked before anything runs: the master/FMI pair and both scenarios.
+    pub fn check(&self) -> Result<SystemSpec, StudyError> {
+        if self.master == "libcosim" && self.version == FmiVersion::Fmi3 {
+            return Err(StudyError::MasterRefusesFmi3);
+        }
+        self.without().check()?;
+        Ok(self.scenario.check()?)
+    }
+
+    /// The scenario without the payload (the trunk plan balances the empty arms, unless the user fixed
+    /// `payload_expected`).
+    pub fn without(&self) -> Scenario {
+        Scenario {
+            payload: 0.0,
+            ..self.scenario.clone()
+        }
+    }
+
+    /// The FMI version as the CLI and the summary spell it.
+    pub fn fmi(&self) -> &'static str {
+        match self.version {
+            FmiVersion::Fmi3 => "3",
+            _ => "2",
+        }
+    }
+}
+
+/// A pair of figures of the runs with and without the payload.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WithWithout {
+    pub payload: f64,
+    pub no_payload: f64,
+}
+
+/// The figures of a system run (`summary.json`; its keys are written in sorted order).
+#[allow(non_snake_case)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SystemSummary {
+    pub master: String,
+    pub fmi: String,
+    pub experiment: u32,
+    pub description: String,
+    pub payload_kg: f64,
+    pub step_s: f64,
+    pub stop_time_s: f64,
+    pub samples: usize,
+    /// Smallest ZMP margin over the whole run (m; < 0: outside the support polygon).
+    pub zmp_margin_min_m: WithWithout,
+    /// Smallest ZMP margin during the walk, between the standing phases (m).
+    pub zmp_margin_min_walk_m: WithWithout,
+    /// Smallest ZMP margin standing after the walk (m).
+    pub zmp_margin_min_standing_after_m: WithWithout,
+    /// Start and end of the walk (s).
+    pub walk_s: [f64; 2],
+    /// Largest |torque| of each gait joint (N·m).
+    pub tau_max_abs_Nm: BTreeMap<String, WithWithout>,
+    /// Largest |motor torque / rated torque| of the five drives of each arm, with the payload.
+    pub arm_torque_ratio_max: BTreeMap<String, Vec<f64>>,
+    /// Wall time of the two master runs (s).
+    pub wall_time_s: WithWithout,
+}
+
+impl SystemSummary {
+    /// Largest |torque| of the leg joints with the payload (N·m).
+    pub fn max_leg_torque(&self) -> f64 {
+        max_over(&self.tau_max_abs_Nm, &LEG_JOINTS)
+    }
+
+    /// Largest |torque| of the trunk joints with the payload (N·m).
+    pub fn max_trunk_torque(&self) -> f64 {
+        max_over(&self.tau_max_abs_Nm, &TRUNK_JOINTS)
+    }
+
+    /// Largest motor-torque ratio of `arm` (`left` or `right`).
+    pub fn max_ratio(&self, arm: &str) -> f64 {
+        self.arm_torque_ratio_max
+            .get(arm)
+            .map_or(f64::NAN, |v| v.iter().fold(0.0, |m, x| m.max(*x)))
+    }
+}
+
+fn max_over(tau: &BTreeMap<String, WithWithout>, joints: &[&str]) -> f64 {
+    joints
+        .iter()
+        .filter_map(|j| tau.get(*j))
+        .fold(0.0, |m, v| m.max(v.payload))
+}
+
+/// A finished system run.
+#[derive(Clone, Debug, Serialize)]
+pub struct SystemStudy {
+    /// The figures.
+    pub summary: SystemSummary,
+    /// Every output of every component as the master saw it, with and without the payload (published as
+    /// the master wrote them, not as JSON).
+    #[serde(skip)]
+    pub with: NumTable,
+    #[serde(skip)]
+    pub without: NumTable,
+    /// The files the master run left in the work directory that belong to the result: the two result tables
+    /// and the SSP that ran (with the payload); names relative to the work directory.
+    pub staged: Vec<String>,
+}
+
+fn run_master(
+    python: &Path,
+    driver: &Path,
+    master: &str,
+    ssp: &Path,
+    csv: &Path,
+) -> Result<(), StudyError> {
+    let status = Command::new(python)
+        .arg(driver)
+        .args(["run", "--master", master, "--ssp"])
+        .arg(ssp)
+        .arg("--out")
+        .arg(csv)
+        .arg("--log")
+        .arg(csv.with_extension("log"))
+        .status()
+        .map_err(|source| StudyError::MasterStart {
+            python: python.to_path_buf(),
+            source,
+        })?;
+    if !status.success() {
+        return Err(StudyError::MasterFailed {
+            master: master.to_string(),
+            ssp: ssp
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            status: match status.code() {
+                Some(c) => format!("exit code {c}"),
+                None => "killed by a signal".into(),
+            },
+        });
+    }
+    Ok(())
+}
+
+/// Runs `req` with the payload and without it in `work` (a fresh directory the caller removes).
+pub fn run(req: &SystemRun, work: &Path) -> Result<SystemStudy, StudyError> {
+    let spec = req.check()?;
+    let without = req.without();
+    let driver = work.join("cosim_system.py");
+    std::fs::write(&driver, DRIVER).map_err(|e| IoError::file(&driver, e))?;
+    let ssp_with = write_ssp(&req.scenario, &[req.version], &req.lib, work)?.remove(0);
+    let ssp_without =
+        write_ssp(&without, &[req.version], &req.lib, &work.join("no_payload"))?.remove(0);
+    eprintln!(
+        "cosim system: experiment {} in {} (FMI {}), with {} kg and without payload",
+        req.scenario.experiment,
+        req.master,
+        req.fmi(),
+        req.scenario.payload
+    );
+    let [csv_with, csv_without] = MASTER_OUTPUTS.map(|n| work.join(n));
+    let t0 = std::time::Instant::now();
+    run_master(&req.python, &driver, &req.master, &ssp_with, &csv_with)?;
+    let wall_with = t0.elapsed().as_secs_f64();
+    let t1 = std::time::Instant::now();
+    run_master(
+        &req.python,
+        &driver,
+        &req.master,
+        &ssp_without,
+        &csv_without,
+    )?;
+    let wall_without = t1.elapsed().as_secs_f64();
+    let with = csv::read(&csv_with)?;
+    let without = csv::read(&csv_without)?;
+    if with.rows.len() != without.rows.len() {
+        return Err(StudyError::SampleCounts {
+            with: with.rows.len(),
+            without: without.rows.len(),
+        });
+    }
+    let summary = summary(req, &spec, &with, &without, [wall_with, wall_without])?;
+    let mut staged: Vec<String> = MASTER_OUTPUTS.iter().map(|s| s.to_string()).collect();
+    staged.push(ssp::ssp_file_name(req.version));
+    Ok(SystemStudy {
+        summary,
+        with,
+        without,
+        staged,
+    })
+}
+
+fn max_abs(y: &[f64]) -> f64 {
+    y.iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+/// The smallest value of `y` at the times `t` for which `keep` holds.
+fn min_where(t: &[f64], y: &[f64], keep: impl Fn(f64) -> bool) -> f64 {
+    t.iter()
+        .zip(y)
+        .filter(|(ti, _)| keep(**ti))
+        .fold(f64::INFINITY, |m, (_, v)| m.min(*v))
+}
+
+/// Columns of the master's output are `component.variable`, the variable named by its handle.
+fn margin_col() -> String {
+    format!("{}.{}", ssp::GAIT, biped_gait::vars().zmp_margin.name())
+}
+
+/// Column of the k-th gait torque (legs, then trunk, in the order of [`LEG_JOINTS`], [`TRUNK_JOINTS`]).
+fn tau_col(k: usize) -> String {
+    format!("{}.{}", ssp::GAIT, biped_gait::vars().tau.name(k))
+}
+
+/// Column of the motor-torque ratio of joint `i` (1-based) of `arm`.
+fn ratio_col(arm: &str, i: usize) -> String {
+    format!("{arm}.{}", kubir_arm::vars().torque_ratio.name(i - 1))
+}
+
+fn summary(
+    req: &SystemRun,
+    spec: &SystemSpec,
+    ow: &NumTable,
+    on: &NumTable,
+    wall: [f64; 2],
+) -> Result<SystemSummary, StudyError> {
+    let t = ow.values("time")?;
+    let (mw, mn) = (ow.values(&margin_col())?, on.values(&margin_col())?);
+    // The walk proper: between the standing phases (the arms catch their load while standing).
+    let t_stand = spec
+        .value(ssp::GAIT, biped_gait::vars().t_stand.name())
+        .unwrap_or(0.0);
+    let end = spec.stop_time - t_stand;
+    let pair = |keep: &dyn Fn(f64) -> bool| WithWithout {
+        payload: min_where(&t, &mw, keep),
+        no_payload: min_where(&t, &mn, keep),
+    };
+    let mut tau_max = BTreeMap::new();
+    for (k, j) in LEG_JOINTS.iter().chain(TRUNK_JOINTS.iter()).enumerate() {
+        let name = tau_col(k);
+        tau_max.insert(
+            j.to_string(),
+            WithWithout {
+                payload: max_abs(&ow.values(&name)?),
+                no_payload: max_abs(&on.values(&name)?),
+            },
+        );
+    }
+    let mut ratio_max = BTreeMap::new();
+    for arm in ssp::ARMS {
+        let v = (1..=5)
+            .map(|i| ow.values(&ratio_col(arm, i)).map(|c| max_abs(&c)))
+            .collect::<Result<Vec<f64>, _>>()?;
+        ratio_max.insert(arm.to_string(), v);
+    }
+    Ok(SystemSummary {
+        master: req.master.clone(),
+        fmi: req.fmi().to_string(),
+        experiment: req.scenario.experiment,
+        description: spec.description.clone(),
+        payload_kg: req.scenario.payload,
+        step_s: spec.step,
+        stop_time_s: spec.stop_time,
+        samples: t.len(),
+        zmp_margin_min_m: pair(&|_| true),
+        zmp_margin_min_walk_m: pair(&|ti| ti >= t_stand - 1e-9 && ti <= end + 1e-9),
+        zmp_margin_min_standing_after_m: pair(&|ti| ti > end + 1e-9),
+        walk_s: [t_stand, end],
+        tau_max_abs_Nm: tau_max,
+        arm_torque_ratio_max: ratio_max,
+        wall_time_s: WithWithout {
+            payload: wall[0],
+            no_payload: wall[1],
+        },
+    })
+}
+
+fn series(t: &[f64], y: &[f64], scale: f64) -> Vec<(f64, f64)> {
+    t.iter().zip(y).map(|(a, b)| (*a, b * scale)).collect()
+}
+
+impl SystemStudy {
+    /// The files computed from the two runs (name, bytes): `system.csv` (time, ZMP margins, leg and trunk
+    /// torques with and without the payload, the arms' motor-torque ratios), `zmp_margin.svg`,
+    /// `leg_torques.svg`, `trunk_torques.svg`, `arm_torque_ratio.svg` and `summary.json`.
+    pub fn files(&self) -> Result<Vec<(String, Vec<u8>)>, StudyError> {
+        let (ow, on, s) = (&self.with, &self.without, &self.summary);
+        let t = ow.values("time")?;
+        let mut header = vec!["time [s]".to_string()];
+        let mut cols: Vec<Vec<f64>> = vec![t.clone()];
+        let mut add = |name: String, v: Vec<f64>| {
+            header.push(name);
+            cols.push(v);
+        };
+        add("zmp_margin_payload [m]".into(), ow.values(&margin_col())?);
+        add(
+            "zmp_margin_no_payload [m]".into(),
+            on.values(&margin_col())?,
+        );
+        for (k, j) in LEG_JOINTS.iter().chain(TRUNK_JOINTS.iter()).enumerate() {
+            add(format!("tau_{j}_payload [N.m]"), ow.values(&tau_col(k))?);
+            add(format!("tau_{j}_no_payload [N.m]"), on.values(&tau_col(k))?);
+        }
+        for arm in ssp::ARMS {
+            for i in 1..=5 {
+                add(
+                    format!("{arm}_torque_ratio{i}_payload [1]"),
+                    ow.values(&ratio_col(arm, i))?,
+                );
+            }
+        }
+        let mut table = Table::new(header);
+        for k in 0..t.len() {
+            table.push(cols.iter().map(|c| Cell::Num(c[k])).collect());
+        }
+
+        let label = format!("experiment {} ({})", s.experiment, s.master);
+        let (mw, mn) = (ow.values(&margin_col())?, on.values(&margin_col())?);
+        let (t0, t1) = (t[0], t[t.len() - 1]);
+        let zmp = Plot::new(
+            &format!("ZMP stability margin, {label}"),
+            "time [s]",
+            "margin [mm] (> 0: inside the support polygon)",
+        )
+        .with(Series::new(
+            &format!("{} kg payload", s.payload_kg),
+            series(&t, &mw, 1e3),
+            0,
+        ))
+        .with(Series::new("no payload", series(&t, &mn, 1e3), 1).dashed())
+        .with(Series::new("", vec![(t0, 0.0), (t1, 0.0)], 6).dashed());
+
+        // joint torques with (solid) and without (dashed) the payload
+        let torques = |what: &str, joints: &[&str], first: usize| -> Result<Plot, StudyError> {
+            let mut p = Plot::new(
+                &format!("{what} joint torques, {label} (solid: payload, dashed: none)"),
+                "time [s]",
+                "torque [N·m]",
+            );
+            for (k, j) in joints.iter().enumerate() {
+                let name = tau_col(first + k);
+                p = p
+                    .with(Series::new(
+                        &format!("tau_{j}"),
+                        series(&t, &ow.values(&name)?, 1.0),
+                        k,
+                    ))
+                    .with(Series::new("", series(&t, &on.values(&name)?, 1.0), k).dashed());
+            }
+            Ok(p)
+        };
+
+        let mut ratio = Plot::new(
+            &format!(
+                "Arm motor torque / rating, {} kg payload, {label} (solid: left, dashed: right)",
+                s.payload_kg
+            ),
+            "time [s]",
+            "motor torque / rated torque [1]",
+        );
+        for i in 1..=5 {
+            let [l, r] = ssp::ARMS.map(|arm| ow.values(&ratio_col(arm, i)));
+            ratio = ratio
+                .with(Series::new(
+                    &format!("joint {i}"),
+                    series(&t, &l?, 1.0),
+                    i - 1,
+                ))
+                .with(Series::new("", series(&t, &r?, 1.0), i - 1).dashed());
+        }
+        ratio = ratio.with(Series::new("rating", vec![(t0, 1.0), (t1, 1.0)], 6).dashed());
+
+        let json = crate::io::json_sorted_pretty(s)
+            .map_err(|e| StudyError::json("the system summary", e))?;
+        Ok(vec![
+            ("system.csv".into(), table.to_csv().into_bytes()),
+            (
+                "zmp_margin.svg".into(),
+                zmp.to_svg(900.0, 420.0).into_bytes(),
+            ),
+            (
+                "leg_torques.svg".into(),
+                torques("Leg", &LEG_JOINTS, 0)?
+                    .to_svg(900.0, 500.0)
+                    .into_bytes(),
+            ),
+            (
+                "trunk_torques.svg".into(),
+                torques("Trunk", &TRUNK_JOINTS, LEG_JOINTS.len())?
+                    .to_svg(900.0, 420.0)
+                    .into_bytes(),
+            ),
+            (
+                "arm_torque_ratio.svg".into(),
+                ratio.to_svg(900.0, 420.0).into_bytes(),
+            ),
+            ("summary.json".into(), (json + "\n").into_bytes()),
+        ])
+    }
+}
