@@ -352,9 +352,12 @@ fn bad_payload_is_reported_by_the_fmu_through_the_host() {
     };
     let e = payload::steady_state(&fmu, &pose, 1.0, &s).unwrap_err();
     assert!(e.to_string().contains("step 0 s"), "{e}");
-    // A time limit too short to settle.
+    // A time limit too short to settle (KubirArm starts at rest in its equilibrium, so the tolerance is set
+    // below the rounding of an arm at rest too).
     let s = Settle {
         max_time: 0.06,
+        position_tol: 1e-300,
+        pulse_tol: 1e-300,
         ..Settle::default()
     };
     let e = payload::steady_state(&fmu, &pose, 5.0, &s).unwrap_err();

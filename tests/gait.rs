@@ -335,3 +335,36 @@ fn experiment_data_equals_table_4_of_the_spec() {
         assert_eq!(c.as_slice(), mine.as_slice(), "experiment {}", k + 1);
     }
 }
+
+/// The labels of `data/biped.toml`: with the foot flat (l0 = foot_to_l0) and the leg at home, the joint axes
+/// z0..z5 point forward, left, left, up, right, forward: ankle roll, ankle pitch, knee, hip yaw, hip pitch, hip
+/// roll.
+#[test]
+fn hip_joint_axes_are_yaw_pitch_roll() {
+    let robot = BipedRobot::default_robot();
+    let leg = &robot.left;
+    let base = leg.foot_to_l0;
+    let frames = leg.dynamics.chain.forward_from(&base, &leg.home);
+    let expect = [
+        ("ankle roll", [1.0, 0.0, 0.0]),
+        ("ankle pitch", [0.0, 1.0, 0.0]),
+        ("knee pitch", [0.0, 1.0, 0.0]),
+        ("hip yaw", [0.0, 0.0, 1.0]),
+        ("hip pitch", [0.0, -1.0, 0.0]),
+        ("hip roll", [1.0, 0.0, 0.0]),
+    ];
+    for (i, (name, axis)) in expect.iter().enumerate() {
+        let z = if i == 0 {
+            base.rotation * nalgebra::Vector3::z()
+        } else {
+            frames[i - 1].rotation * nalgebra::Vector3::z()
+        };
+        for k in 0..3 {
+            assert!(
+                (z[k] - axis[k]).abs() < 1e-12,
+                "joint {} ({name}): axis {z:?}, expected {axis:?}",
+                i + 1
+            );
+        }
+    }
+}

@@ -363,12 +363,13 @@ impl Instance {
     }
 
     /// Logs if the category is enabled: with logging on, every enabled category; with logging off, still the
-    /// enabled Discard, Error and Fatal categories, so a failing call always explains itself unless the host
-    /// disabled that category with SetDebugLogging.
+    /// enabled Warning, Discard, Error and Fatal categories, so a failing call always explains itself, and a
+    /// result no real robot could produce is always flagged, unless the host disabled that category with
+    /// SetDebugLogging.
     pub fn log(&self, status: Status, category: Category, message: &str) {
         let severe = matches!(
             category,
-            Category::Error | Category::Fatal | Category::Discard
+            Category::Error | Category::Fatal | Category::Discard | Category::Warning
         );
         if self.categories[category as usize] && (self.logging_on || severe) {
             self.logger
@@ -465,10 +466,18 @@ impl Instance {
         Status::Ok
     }
 
+    /// The model's warnings since the last call, logged as `logStatusWarning` (the call's status stays Ok).
+    fn log_model_warnings(&mut self, fname: &str) {
+        for w in self.session.model.take_warnings() {
+            self.log(Status::Warning, Category::Warning, &format!("{fname}: {w}"));
+        }
+    }
+
     /// ExitInitializationMode: the model initialises; then Event Mode if the importer uses it, else Step Mode.
     pub fn exit_initialization(&mut self, fname: &str) -> Status {
         match self.session.initialize() {
             Ok(()) => {
+                self.log_model_warnings(fname);
                 self.state = if self.event_mode_used {
                     st::EVENT
                 } else {
@@ -523,7 +532,10 @@ impl Instance {
             return self.error(fname, e);
         }
         let s = match self.session.do_step(t, h) {
-            Ok(_) => Status::Ok,
+            Ok(_) => {
+                self.log_model_warnings(fname);
+                Status::Ok
+            }
             Err(CosimError::StepFailed {
                 last_successful_time,
                 reason,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="KubirArm" instantiationToken="{dd7df326-7991-30ca-6a02-50feaca76f76}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="KubirArm" instantiationToken="{862454d3-96a2-8ba0-830f-037bd6a2bd26}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="KubirArm" canHandleVariableCommunicationStepSize="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -119,6 +119,7 @@
     <Float64 name="shoulder.moment.x" valueReference="65" description="Moment the arm exerts on the trunk about the shoulder, x in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="shoulder.moment.y" valueReference="66" description="Moment the arm exerts on the trunk about the shoulder, y in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="shoulder.moment.z" valueReference="67" description="Moment the arm exerts on the trunk about the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Boolean name="start_at_rest" valueReference="68" description="Start at rest in static equilibrium: the joint angles at which the servo loops hold the set-points q_set against gravity, the payload and the base acceleration of the start time (q0 is Newton's first guess), so a system starts without a transient. false: start at q0 with zero servo error (the arm then sags into its load)" causality="parameter" variability="fixed" initial="exact" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="21" dependencies="" dependenciesKind=""/>

@@ -250,6 +250,60 @@ impl ArmSim {
         Ok(())
     }
 
+    /// Puts the arm at rest in its static equilibrium for the inputs `inp` (set-points, payload, base
+    /// acceleration held): the joint angles where the drives' torques balance gravity and the base's specific
+    /// force, `τ_drive(q, 0) = g(q) − …`, i.e. zero acceleration at zero rate. Newton's method from the
+    /// set-points with a finite-difference Jacobian (the servo droop is small: a few encoder counts per
+    /// kilogram); returns the number of iterations. The time is kept.
+    pub fn settle(&mut self, inp: &ArmInputs) -> ArmResult<usize> {
+        /// Largest residual joint acceleration accepted (rad/s²): about 1e-9 of gravity over a 1 m arm.
+        const TOLERANCE: f64 = 1e-8;
+        const MAX_ITERATIONS: usize = 30;
+        self.set_payload(inp.payload)?;
+        self.model.check_q(&inp.q_set)?;
+        let s = self.model.strokes(&inp.q_set)?;
+        let set = [s[0].d, s[1].d, s[2].d];
+        let zero = Vector5::zeros();
+        let residual = |q: &Vector5| -> ArmResult<Vector5> {
+            let (tau, ..) = self.drive(q, &zero, &inp.q_set, &set)?;
+            Ok(self.accel(q, &zero, &tau, &inp.base))
+        };
+        let mut q = self.q;
+        let mut r = residual(&q)?;
+        let mut iterations = 0;
+        while r.amax() > TOLERANCE {
+            if iterations == MAX_ITERATIONS {
+                return Err(ArmError::InvalidParameter {
+                    name: "static equilibrium residual (rad/s^2)".into(),
+                    value: r.amax(),
+                    reason:
+                        "Newton did not reach 1e-8 rad/s^2 in 30 iterations from the set-points",
+                });
+            }
+            let mut jac = Matrix5::zeros();
+            for j in 0..N {
+                let dq = 1e-7 * (1.0 + q[j].abs());
+                let mut qp = q;
+                qp[j] += dq;
+                jac.set_column(j, &((residual(&qp)? - r) / dq));
+            }
+            let step = jac.lu().solve(&r).ok_or(ArmError::InvalidParameter {
+                name: "static equilibrium".into(),
+                value: r.amax(),
+                reason:
+                    "singular drive stiffness at the start posture (no equilibrium to start from)",
+            })?;
+            q -= step;
+            r = residual(&q)?;
+            iterations += 1;
+        }
+        self.model.check_q(&q)?;
+        self.q = q;
+        self.qd = zero;
+        self.lin = None;
+        Ok(iterations)
+    }
+
     fn set_payload(&mut self, payload: f64) -> ArmResult<()> {
         finite("payload", payload)?;
         if payload != self.payload {

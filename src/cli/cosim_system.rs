@@ -40,7 +40,7 @@ pub fn run(a: Args) -> CliResult {
         FmiVersion::Fmi2
     };
     let mut req = SystemRun {
-        scenario: a.scenario.scenario(),
+        scenario: a.scenario.scenario()?,
         master: a.master,
         version,
         python: PathBuf::new(),
@@ -76,6 +76,12 @@ pub fn run(a: Args) -> CliResult {
         s.wall_time_s.payload,
         s.wall_time_s.no_payload
     );
+    if s.flags.is_empty() {
+        println!("cosim system: the system stands: {}", s.contact.message());
+    }
+    for f in &s.flags {
+        eprintln!("cosim system: warning: {f}");
+    }
     for p in stage.publish(&names)? {
         println!("wrote {}", p.display());
     }

@@ -54,5 +54,13 @@ pub fn run(a: Args) -> CliResult {
         s.min_zmp_margin_m,
         a.out.display()
     );
+    if s.contact.feasible {
+        eprintln!("gait: {}", s.contact.message());
+    } else {
+        eprintln!(
+            "gait: warning: {} (see the contact columns of gait.csv)",
+            s.contact.message()
+        );
+    }
     Ok(())
 }

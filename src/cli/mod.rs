@@ -3,6 +3,8 @@
 //! succeeded. This file holds what several subcommands parse alike.
 
 use biped_cosim::cosim::ssp::{Scenario, DEFAULT_STEP};
+use biped_cosim::gait::config::GaitConfig;
+use biped_cosim::gait::BipedRobot;
 use clap::{Parser, Subcommand};
 
 pub mod arm;
@@ -101,6 +103,10 @@ pub struct ScenarioArgs {
     /// Walking experiment of Kim & Kim, Table 4: 1 flat, 2 slope, 3 turning.
     #[arg(long, default_value_t = 1)]
     pub experiment: u32,
+    /// A walk of a gait configuration file instead (a `sequence` of the FMU's step pattern, e.g.
+    /// data/walks/carry.toml): its walking parameters, steps and standing time.
+    #[arg(long, conflicts_with_all = ["n_steps", "t_stand"])]
+    pub config: Option<std::path::PathBuf>,
     /// Total payload held by the two arms (kg), split equally between them.
     #[arg(long, default_value_t = 10.0)]
     pub payload: f64,
@@ -123,15 +129,31 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
-    pub fn scenario(&self) -> Scenario {
-        Scenario {
-            experiment: self.experiment,
+    pub fn scenario(&self) -> Result<Scenario, CliError> {
+        let base = match &self.config {
+            None => Scenario {
+                experiment: self.experiment,
+                t_stand: self.t_stand,
+                n_steps: self.n_steps,
+                ..Scenario::default()
+            },
+            Some(path) => {
+                let text = std::fs::read_to_string(path)
+                    .map_err(|e| biped_cosim::io::IoError::file(path, e))?;
+                let cfg = GaitConfig::from_toml(&text, &path.display().to_string())?;
+                let name = path
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "walk".into());
+                Scenario::from_gait_config(&cfg, &name, &BipedRobot::default_robot(), self.payload)?
+            }
+        };
+        Ok(Scenario {
             payload: self.payload,
             payload_expected: self.payload_expected,
-            t_stand: self.t_stand,
-            n_steps: self.n_steps,
             step: self.step,
             overrides: self.sets.clone(),
-        }
+            ..base
+        })
     }
 }

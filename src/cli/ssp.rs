@@ -29,7 +29,7 @@ pub fn run(a: Args) -> CliResult {
         _ => &FmiVersion::ALL,
     };
     // Check the scenario before looking for the library, so a bad value is reported first.
-    let scenario = a.scenario.scenario();
+    let scenario = a.scenario.scenario()?;
     let spec = scenario.check()?;
     let lib = system::fmi_library(a.lib.as_deref())?;
     for p in system::write_ssp(&scenario, versions, &lib, &a.out)? {

@@ -23,6 +23,7 @@ use super::error::CosimError;
 use super::model::{read_resource, CosimModel, Model, Resource, StepOutcome, Values};
 use super::state::{fnv1a, StateReader, StateWriter};
 use super::vars::{Array, Bool, DefaultExperiment, Int, ModelInfo, Real, Reals, VarSet};
+use crate::gait::contact::{violation, violation_message};
 use crate::gait::eval::{ShoulderLoad, Snapshot, SolvedGait};
 use crate::gait::plan::Phase;
 use crate::gait::{experiment, BipedRobot, GaitPlan, Side, WalkingParams, ZmpDesign};
@@ -72,7 +73,7 @@ pub const WALK: [WalkParam; 13] = walk_table! {
     "S_theta" "rad" [-PI / 2.0, PI / 2.0]
         "Walking rotation angle per two-step cycle (turning; not on a slope)" s_theta;
     "H_a" "m" [-1.0, 1.0] "Hip lag displacement" h_a;
-    "H_b" "m" [-1.0, 1.0] "Hip lateral displacement (negative: toward the supporting foot)" h_b;
+    "H_b" "m" [-1.0, 1.0] "Hip lateral displacement at mid-step (positive: toward the supporting foot, Table 1)" h_b;
     "H_theta" "rad" [-0.5, 0.5] "Hip rotation angle" h_theta;
     "H_h" "m" [1e-3, 5.0] "Hip (trunk base TB) height" h_h;
     "alpha_d" "rad" [-1.2, 1.2] "Departure angle of the foot" alpha_d;
@@ -99,6 +100,18 @@ const PAYLOAD_OFFSET: &str = "payload_offset";
 /// Components of a wrench: force then moment.
 const WRENCH: [&str; 6] = [
     "force.x", "force.y", "force.z", "moment.x", "moment.y", "moment.z",
+];
+/// The contact outputs of each foot: name, unit, description.
+const CONTACT: [(&str, &str, &str); 5] = [
+    ("normal_force", "N", "Normal force (along the ground normal; > 0 when the ground pushes)"),
+    ("friction_needed", "1", "Friction coefficient the load needs, |f_t| / f_n"),
+    ("cop.x", "m", "Centre of pressure, x in the inertial frame,"),
+    ("cop.y", "m", "Centre of pressure, y in the inertial frame,"),
+    (
+        "cop_margin",
+        "m",
+        "Signed distance of the centre of pressure inside the contact area (> 0 inside; at best 0 on a toe or heel line)",
+    ),
 ];
 /// Components of a pose: position, then yaw and pitch.
 const POSE: [&str; 5] = ["x", "y", "z", "yaw", "pitch"];
@@ -172,6 +185,14 @@ crate::declare_variables! {
                 &format!("Centre of the expected mass of each side relative to its shoulder, {} in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose", XYZ[k]),
             )
         }),
+        /// Coulomb friction coefficient of sole and ground.
+        friction: Real = d.param(
+            "friction_coefficient",
+            "1",
+            crate::gait::contact::DEFAULT_FRICTION,
+            (Some(1e-3), Some(10.0)),
+            "Coulomb friction coefficient of sole and ground, against which every foot load is judged (contact_L/R outputs, contact_feasible, logStatusWarning); rubber on a dry floor is 0.6-0.8",
+        ),
         /// Shoulder wrench inputs [left, right] × [fx fy fz mx my mz], shoulder frame.
         wrench: Array<Reals<6>, 2> = Array::from_fn(|s| {
             Array::from_fn(|k| {
@@ -303,6 +324,24 @@ crate::declare_variables! {
                 )
             })
         }),
+        /// Contact figures [left, right] × [normal force, friction needed, CoP x, CoP y, CoP margin].
+        contact: Array<Reals<5>, 2> = Array::from_fn(|s| {
+            Array::from_fn(|k| {
+                let (what, unit, long) = CONTACT[k];
+                d.output(
+                    &format!("contact_{}.{what}", SIDES[s]),
+                    unit,
+                    &all_wrench(&wrench),
+                    &format!("{long} of the {} foot (0 while it carries no load)", SIDE_WORDS[s]),
+                )
+            })
+        }),
+        /// The contact of this instant is feasible.
+        contact_feasible: Bool = d.output_bool(
+            "contact_feasible",
+            &all_wrench(&wrench),
+            "The ground can produce both foot loads at this instant: total and each loaded foot's normal force > 0, friction needed <= friction_coefficient, each centre of pressure inside its foot's contact area (whole sole, or toe/heel line while the foot rotates). The first instant of a run where it is false is logged (logStatusWarning)",
+        ),
         /// Shoulder motion [left, right] × acc xyz, ω xyz, α xyz, shoulder frame.
         shoulder: Array<Reals<9>, 2> = Array::from_fn(|s| {
             Array::from_fn(|k| {
@@ -364,6 +403,10 @@ pub struct BipedGait {
     solved: Option<(Vec<u64>, Arc<SolvedGait>)>,
     /// Start time of the walk (s).
     t0: f64,
+    /// Time of the run's first infeasible contact, once warned about.
+    first_violation: Option<f64>,
+    /// Warnings for the FMU log.
+    warnings: Vec<String>,
 }
 
 fn phase_code(p: Phase) -> i32 {
@@ -420,6 +463,8 @@ impl Model for BipedGait {
             values,
             solved: None,
             t0: 0.0,
+            first_violation: None,
+            warnings: Vec::new(),
         })
     }
 
@@ -443,6 +488,11 @@ and rates are quintic Hermite interpolants and the accelerations come from (3.5)
 rate of angular momentum) &minus; shoulder wrenches; actual ZMP where its horizontal moment vanishes; shared by the
 feet by (4.2); joint torques by Newton&ndash;Euler (4.3)&ndash;(4.4); ZMP margin = signed distance of the actual
 ZMP to the support polygon.</li>
+<li>Contact (not checked by the paper): each loaded foot's normal force (must be &gt; 0), the friction coefficient
+its load needs, |f<sub>t</sub>|/f<sub>n</sub> (at most <code>{friction}</code>), its centre of pressure and that
+point's distance inside the sole area touching the ground (toe or heel line while the foot rotates);
+<code>{feasible}</code> is false at any instant that breaks one of them, and the run's first such instant is logged
+as <code>logStatusWarning</code> with its figures (the call still returns OK).</li>
 <li>Shoulder outputs, shoulder frame: acc = R<sup>T</sup>(r&#776; &minus; g) + (0, 0, &minus;|g|) (gravity tilt
 folded in for an arm that applies |g| along its own &minus;z), &omega;, &alpha;.</li>
 </ul>",
@@ -450,6 +500,8 @@ folded in for an arm that applies |g| along its own &minus;z), &omega;, &alpha;.
             n_steps = v.n_steps.name(),
             t_stand = v.t_stand.name(),
             payload = v.payload.name(),
+            friction = v.friction.name(),
+            feasible = v.contact_feasible.name(),
         )
     }
 
@@ -605,6 +657,33 @@ impl BipedGait {
                 v.grf[k][j].set(x, w.0[j]);
             }
         }
+        let mu = v.friction.get(x);
+        for (k, c) in s.foot_contact.iter().enumerate() {
+            let figures = if c.loaded && c.normal > 0.0 {
+                [
+                    c.normal,
+                    c.friction_required,
+                    c.cop.0,
+                    c.cop.1,
+                    c.cop_margin,
+                ]
+            } else {
+                // unloaded, or pulling (f_n <= 0: no CoP, no friction ratio; contact_feasible is false)
+                [c.normal, 0.0, 0.0, 0.0, 0.0]
+            };
+            for (j, f) in figures.into_iter().enumerate() {
+                v.contact[k][j].set(x, f);
+            }
+        }
+        let violation = violation(&s.foot_contact, s.ground.force.z, mu);
+        v.contact_feasible.set(x, violation.is_none());
+        if let (Some(kind), None) = (violation, self.first_violation) {
+            self.first_violation = Some(s.t);
+            self.warnings.push(format!(
+                "{} (first in this run; contact_feasible reports every instant)",
+                violation_message(s.t, kind, &s.foot_contact, s.ground.force.z, mu)
+            ));
+        }
         let g0 = Vector3::new(0.0, 0.0, -self.robot.gravity);
         for k in 0..2 {
             let f = &snap.shoulders[k];
@@ -632,6 +711,7 @@ impl CosimModel for BipedGait {
     }
     fn initialize(&mut self, t0: f64) -> Result<(), CosimError> {
         self.t0 = t0;
+        self.first_violation = None;
         self.solve()?;
         let snap = self.snapshot(t0)?;
         self.write_outputs(&snap);
@@ -661,13 +741,18 @@ impl CosimModel for BipedGait {
     fn save_internal(&self, w: &mut StateWriter) {
         // The walk is re-solved from the parameters (deterministic) when a state is restored.
         w.f64(self.t0);
+        w.f64(self.first_violation.unwrap_or(f64::NAN));
     }
     fn load_internal(&mut self, r: &mut StateReader) -> Result<(), CosimError> {
         self.t0 = r.f64()?;
+        self.first_violation = Some(r.f64()?).filter(|t| !t.is_nan());
         self.solve()?;
         Ok(())
     }
     fn resource_hash(&self) -> u64 {
         self.resource_hash
+    }
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 }

@@ -120,6 +120,9 @@ pub enum CosimError {
         context: String,
         known: String,
     },
+    /// A gait configuration file's walk that the BipedGait FMU cannot walk as given.
+    #[error("invalid parameters: the walk {walk:?} cannot be run as an SSP: {what}")]
+    WalkNotExpressible { walk: String, what: String },
     /// An SSP scenario gives a value to a variable of a component's model that it does not declare.
     #[error("invalid parameters: {component}.{name}: {model} declares no variable {name:?}")]
     UndeclaredParameter {

@@ -17,7 +17,7 @@
 use super::error::CosimError;
 use super::model::{read_resource, CosimModel, Model, Resource, StepOutcome, Values};
 use super::state::{fnv1a, StateReader, StateWriter};
-use super::vars::{Array, DefaultExperiment, ModelInfo, Real, Reals, VarSet};
+use super::vars::{Array, Bool, DefaultExperiment, ModelInfo, Real, Reals, VarSet};
 use crate::arm::sim::{ArmInputs, ArmOutputs, ArmSim, LinearizationPoint};
 use crate::arm::{io as arm_io, ArmModel, Vector5};
 use crate::dynamics::BaseMotion;
@@ -286,6 +286,12 @@ crate::declare_variables! {
                 &format!("Moment the arm exerts on the trunk about the shoulder, {} in the arm base frame (for BipedGait)", XYZ[i]),
             )
         }),
+        /// Start in static equilibrium instead of at q0 with zero servo error.
+        start_at_rest: Bool = d.param_bool(
+            "start_at_rest",
+            true,
+            "Start at rest in static equilibrium: the joint angles at which the servo loops hold the set-points q_set against gravity, the payload and the base acceleration of the start time (q0 is Newton's first guess), so a system starts without a transient. false: start at q0 with zero servo error (the arm then sags into its load)",
+        ),
     }
 }
 
@@ -405,6 +411,10 @@ joint torque &tau; = F &part;d/&part;q. Joints 1 and 5: joint-space PD.</li>
 integrated by the method of <code>servo.integrator</code> (default <code>etd2</code>: the linearised servo loops
 solved exactly through a matrix exponential, the rest explicitly, one internal step per 1 ms); shoulder reaction
 wrench by Newton&ndash;Euler.</li>
+<li>Start (<code>start_at_rest</code>, default true): at rest in static equilibrium, the joint angles at which the
+servo loops hold the set-points against gravity, the payload and the base acceleration of the start time (Newton
+from <code>q0</code>), so a system starts without a catch transient; false: at <code>q0</code> with zero servo
+error.</li>
 <li>Deflection &delta; = C m<sub>payload</sub> (g &minus; a<sub>base</sub>), C the translational gripper
 compliance computed by the fea crate at packaging (<code>resources/{COMPLIANCE_FILE}</code>, load-test
 posture, calibrated to Table 5.3).</li>
@@ -486,6 +496,9 @@ impl CosimModel for KubirArm {
         let mut sim = ArmSim::new(self.model.clone(), q0)?;
         sim.set_state(t0, q0, Vector5::zeros())?;
         let inp = self.inputs();
+        if self.vars.start_at_rest.get(&self.values) {
+            sim.settle(&inp)?;
+        }
         let o = sim.outputs(&inp)?;
         self.write_outputs(&o, &inp);
         self.sim = Some(sim);

@@ -60,6 +60,11 @@ pub trait CosimModel: Send {
     fn load_internal(&mut self, r: &mut StateReader) -> Result<(), CosimError>;
     /// A hash of the robot data read from `resources/`, so a state is not restored over other data.
     fn resource_hash(&self) -> u64;
+    /// Warnings raised since the last call (e.g. a walk's first infeasible contact), for the FMU's log
+    /// (`logStatusWarning`). They never change the status a call returns.
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
 }
 
 /// A data file of `resources/`: its name and the default contents packaging ships.

@@ -25,7 +25,9 @@ use super::error::CosimError;
 use super::registry::ModelKind;
 use super::vars::{Causality, ModelInfo, Reals, VarType, Variable};
 use super::{biped_gait, kubir_arm, package, xml, FmiVersion};
-use crate::gait::params::experiment;
+use crate::gait::config::{GaitConfig, Mode};
+use crate::gait::params::{experiment, WalkingParams};
+use crate::gait::{BipedRobot, ZmpDesign};
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
@@ -81,6 +83,9 @@ pub struct Scenario {
     pub step: f64,
     /// Further values `(component, variable, value)`, applied last (they override the above).
     pub overrides: Vec<(String, String, f64)>,
+    /// A walk of a gait configuration file instead of the experiment: its name (the ParameterSet's) and its
+    /// walking parameters ([`Scenario::from_gait_config`]).
+    pub walk: Option<(String, WalkingParams)>,
 }
 
 impl Default for Scenario {
@@ -93,6 +98,7 @@ impl Default for Scenario {
             n_steps: 4,
             step: DEFAULT_STEP,
             overrides: Vec::new(),
+            walk: None,
         }
     }
 }
@@ -226,17 +232,104 @@ fn check_value(component: &str, v: &Variable, x: f64) -> Result<(), CosimError> 
 }
 
 impl Scenario {
-    /// The ParameterSet name.
+    /// The ParameterSet name: `experimentN`, or the walk's name.
     pub fn parameter_set_name(&self) -> String {
-        format!("experiment{}", self.experiment)
+        match &self.walk {
+            Some((name, _)) => name.clone(),
+            None => format!("experiment{}", self.experiment),
+        }
+    }
+
+    /// The scenario of a gait configuration file named `name` (e.g. `data/walks/carry.toml`): its walking
+    /// parameters, its number of steps and its standing time, carrying `payload` kg. BipedGait walks `n_steps`
+    /// steps of one pattern (left support first, the right foot S_x ahead and S_x·tan S_θ − H_w aside turned by
+    /// S_θ, then the left foot S_x ahead and H_w aside) on the robot and ZMP design it ships, so the file must
+    /// be a `sequence` of that pattern with no robot file and the default ZMP design; anything else is refused
+    /// with the step or the field that differs.
+    pub fn from_gait_config(
+        cfg: &GaitConfig,
+        name: &str,
+        robot: &BipedRobot,
+        payload: f64,
+    ) -> Result<Scenario, CosimError> {
+        let refuse = |what: String| CosimError::WalkNotExpressible {
+            walk: name.to_string(),
+            what,
+        };
+        if let Some(r) = &cfg.robot {
+            return Err(refuse(format!(
+                "it names the robot file `{r}`; the BipedGait FMU walks the robot of its resources/BipedGait.toml (edit that file in the FMU instead)"
+            )));
+        }
+        if cfg.zmp != ZmpDesign::default() {
+            return Err(refuse(format!(
+                "its [zmp] design {:?} differs from the FMU's {:?}",
+                cfg.zmp,
+                ZmpDesign::default()
+            )));
+        }
+        let Mode::Sequence {
+            first_support,
+            stand,
+            steps,
+        } = &cfg.mode
+        else {
+            return Err(refuse(
+                "it is `cyclic`; the SSP walks from standing to standing (mode.kind = \"sequence\")".into(),
+            ));
+        };
+        if first_support != "left" {
+            return Err(refuse(format!(
+                "its first support is `{first_support}`; the FMU starts on the left foot"
+            )));
+        }
+        let p = &cfg.walk;
+        let hw = robot.geometry.hip_width;
+        for (k, st) in steps.iter().enumerate() {
+            let want = if k % 2 == 0 {
+                [p.s_x, p.s_x * p.s_theta.tan() - hw, p.s_theta]
+            } else {
+                [p.s_x, hw, 0.0]
+            };
+            if st.iter().zip(&want).any(|(a, b)| (a - b).abs() > 1e-9) {
+                return Err(refuse(format!(
+                    "step {} is {st:?}; the FMU's pattern gives {want:?} there",
+                    k + 1
+                )));
+            }
+        }
+        Ok(Scenario {
+            payload,
+            t_stand: Some(*stand),
+            n_steps: steps.len() as i32,
+            walk: Some((name.to_string(), *p)),
+            ..Scenario::default()
+        })
     }
 
     /// Checks the scenario and builds the system: parameter values, connections, duration. Values are checked
     /// against the ranges the FMUs declare; what only the models can judge (a step the legs cannot reach) is
     /// left to the FMUs, which report it through the master's log.
     pub fn check(&self) -> Result<SystemSpec, CosimError> {
-        let exp = experiment(self.experiment)?;
-        let walk = exp.params;
+        let (walk, what) = match &self.walk {
+            Some((name, p)) => {
+                p.validate().map_err(|e| CosimError::WalkNotExpressible {
+                    walk: name.clone(),
+                    what: e.to_string(),
+                })?;
+                (*p, format!("the walk `{name}`"))
+            }
+            None => {
+                let exp = experiment(self.experiment)?;
+                (
+                    exp.params,
+                    format!(
+                        "Kim & Kim Table 4 experiment {} ({})",
+                        self.experiment, exp.description
+                    ),
+                )
+            }
+        };
         if !(self.payload >= 0.0) || !self.payload.is_finite() {
             return Err(bad(
                 "payload",
@@ -393,11 +486,8 @@ impl Scenario {
             .map(|p| p.1.as_f64())
             .sum::<f64>();
         let description = format!(
-            "BipedGait walking seed 000 Table 4 experiment {} ({}), {n} steps between {t_stand} s of standing, \
-             with two KubirArm arms holding {arm_mass} kg in their start posture; the trunk plan balances {} kg \
-             at the shoulders",
-            self.experiment,
-            exp.description,
+            "BipedGait walking {what}, {n} steps between {t_stand} s of standing, with two KubirArm arms \
+             holding {arm_mass} kg in their start posture; the trunk plan balances {} kg at the shoulders",
             gval(gv.payload.name()).unwrap_or(expected)
         );
         Ok(SystemSpec {

@@ -790,6 +790,23 @@ impl Declare {
         self.int(v)
     }
 
+    /// A discrete boolean output (e.g. a feasibility flag).
+    pub fn output_bool(&mut self, name: &str, depends_on: &[u32], desc: &str) -> Bool {
+        let mut v = Self::base(
+            name,
+            VarType::Boolean,
+            Causality::Output,
+            Variability::Discrete,
+            None,
+            desc,
+        );
+        v.initial = Some(Initial::Calculated);
+        v.depends_on = Some(depends_on.to_vec());
+        let name = v.name.clone();
+        let (vr, index) = self.push(v);
+        Bool { vr, index, name }
+    }
+
     /// Sets the display unit of a declared variable (mm for deflections); returns the handle.
     pub fn display<H: Scalar>(&mut self, handle: H, display_unit: &'static str) -> H {
         self.vars[handle.vr() as usize].display_unit = Some(display_unit);

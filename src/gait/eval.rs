@@ -298,6 +298,7 @@ impl SolvedGait {
             s.right_foot = move_frame(&d, &s.right_foot);
             s.zmp_plan = move_xy(&d, s.zmp_plan);
             s.zmp = move_xy(&d, s.zmp);
+            s.foot_contact = s.foot_contact.map(|c| c.moved(|p| move_xy(&d, p)));
             for w in [&mut s.left_wrench, &mut s.right_wrench] {
                 *w = (r * w.0, r * w.1);
             }

@@ -17,6 +17,7 @@
 //! $z_{i-1}$).
 
 pub mod config;
+pub mod contact;
 pub mod error;
 pub mod eval;
 pub mod ik;
@@ -70,8 +71,11 @@ pub struct GaitSample {
     pub left_wrench: FootLoad,
     /// Ground wrench on the right foot, about the RB origin.
     pub right_wrench: FootLoad,
-    /// Signed distance of the ZMP to the support-polygon boundary (m, positive inside).
+    /// Signed distance of the desired ZMP to the support-polygon boundary (m, positive inside).
     pub zmp_margin: f64,
+    /// The feet's loads judged against the ground [left, right]: normal force, friction needed, centre of
+    /// pressure and its margin ([`contact`]).
+    pub foot_contact: [contact::FootContact; 2],
     /// Ground reaction on the robot (sum of both feet), world frame about the world origin.
     pub ground: Wrench,
 }
@@ -396,6 +400,10 @@ pub(crate) fn sample_with(
         left_wrench: wl,
         right_wrench: wr,
         zmp_margin: plan.support_margin(inst, k.ctx.zmp.0, k.ctx.zmp.1),
+        foot_contact: [
+            contact::FootContact::of(plan, &inst.left, &wl),
+            contact::FootContact::of(plan, &inst.right, &wr),
+        ],
         ground,
     }
 }

@@ -14,8 +14,8 @@ pub struct WalkingParams {
     pub s_theta: f64,
     /// $H_a$: hip lag, along the heading from the feet midpoint at step boundaries (m).
     pub h_a: f64,
-    /// $H_b$: lateral hip sway at mid-step, along $\mathbf n_{3/4}$ (m; negative = toward the supporting foot,
-    /// see [`super::plan`]).
+    /// $H_b$: lateral hip sway at mid-step, along $\mathbf n_{3/4}$ (m; positive = toward the supporting foot,
+    /// Table 1; see [`super::plan`]).
     pub h_b: f64,
     /// $H_\theta$: hip roll toward the supporting foot at mid-step (rad).
     pub h_theta: f64,

@@ -10,9 +10,15 @@
 //!
 //! **Hip.** At every step boundary the hip (TB) is at the midpoint of the two foot base origins plus H_a along
 //! the mean heading, at height H_h, with the mean yaw — the closure property of (2.4)/(2.10) (spec §7). Within a
-//! step it moves by a cycloid (2.6), sways by H_b along **n₃/n₄ = the horizontal unit vector from the support
-//! foot toward the swing foot's side** (so Table 1's "toward the supporting foot" is H_b < 0, as in Exps 1 and
-//! 3; §17.12–13), and rolls by S₂H_θ toward the supporting foot at mid-step.
+//! step it moves by a cycloid (2.6), sways by H_b along **n₃/n₄ = the horizontal unit vector toward the support
+//! foot's side**, normal to its heading, and rolls by S₂H_θ toward the supporting foot at mid-step. n₃ and n₄ are
+//! drawn only in the paper's Fig. 4, which is missing; Table 1 defines H_b as the largest displacement of the hip
+//! *toward the supporting foot*, so a positive H_b sways toward it. Table 4 then sways experiment 2 (slope,
+//! +0.06 m) toward the support foot and experiments 1 and 3 (−0.03 m) 30 mm away from it. The opposite reading
+//! (H_b < 0 toward the support) was used before and measured against this one: on experiment 2 it makes the
+//! ground pull (total normal force down to −0.92 N, friction needed up to 1360) where this one keeps it pushing
+//! (≥ 8.3 N, friction needed up to 68); on experiments 1 and 3 the two readings differ little (friction needed
+//! 6.5 / 6.6 and 4.0 / 4.9). Neither makes the paper's walks feasible.
 //!
 //! **Desired ZMP** (the paper gives none, §17.17). Each foot has a ZMP point at `forward` ahead of its base
 //! origin (moved downhill by $H_h\tan g_\theta$ on a slope, within 20 mm of heel and toe) and `inset` toward
@@ -617,9 +623,10 @@ impl GaitPlan {
                 let (h1, y1) = self.hip_between(&rf.0, &rf.1);
                 let t1 = p.step_time();
                 let s = Jet::cycloid(1.0, tau, t1);
-                // n3/n4: from the support foot toward the swing foot's side, normal to the support heading
-                let side_dir = -support.sign()
-                    * Vector3::new(-support_at.yaw.sin(), support_at.yaw.cos(), 0.0);
+                // n3/n4: toward the support foot's side, normal to the support heading (Table 1: H_b > 0 sways
+                // toward the supporting foot)
+                let side_dir =
+                    support.sign() * Vector3::new(-support_at.yaw.sin(), support_at.yaw.cos(), 0.0);
                 let sway = bump(p.h_b, tau, t1);
                 // S2 = −1 on left support, +1 on right support (2.6): roll toward the supporting foot
                 let s2 = -support.sign();
@@ -652,15 +659,21 @@ impl GaitPlan {
     /// [`CONTACT_TOLERANCE`] of the ground (whole soles of flat feet, the toe line while the heel lifts, the heel
     /// line while the toe comes down, nothing while swinging).
     pub fn contact_points(&self, inst: &Instant) -> Vec<Point3<f64>> {
+        let mut pts = self.foot_contact_points(&inst.left);
+        pts.extend(self.foot_contact_points(&inst.right));
+        pts
+    }
+
+    /// The sole corners of the foot with base frame `f` that touch the ground (within [`CONTACT_TOLERANCE`]),
+    /// on the ground plane.
+    pub fn foot_contact_points(&self, f: &FrameState) -> Vec<Point3<f64>> {
         let (_hw, toe, heel, w) = self.geometry;
-        let mut pts = Vec::with_capacity(8);
-        for f in [&inst.left, &inst.right] {
-            for x in [-heel, toe] {
-                for y in [-0.5 * w, 0.5 * w] {
-                    let p = f.pose * Point3::new(x, y, 0.0);
-                    if p.z.abs() <= CONTACT_TOLERANCE {
-                        pts.push(Point3::new(p.x, p.y, 0.0));
-                    }
+        let mut pts = Vec::with_capacity(4);
+        for x in [-heel, toe] {
+            for y in [-0.5 * w, 0.5 * w] {
+                let p = f.pose * Point3::new(x, y, 0.0);
+                if p.z.abs() <= CONTACT_TOLERANCE {
+                    pts.push(Point3::new(p.x, p.y, 0.0));
                 }
             }
         }

@@ -16,6 +16,9 @@ use serde::Deserialize;
 pub struct RobotConfig {
     /// |g| (m/s²).
     pub gravity: f64,
+    /// Coulomb friction coefficient of sole and ground (default [`super::contact::DEFAULT_FRICTION`]).
+    #[serde(default = "default_friction")]
+    pub friction_coefficient: f64,
     /// Foot and hip geometry.
     pub geometry: GeometryConfig,
     /// Leg chain (both legs).
@@ -24,6 +27,10 @@ pub struct RobotConfig {
     pub hip: BodyConfig,
     /// Trunk part.
     pub trunk: TrunkConfig,
+}
+
+fn default_friction() -> f64 {
+    super::contact::DEFAULT_FRICTION
 }
 
 /// Geometry values (m).
@@ -174,6 +181,8 @@ pub struct BipedRobot {
     pub hip: Body,
     /// |g| (m/s²).
     pub gravity: f64,
+    /// Coulomb friction coefficient of sole and ground.
+    pub friction_coefficient: f64,
     /// Geometry as configured.
     pub geometry: GeometryConfig,
     /// Pose of the shoulder frames [left, right] in {T2}: origin at the shoulder, axes those of TB when the
@@ -222,6 +231,7 @@ impl BipedRobot {
     pub fn from_config(cfg: RobotConfig) -> Result<Self> {
         let g = &cfg.geometry;
         check_positive("gravity", cfg.gravity, 100.0)?;
+        check_positive("friction_coefficient", cfg.friction_coefficient, 10.0)?;
         check_positive("geometry.hip_width", g.hip_width, 5.0)?;
         check_positive("geometry.toe", g.toe, 5.0)?;
         check_positive("geometry.heel", g.heel, 5.0)?;
@@ -335,6 +345,7 @@ impl BipedRobot {
             trunk,
             hip,
             gravity: cfg.gravity,
+            friction_coefficient: cfg.friction_coefficient,
             geometry: cfg.geometry,
             shoulders,
         })

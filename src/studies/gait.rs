@@ -9,6 +9,9 @@
 
 use super::StudyError;
 use crate::gait::config::GaitConfig;
+use crate::gait::contact::{
+    distribute_feasible, violation, ContactSummary, FootContact, Violation,
+};
 use crate::gait::plan::Phase;
 use crate::gait::{
     experiment, simulate, BipedRobot, GaitError, GaitPlan, GaitResult, Side, WalkingParams,
@@ -114,6 +117,13 @@ pub struct GaitSummary {
     pub max_abs_torque_Nm: BTreeMap<String, f64>,
     /// Smallest and largest angle of each joint (rad).
     pub joint_range_rad: BTreeMap<String, [f64; 2]>,
+    /// Whether the ground can produce the foot loads (4.2) asks for: normal forces, friction, centres of
+    /// pressure ([`crate::gait::contact`]).
+    pub contact: ContactSummary,
+    /// The same figures for the friction-aware share of the same ground reaction
+    /// ([`crate::gait::contact::distribute_feasible`]), reported beside (4.2), which stays the rule of the
+    /// reproduction.
+    pub contact_friction_aware: ContactSummary,
 }
 
 impl GaitSummary {
@@ -174,7 +184,10 @@ impl GaitStudy {
         let json = crate::io::json_sorted_pretty(&self.summary)
             .map_err(|e| StudyError::json("the gait summary", e))?;
         let mut files = vec![
-            ("gait.csv".to_string(), csv(&self.result).into_bytes()),
+            (
+                "gait.csv".to_string(),
+                csv(&self.result, self.robot.friction_coefficient).into_bytes(),
+            ),
             ("summary.json".to_string(), json.into_bytes()),
         ];
         files.extend(
@@ -194,6 +207,29 @@ fn summary(result: &GaitResult, robot: &BipedRobot, label: &str) -> GaitSummary 
         .map(|x| (x.zmp.0 - x.zmp_plan.0).hypot(x.zmp.1 - x.zmp_plan.1))
         .fold(0.0, f64::max);
     let margin = s.iter().map(|x| x.zmp_margin).fold(f64::INFINITY, f64::min);
+    let mu = robot.friction_coefficient;
+    let mut contact = ContactSummary::new(mu);
+    let mut aware = ContactSummary::new(mu);
+    for x in s {
+        contact.add(x.t, &x.foot_contact, x.ground.force.z);
+        let frames = [&x.left_foot, &x.right_foot];
+        match distribute_feasible(
+            &result.plan,
+            frames,
+            &x.ground,
+            (&x.left_wrench, &x.right_wrench),
+            mu,
+        ) {
+            Some((l, r)) => {
+                let feet = [
+                    FootContact::of(&result.plan, frames[0], &l),
+                    FootContact::of(&result.plan, frames[1], &r),
+                ];
+                aware.add(x.t, &feet, x.ground.force.z);
+            }
+            None => aware.add_infeasible(x.t, Violation::NoFeasibleShare),
+        }
+    }
     let names = BipedRobot::joint_names();
     let mut max_tau = BTreeMap::new();
     let mut range_q = BTreeMap::new();
@@ -224,6 +260,8 @@ fn summary(result: &GaitResult, robot: &BipedRobot, label: &str) -> GaitSummary 
         zmp_inset_m: result.plan.zmp_design.inset,
         max_abs_torque_Nm: max_tau,
         joint_range_rad: range_q,
+        contact,
+        contact_friction_aware: aware,
     }
 }
 
@@ -238,8 +276,11 @@ fn support_name(s: Option<Side>, phase: Phase) -> &'static str {
 
 /// `gait.csv`: one row per sample; the hip pose is that of the URDF root link (R = Rz(yaw)·Ry(pitch)·Rx(roll));
 /// foot forces and moments (about each foot base origin) and the hip's velocity and acceleration (origin,
-/// world frame) close the row, so that a floating-base inverse dynamics can be rerun from the file alone.
-fn csv(result: &GaitResult) -> String {
+/// world frame), so that a floating-base inverse dynamics can be rerun from the file alone; then each foot's
+/// contact figures (normal force, friction needed, centre of pressure and its margin inside the foot's contact
+/// area; empty while the foot is unloaded) and `contact`: `ok` or the condition the sample breaks under the
+/// robot's friction coefficient `mu`.
+fn csv(result: &GaitResult, mu: f64) -> String {
     let names = BipedRobot::joint_names();
     let mut header: Vec<String> = [
         "time [s]",
@@ -296,6 +337,18 @@ fn csv(result: &GaitResult) -> String {
             header.push(format!("{name}{c} [{unit}]"));
         }
     }
+    for foot in ["left", "right"] {
+        for c in [
+            "normal_force [N]",
+            "friction_needed [-]",
+            "cop_x [m]",
+            "cop_y [m]",
+            "cop_margin [m]",
+        ] {
+            header.push(format!("{foot}_{c}"));
+        }
+    }
+    header.push("contact".into());
     let mut t = Table::new(header);
     for s in &result.samples {
         let p = s.hip.pose.translation.vector;
@@ -327,9 +380,33 @@ fn csv(result: &GaitResult) -> String {
         for v in [&s.hip.v, &s.hip.w, &s.hip.a, &s.hip.dw] {
             row.extend(v.iter().map(|x| Cell::Num(*x)));
         }
+        for c in &s.foot_contact {
+            row.extend(contact_cells(c));
+        }
+        row.push(Cell::Text(
+            match violation(&s.foot_contact, s.ground.force.z, mu) {
+                None => "ok".to_string(),
+                Some(v) => format!("{v:?}"),
+            },
+        ));
         t.push(row);
     }
     t.to_csv()
+}
+
+/// The CSV cells of one foot's contact: numbers while loaded, empty while not.
+fn contact_cells(c: &FootContact) -> [Cell; 5] {
+    if !c.loaded {
+        return std::array::from_fn(|_| Cell::Text(String::new()));
+    }
+    [
+        c.normal,
+        c.friction_required,
+        c.cop.0,
+        c.cop.1,
+        c.cop_margin,
+    ]
+    .map(Cell::Num)
 }
 
 /// SVG plots: stick figure (side and top views), ZMP over the footprints, trunk and leg torques.

@@ -266,6 +266,7 @@ fn gait(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
             com.map_or("?".into(), |c| c.to_string()),
             crate::gait::TRUNK_LIMIT
         ),
+        contact_note(runs.iter().map(|(s, _)| s)),
         format!(
             "- Independent checks run by the test command: the ZMP of the whole {bodies}-body motion recomputed by a \
              floating-base spatial-algebra tree, torques equal to the tree's inverse dynamics and to Pinocchio's \
@@ -273,6 +274,7 @@ fn gait(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
         ),
         String::new(),
     ]);
+    md.extend(contact_table(runs.iter().map(|(s, _)| s)));
     for n in 1..=3 {
         md.push(format!(
             "Experiment {n}: ![stick figure](gait/experiment{n}/stick_figure.svg) ![ZMP](gait/experiment{n}/zmp.svg)"
@@ -287,6 +289,64 @@ fn gait(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
     );
     md.push(String::new());
     Ok(())
+}
+
+/// The contact figures of the gait runs: can the ground produce the foot loads of (4.2)?
+fn contact_table<'a>(runs: impl Iterator<Item = &'a GaitSummary>) -> Vec<String> {
+    let mut md = vec![
+        "Contact (src/gait/contact.rs): each foot's load of (4.2) against rigid ground with the robot's friction \
+         coefficient; a walk is feasible when every loaded foot pushes (f_n > 0), needs no more friction than the \
+         ground gives and has its centre of pressure inside the part of its sole that touches the ground (the \
+         toe or heel line while the foot rotates). The friction-aware share distributes the same ground reaction \
+         as forces at the touching sole corners inside friction pyramids (minimal norm; (4.2) itself where that \
+         is feasible); where even it fails, no distribution can stand the walk: the motion itself asks too much."
+            .to_string(),
+        String::new(),
+        "| walk | min foot normal force (N) | min total normal force (N) | max friction needed (ground μ) | min CoP margin (mm) | contact of (4.2) | friction-aware share: max friction needed, contact |".into(),
+        "|---|---|---|---|---|---|---|".into(),
+    ];
+    let verdict = |c: &crate::gait::contact::ContactSummary| match (
+        c.first_violation,
+        c.first_violation_kind,
+    ) {
+        (Some(t), Some(v)) => format!("**infeasible** from t = {t:.3} s: {}", v.describe()),
+        _ => "feasible".to_string(),
+    };
+    for s in runs {
+        let (c, f) = (&s.contact, &s.contact_friction_aware);
+        md.push(format!(
+            "| {} | {:.1} | {:.1} | {:.2} ({}) | {:.1} | {} | {:.2}, {} |",
+            s.case,
+            c.normal_force_min,
+            c.total_normal_force_min,
+            c.friction_required_max,
+            c.friction_coefficient,
+            1e3 * c.cop_margin_min,
+            verdict(c),
+            f.friction_required_max,
+            verdict(f)
+        ));
+    }
+    md.push(String::new());
+    md
+}
+
+/// One bullet on the contact verdicts of the gait runs.
+fn contact_note<'a>(runs: impl Iterator<Item = &'a GaitSummary>) -> String {
+    let bad: Vec<String> = runs
+        .filter(|s| !s.contact.feasible)
+        .map(|s| s.case.clone())
+        .collect();
+    if bad.is_empty() {
+        "- Every walk's foot loads can be produced by the ground (table below).".into()
+    } else {
+        format!(
+            "- Not every walk of the paper can be stood on: {} ask(s) the ground for loads it cannot produce \
+             (table below). The paper's distribution (4.2) shares the ground reaction by distances alone and checks \
+             neither friction nor where each foot's centre of pressure falls.",
+            bad.join(", ")
+        )
+    }
 }
 
 fn load_torque(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
@@ -324,14 +384,39 @@ fn load_torque(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
     }
     md.extend([
         String::new(),
-        "- Our static and dynamic loads (the full rigid-body model through the slider-crank's ∂d/∂q and \
-         (4.4)–(4.5)) stay below the rating everywhere: the thesis's conclusion holds."
-            .into(),
+        format!(
+            "- Our static and dynamic loads (the full rigid-body model through the slider-crank's ∂d/∂q and \
+             (4.4)–(4.5)) stay below the rating, largest ratio {:.3}: the thesis's conclusion holds **for the \
+             geometry chosen here**. The thesis gives neither the slider-crank dimensions nor the joint ranges; \
+             `data/kubir2.toml` chose the crank radii so that the static motor torque with the payload stays below \
+             the rating, and cut the elbow's extension to −15° because at −30° the static load reached 1.15× the \
+             rating. The result therefore confirms that a geometry exists for which the conclusion holds, not that \
+             the thesis's arm meets it.",
+            max_of(
+                ["max_ratio_static_range", "max_ratio_static_lift", "max_ratio_dynamic_lift"]
+                    .iter()
+                    .map(|c| nums(&lt, c))
+                    .collect::<Result<Vec<_>, _>>()?
+                    .into_iter()
+                    .flatten()
+            )
+        ),
         format!(
             "- The thesis's own lumped moment (4.1)–(4.3) puts every link's mass at the gripper centre and so \
-             overstates the self-weight moment; with it the largest ratio is {:.3} over the joint range. The ranges \
-             and the slider-crank geometry are not given by the thesis and are chosen in `data/kubir2.toml`.",
-            max_of(nums(&lt, "max_ratio_lumped_range")?)
+             overstates the self-weight moment; with it the largest ratio is {:.3} over the joint range and {:.3} \
+             along the lift (shoulder / elbow / wrist: {}){}.",
+            max_of(nums(&lt, "max_ratio_lumped_range")?),
+            max_of(nums(&lt, "max_ratio_lumped_lift")?),
+            nums(&lt, "max_ratio_lumped_lift")?
+                .iter()
+                .map(|x| format!("{x:.3}"))
+                .collect::<Vec<_>>()
+                .join(" / "),
+            if max_of(nums(&lt, "max_ratio_lumped_lift")?) > 1.0 {
+                ": by the thesis's own form a motor would be over its rating along the lift"
+            } else {
+                ""
+            }
         ),
         String::new(),
         "![shoulder](arm/load_torque/fig4_4_shoulder.svg) ![elbow](arm/load_torque/fig4_5_elbow.svg) \
@@ -657,6 +742,25 @@ fn system(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
             s.wall_time_s.no_payload
         ));
     }
+    md.push(String::new());
+    for (d, s) in dirs.iter().zip(&runs) {
+        let name = d
+            .file_name()
+            .map(|n| n.to_string_lossy())
+            .unwrap_or_default();
+        if s.flags.is_empty() {
+            md.push(format!(
+                "- {name}: the system stands ({}).",
+                s.contact.message()
+            ));
+        } else {
+            md.push(format!(
+                "- {name}: **does not stand** with {} kg: {}.",
+                s.payload_kg,
+                s.flags.join("; ")
+            ));
+        }
+    }
     for d in &dirs {
         let r = d.strip_prefix(out).unwrap_or(d).display().to_string();
         let name = d
@@ -678,8 +782,8 @@ fn system(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
     md.extend([
         String::new(),
         format!(
-            "The trunk plan balances both arms and the payload as a static load at their centre of mass in the arms' \
-             start posture (`payload_expected`, `payload_offset`). Standing after the walk the smallest ZMP margin \
+            "The trunk plan carries both arms and the payload as rigid point masses at their centre of mass in the \
+             arms' start posture (`payload_expected`, `payload_offset`), moving with the trunk. Standing after the walk the smallest ZMP margin \
              of all runs is {:.1} mm; during the walk it is {:.1} mm with the payload and {:.1} mm without (< 0: the \
              ZMP leaves the support polygon): the arms' dynamic reaction (servo-compliant joints, the payload at the \
              gripper) is not in the plan. The overall minimum includes the first step, in which the arms, released \

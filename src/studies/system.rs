@@ -13,6 +13,7 @@ use super::StudyError;
 use crate::cosim::package;
 use crate::cosim::ssp::{self, Scenario, SystemSpec};
 use crate::cosim::{biped_gait, kubir_arm, FmiVersion};
+use crate::gait::contact::{ContactSummary, FootContact};
 use crate::io::csv::{self, Cell, NumTable, Table};
 use crate::io::plot::{Plot, Series};
 use crate::io::IoError;
@@ -185,6 +186,13 @@ pub struct SystemSummary {
     pub arm_torque_ratio_max: BTreeMap<String, Vec<f64>>,
     /// Wall time of the two master runs (s).
     pub wall_time_s: WithWithout,
+    /// Whether the ground can produce the foot loads of the run with the payload, recomputed from BipedGait's
+    /// contact outputs ([`crate::gait::contact`]).
+    pub contact: ContactSummary,
+    /// Every result of the run with the payload that no real robot could produce, in words with the figure and
+    /// the time: the ZMP outside the support polygon, an infeasible contact, an arm motor over its rating. Empty
+    /// when the system stands.
+    pub flags: Vec<String>,
 }
 
 impl SystemSummary {
@@ -376,6 +384,34 @@ fn summary(
             .collect::<Result<Vec<f64>, _>>()?;
         ratio_max.insert(arm.to_string(), v);
     }
+    let mu = spec
+        .value(ssp::GAIT, biped_gait::vars().friction.name())
+        .unwrap_or(crate::gait::contact::DEFAULT_FRICTION);
+    let contact = contact_of(ow, &t, mu)?;
+    let mut flags = Vec::new();
+    if let Some(k) = (0..t.len()).min_by(|a, b| mw[*a].total_cmp(&mw[*b])) {
+        if mw[k] < 0.0 {
+            flags.push(format!(
+                "the actual ZMP leaves the support polygon: by up to {:.1} mm, at t = {:.3} s (first at t = {:.3} s)",
+                -1e3 * mw[k],
+                t[k],
+                t[mw.iter().position(|m| *m < 0.0).unwrap_or(k)]
+            ));
+        }
+    }
+    if !contact.feasible {
+        flags.push(contact.message());
+    }
+    for (arm, ratios) in &ratio_max {
+        for (i, r) in ratios.iter().enumerate() {
+            if *r > 1.0 {
+                flags.push(format!(
+                    "the {arm} arm's joint {} motor runs at up to {r:.3} times its rated torque",
+                    i + 1
+                ));
+            }
+        }
+    }
     Ok(SystemSummary {
         master: req.master.clone(),
         fmi: req.fmi().to_string(),
@@ -395,7 +431,52 @@ fn summary(
             payload: wall[0],
             no_payload: wall[1],
         },
+        contact,
+        flags,
     })
+}
+
+/// Column of contact output `k` (normal force, friction needed, CoP x, CoP y, CoP margin) of foot `s`.
+fn contact_col(s: usize, k: usize) -> String {
+    format!("{}.{}", ssp::GAIT, biped_gait::vars().contact[s].name(k))
+}
+
+/// The contact figures of a master's result table, from BipedGait's contact outputs (a foot whose normal
+/// force output is exactly 0 carries no load).
+fn contact_of(table: &NumTable, t: &[f64], mu: f64) -> Result<ContactSummary, StudyError> {
+    let cols: Vec<Vec<Vec<f64>>> = (0..2)
+        .map(|s| (0..5).map(|k| table.values(&contact_col(s, k))).collect())
+        .collect::<Result<_, _>>()?;
+    let mut summary = ContactSummary::new(mu);
+    for (i, ti) in t.iter().enumerate() {
+        let feet: [FootContact; 2] = std::array::from_fn(|s| {
+            let c = |k: usize| cols[s][k][i];
+            let normal = c(0);
+            if normal == 0.0 {
+                FootContact::UNLOADED
+            } else if normal < 0.0 {
+                FootContact {
+                    loaded: true,
+                    normal,
+                    tangential: f64::NAN,
+                    friction_required: f64::INFINITY,
+                    cop: (f64::NAN, f64::NAN),
+                    cop_margin: f64::NEG_INFINITY,
+                }
+            } else {
+                FootContact {
+                    loaded: true,
+                    normal,
+                    tangential: c(1) * normal,
+                    friction_required: c(1),
+                    cop: (c(2), c(3)),
+                    cop_margin: c(4),
+                }
+            }
+        });
+        summary.add(*ti, &feet, feet[0].normal + feet[1].normal);
+    }
+    Ok(summary)
 }
 
 fn series(t: &[f64], y: &[f64], scale: f64) -> Vec<(f64, f64)> {
