@@ -1,7 +1,9 @@
 //! Contact feasibility of the foot loads of Kim & Kim's distribution (4.2), the friction-aware share of the
 //! same ground reaction, and KubirArm (Lim 2007) starting at rest under its payload.
 use biped_cosim::cosim::{kubir_arm, reference, ModelKind};
-use biped_cosim::gait::contact::{distribute_feasible, violation, FootContact, Violation};
+use biped_cosim::gait::contact::{
+    distribute_feasible, violation, FootContact, Violation, LOAD_TOLERANCE,
+};
 use biped_cosim::gait::plan::FrameState;
 use biped_cosim::gait::{distribute, experiment, zmp_of, BipedRobot, GaitPlan, ZmpDesign};
 use biped_cosim::io::csv;
@@ -42,7 +44,8 @@ fn contact_figures_of_the_summary_follow_from_the_csv_wrenches() {
                     .map(|k| num(&format!("{foot}_{k}")).unwrap())
                     .collect();
                 total += w[2];
-                let loaded = w.iter().any(|x| *x != 0.0);
+                let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let loaded = norm(&w[..3]) > LOAD_TOLERANCE || norm(&w[3..]) > LOAD_TOLERANCE;
                 assert_eq!(
                     loaded,
                     num(&format!("{foot}_normal_force")).is_some(),

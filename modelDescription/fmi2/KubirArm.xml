@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{89745a10-3754-cd56-c001-d819ef32027d}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{9e196a1d-c5bd-afdc-727a-b01b42cfec0b}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KubirArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -255,7 +255,7 @@
     <ScalarVariable name="shoulder.moment.z" valueReference="67" description="Moment the arm exerts on the trunk about the shoulder, z in the arm base frame (for BipedGait)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="start_at_rest" valueReference="68" description="Start at rest in static equilibrium: the joint angles at which the servo loops hold the set-points q_set against gravity, the payload and the base acceleration of the start time (q0 is Newton's first guess), so a system starts without a transient. false: start at q0 with zero servo error (the arm then sags into its load)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_at_rest" valueReference="68" description="Start at rest in static equilibrium: the joint angles at which the servo loops hold the set-points q_set against gravity, the payload and the base acceleration (q0 is Newton's first guess), found when initialisation ends and again at the start of the first doStep with the inputs the master has connected by then, so a system starts without a transient. false: start at q0 with zero servo error (the arm then sags into its load)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BipedGait" instantiationToken="{be4b1d18-57e0-faf8-9c82-de882537567a}" description="Biped gait of seed 000 (Kim &amp; Kim) from ten walking parameters: trunk motion that keeps the ZMP on plan, leg and trunk joint motion and torques under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BipedGait" instantiationToken="{def9620a-c179-3c68-0b59-56aaff35ce1c}" description="Biped gait of seed 000 (Kim &amp; Kim) from ten walking parameters: trunk motion that keeps the ZMP on plan, leg and trunk joint motion and torques under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BipedGait" canHandleVariableCommunicationStepSize="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -25,6 +25,9 @@
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -67,125 +70,125 @@
     <Float64 name="payload_offset.x" valueReference="18" description="Centre of the expected mass of each side relative to its shoulder, x in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose" causality="parameter" variability="fixed" initial="exact" unit="m" min="-5" max="5" start="0"/>
     <Float64 name="payload_offset.y" valueReference="19" description="Centre of the expected mass of each side relative to its shoulder, y in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose" causality="parameter" variability="fixed" initial="exact" unit="m" min="-5" max="5" start="0"/>
     <Float64 name="payload_offset.z" valueReference="20" description="Centre of the expected mass of each side relative to its shoulder, z in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose" causality="parameter" variability="fixed" initial="exact" unit="m" min="-5" max="5" start="0"/>
-    <Float64 name="friction_coefficient" valueReference="21" description="Coulomb friction coefficient of sole and ground, against which every foot load is judged (contact_L/R outputs, contact_feasible, logStatusWarning); rubber on a dry floor is 0.6-0.8" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.001" max="10" start="0.6"/>
-    <Float64 name="wrench_L.force.x" valueReference="22" description="Force the left arm exerts on the trunk at its shoulder, x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="wrench_L.force.y" valueReference="23" description="Force the left arm exerts on the trunk at its shoulder, y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="wrench_L.force.z" valueReference="24" description="Force the left arm exerts on the trunk at its shoulder, z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="wrench_L.moment.x" valueReference="25" description="Moment the left arm exerts on the trunk at its shoulder (about the shoulder point), x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="wrench_L.moment.y" valueReference="26" description="Moment the left arm exerts on the trunk at its shoulder (about the shoulder point), y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="wrench_L.moment.z" valueReference="27" description="Moment the left arm exerts on the trunk at its shoulder (about the shoulder point), z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="wrench_R.force.x" valueReference="28" description="Force the right arm exerts on the trunk at its shoulder, x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="wrench_R.force.y" valueReference="29" description="Force the right arm exerts on the trunk at its shoulder, y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="wrench_R.force.z" valueReference="30" description="Force the right arm exerts on the trunk at its shoulder, z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="wrench_R.moment.x" valueReference="31" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="wrench_R.moment.y" valueReference="32" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="wrench_R.moment.z" valueReference="33" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="q_L1" valueReference="34" description="Angle of joint L1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L2" valueReference="35" description="Angle of joint L2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L3" valueReference="36" description="Angle of joint L3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L4" valueReference="37" description="Angle of joint L4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L5" valueReference="38" description="Angle of joint L5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L6" valueReference="39" description="Angle of joint L6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R1" valueReference="40" description="Angle of joint R1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R2" valueReference="41" description="Angle of joint R2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R3" valueReference="42" description="Angle of joint R3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R4" valueReference="43" description="Angle of joint R4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R5" valueReference="44" description="Angle of joint R5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R6" valueReference="45" description="Angle of joint R6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_T1" valueReference="46" description="Angle of joint T1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_T2" valueReference="47" description="Angle of joint T2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="qd_L1" valueReference="48" description="Rate of joint L1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L2" valueReference="49" description="Rate of joint L2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L3" valueReference="50" description="Rate of joint L3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L4" valueReference="51" description="Rate of joint L4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L5" valueReference="52" description="Rate of joint L5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L6" valueReference="53" description="Rate of joint L6" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R1" valueReference="54" description="Rate of joint R1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R2" valueReference="55" description="Rate of joint R2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R3" valueReference="56" description="Rate of joint R3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R4" valueReference="57" description="Rate of joint R4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R5" valueReference="58" description="Rate of joint R5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R6" valueReference="59" description="Rate of joint R6" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_T1" valueReference="60" description="Rate of joint T1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_T2" valueReference="61" description="Rate of joint T2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="tau_L1" valueReference="62" description="Torque of joint L1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L2" valueReference="63" description="Torque of joint L2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L3" valueReference="64" description="Torque of joint L3 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L4" valueReference="65" description="Torque of joint L4 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L5" valueReference="66" description="Torque of joint L5 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L6" valueReference="67" description="Torque of joint L6 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R1" valueReference="68" description="Torque of joint R1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R2" valueReference="69" description="Torque of joint R2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R3" valueReference="70" description="Torque of joint R3 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R4" valueReference="71" description="Torque of joint R4 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R5" valueReference="72" description="Torque of joint R5 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R6" valueReference="73" description="Torque of joint R6 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_T1" valueReference="74" description="Torque of joint T1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_T2" valueReference="75" description="Torque of joint T2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="zmp.planned.x" valueReference="76" description="Planned ZMP, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="zmp.planned.y" valueReference="77" description="Planned ZMP, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="zmp.actual.x" valueReference="78" description="Actual ZMP with the shoulder wrenches, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="zmp.actual.y" valueReference="79" description="Actual ZMP with the shoulder wrenches, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="zmp.margin" valueReference="80" description="ZMP stability margin: signed distance of the actual ZMP to the support polygon edge (&gt; 0 inside)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Int32 name="support_phase" valueReference="81" description="Supporting foot: 1 left, 2 right, 0 both (standing)" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="step_phase" valueReference="82" description="Phase of the swinging foot: 1 depart, 2 swing, 3 place, 0 standing" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="foot_L.x" valueReference="83" description="Pose of the left foot base frame: x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="foot_L.y" valueReference="84" description="Pose of the left foot base frame: y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="foot_L.z" valueReference="85" description="Pose of the left foot base frame: z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="foot_L.yaw" valueReference="86" description="Pose of the left foot base frame: yaw in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="foot_L.pitch" valueReference="87" description="Pose of the left foot base frame: pitch in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="foot_R.x" valueReference="88" description="Pose of the right foot base frame: x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="foot_R.y" valueReference="89" description="Pose of the right foot base frame: y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="foot_R.z" valueReference="90" description="Pose of the right foot base frame: z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="foot_R.yaw" valueReference="91" description="Pose of the right foot base frame: yaw in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="foot_R.pitch" valueReference="92" description="Pose of the right foot base frame: pitch in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="hip.x" valueReference="93" description="Pose of the trunk base frame TB (hip): x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="hip.y" valueReference="94" description="Pose of the trunk base frame TB (hip): y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="hip.z" valueReference="95" description="Pose of the trunk base frame TB (hip): z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="hip.yaw" valueReference="96" description="Pose of the trunk base frame TB (hip): yaw in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="grf_L.x" valueReference="97" description="Ground reaction on the left foot, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="grf_L.y" valueReference="98" description="Ground reaction on the left foot, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="grf_L.z" valueReference="99" description="Ground reaction on the left foot, z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="grf_R.x" valueReference="100" description="Ground reaction on the right foot, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="grf_R.y" valueReference="101" description="Ground reaction on the right foot, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="grf_R.z" valueReference="102" description="Ground reaction on the right foot, z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="contact_L.normal_force" valueReference="103" description="Normal force (along the ground normal; &gt; 0 when the ground pushes) of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="contact_L.friction_needed" valueReference="104" description="Friction coefficient the load needs, |f_t| / f_n of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="contact_L.cop.x" valueReference="105" description="Centre of pressure, x in the inertial frame, of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="contact_L.cop.y" valueReference="106" description="Centre of pressure, y in the inertial frame, of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="contact_L.cop_margin" valueReference="107" description="Signed distance of the centre of pressure inside the contact area (&gt; 0 inside; at best 0 on a toe or heel line) of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="contact_R.normal_force" valueReference="108" description="Normal force (along the ground normal; &gt; 0 when the ground pushes) of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="contact_R.friction_needed" valueReference="109" description="Friction coefficient the load needs, |f_t| / f_n of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="contact_R.cop.x" valueReference="110" description="Centre of pressure, x in the inertial frame, of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="contact_R.cop.y" valueReference="111" description="Centre of pressure, y in the inertial frame, of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="contact_R.cop_margin" valueReference="112" description="Signed distance of the centre of pressure inside the contact area (&gt; 0 inside; at best 0 on a toe or heel line) of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Boolean name="contact_feasible" valueReference="113" description="The ground can produce both foot loads at this instant: total and each loaded foot's normal force &gt; 0, friction needed &lt;= friction_coefficient, each centre of pressure inside its foot's contact area (whole sole, or toe/heel line while the foot rotates). The first instant of a run where it is false is logged (logStatusWarning)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="shoulder_L.acc.x" valueReference="114" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the left shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="shoulder_L.acc.y" valueReference="115" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the left shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="shoulder_L.acc.z" valueReference="116" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the left shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="shoulder_L.omega.x" valueReference="117" description="Angular velocity of the left shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shoulder_L.omega.y" valueReference="118" description="Angular velocity of the left shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shoulder_L.omega.z" valueReference="119" description="Angular velocity of the left shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shoulder_L.alpha.x" valueReference="120" description="Angular acceleration of the left shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="shoulder_L.alpha.y" valueReference="121" description="Angular acceleration of the left shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="shoulder_L.alpha.z" valueReference="122" description="Angular acceleration of the left shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="shoulder_R.acc.x" valueReference="123" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the right shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="shoulder_R.acc.y" valueReference="124" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the right shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="shoulder_R.acc.z" valueReference="125" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the right shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="shoulder_R.omega.x" valueReference="126" description="Angular velocity of the right shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shoulder_R.omega.y" valueReference="127" description="Angular velocity of the right shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shoulder_R.omega.z" valueReference="128" description="Angular velocity of the right shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shoulder_R.alpha.x" valueReference="129" description="Angular acceleration of the right shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="shoulder_R.alpha.y" valueReference="130" description="Angular acceleration of the right shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="shoulder_R.alpha.z" valueReference="131" description="Angular acceleration of the right shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="payload_inertia.xx" valueReference="21" description="Inertia tensor of each side's expected load about its centre (payload_offset), component xx in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-100" max="100" start="0"/>
+    <Float64 name="payload_inertia.yy" valueReference="22" description="Inertia tensor of each side's expected load about its centre (payload_offset), component yy in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-100" max="100" start="0"/>
+    <Float64 name="payload_inertia.zz" valueReference="23" description="Inertia tensor of each side's expected load about its centre (payload_offset), component zz in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-100" max="100" start="0"/>
+    <Float64 name="payload_inertia.xy" valueReference="24" description="Inertia tensor of each side's expected load about its centre (payload_offset), component xy in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-100" max="100" start="0"/>
+    <Float64 name="payload_inertia.xz" valueReference="25" description="Inertia tensor of each side's expected load about its centre (payload_offset), component xz in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-100" max="100" start="0"/>
+    <Float64 name="payload_inertia.yz" valueReference="26" description="Inertia tensor of each side's expected load about its centre (payload_offset), component yz in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-100" max="100" start="0"/>
+    <Float64 name="friction_coefficient" valueReference="27" description="Coulomb friction coefficient of sole and ground, against which every foot load is judged (contact_L/R outputs, contact_feasible, logStatusWarning); rubber on a dry floor is 0.6-0.8" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.001" max="10" start="0.6"/>
+    <Float64 name="wrench_L.force.x" valueReference="28" description="Force the left arm exerts on the trunk at its shoulder, x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="wrench_L.force.y" valueReference="29" description="Force the left arm exerts on the trunk at its shoulder, y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="wrench_L.force.z" valueReference="30" description="Force the left arm exerts on the trunk at its shoulder, z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="wrench_L.moment.x" valueReference="31" description="Moment the left arm exerts on the trunk at its shoulder (about the shoulder point), x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="wrench_L.moment.y" valueReference="32" description="Moment the left arm exerts on the trunk at its shoulder (about the shoulder point), y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="wrench_L.moment.z" valueReference="33" description="Moment the left arm exerts on the trunk at its shoulder (about the shoulder point), z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="wrench_R.force.x" valueReference="34" description="Force the right arm exerts on the trunk at its shoulder, x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="wrench_R.force.y" valueReference="35" description="Force the right arm exerts on the trunk at its shoulder, y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="wrench_R.force.z" valueReference="36" description="Force the right arm exerts on the trunk at its shoulder, z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="wrench_R.moment.x" valueReference="37" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="wrench_R.moment.y" valueReference="38" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="wrench_R.moment.z" valueReference="39" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="q_L1" valueReference="40" description="Angle of joint L1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_L2" valueReference="41" description="Angle of joint L2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_L3" valueReference="42" description="Angle of joint L3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_L4" valueReference="43" description="Angle of joint L4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_L5" valueReference="44" description="Angle of joint L5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_L6" valueReference="45" description="Angle of joint L6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_R1" valueReference="46" description="Angle of joint R1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_R2" valueReference="47" description="Angle of joint R2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_R3" valueReference="48" description="Angle of joint R3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_R4" valueReference="49" description="Angle of joint R4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_R5" valueReference="50" description="Angle of joint R5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_R6" valueReference="51" description="Angle of joint R6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_T1" valueReference="52" description="Angle of joint T1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="q_T2" valueReference="53" description="Angle of joint T2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="qd_L1" valueReference="54" description="Rate of joint L1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_L2" valueReference="55" description="Rate of joint L2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_L3" valueReference="56" description="Rate of joint L3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_L4" valueReference="57" description="Rate of joint L4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_L5" valueReference="58" description="Rate of joint L5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_L6" valueReference="59" description="Rate of joint L6" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_R1" valueReference="60" description="Rate of joint R1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_R2" valueReference="61" description="Rate of joint R2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_R3" valueReference="62" description="Rate of joint R3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_R4" valueReference="63" description="Rate of joint R4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_R5" valueReference="64" description="Rate of joint R5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_R6" valueReference="65" description="Rate of joint R6" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_T1" valueReference="66" description="Rate of joint T1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="qd_T2" valueReference="67" description="Rate of joint T2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="tau_L1" valueReference="68" description="Torque of joint L1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_L2" valueReference="69" description="Torque of joint L2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_L3" valueReference="70" description="Torque of joint L3 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_L4" valueReference="71" description="Torque of joint L4 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_L5" valueReference="72" description="Torque of joint L5 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_L6" valueReference="73" description="Torque of joint L6 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_R1" valueReference="74" description="Torque of joint R1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_R2" valueReference="75" description="Torque of joint R2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_R3" valueReference="76" description="Torque of joint R3 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_R4" valueReference="77" description="Torque of joint R4 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_R5" valueReference="78" description="Torque of joint R5 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_R6" valueReference="79" description="Torque of joint R6 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_T1" valueReference="80" description="Torque of joint T1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tau_T2" valueReference="81" description="Torque of joint T2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="zmp.planned.x" valueReference="82" description="Planned ZMP, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="zmp.planned.y" valueReference="83" description="Planned ZMP, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="zmp.actual.x" valueReference="84" description="Actual ZMP with the shoulder wrenches, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="zmp.actual.y" valueReference="85" description="Actual ZMP with the shoulder wrenches, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="zmp.margin" valueReference="86" description="ZMP stability margin: signed distance of the actual ZMP to the support polygon edge (&gt; 0 inside)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Int32 name="support_phase" valueReference="87" description="Supporting foot: 1 left, 2 right, 0 both (standing)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="step_phase" valueReference="88" description="Phase of the swinging foot: 1 depart, 2 swing, 3 place, 0 standing" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="foot_L.x" valueReference="89" description="Pose of the left foot base frame: x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="foot_L.y" valueReference="90" description="Pose of the left foot base frame: y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="foot_L.z" valueReference="91" description="Pose of the left foot base frame: z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="foot_L.yaw" valueReference="92" description="Pose of the left foot base frame: yaw in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="foot_L.pitch" valueReference="93" description="Pose of the left foot base frame: pitch in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="foot_R.x" valueReference="94" description="Pose of the right foot base frame: x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="foot_R.y" valueReference="95" description="Pose of the right foot base frame: y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="foot_R.z" valueReference="96" description="Pose of the right foot base frame: z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="foot_R.yaw" valueReference="97" description="Pose of the right foot base frame: yaw in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="foot_R.pitch" valueReference="98" description="Pose of the right foot base frame: pitch in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="hip.x" valueReference="99" description="Pose of the trunk base frame TB (hip): x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="hip.y" valueReference="100" description="Pose of the trunk base frame TB (hip): y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="hip.z" valueReference="101" description="Pose of the trunk base frame TB (hip): z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="hip.yaw" valueReference="102" description="Pose of the trunk base frame TB (hip): yaw in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="grf_L.x" valueReference="103" description="Ground reaction on the left foot, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="grf_L.y" valueReference="104" description="Ground reaction on the left foot, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="grf_L.z" valueReference="105" description="Ground reaction on the left foot, z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="grf_R.x" valueReference="106" description="Ground reaction on the right foot, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="grf_R.y" valueReference="107" description="Ground reaction on the right foot, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="grf_R.z" valueReference="108" description="Ground reaction on the right foot, z in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_L.normal_force" valueReference="109" description="Normal force (along the ground normal; &gt; 0 when the ground pushes) of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_L.friction_needed" valueReference="110" description="Friction coefficient the load needs, |f_t| / f_n of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="contact_L.cop.x" valueReference="111" description="Centre of pressure, x in the inertial frame, of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="contact_L.cop.y" valueReference="112" description="Centre of pressure, y in the inertial frame, of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="contact_L.cop_margin" valueReference="113" description="Signed distance of the centre of pressure inside the contact area (&gt; 0 inside; at best 0 on a toe or heel line) of the left foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="contact_R.normal_force" valueReference="114" description="Normal force (along the ground normal; &gt; 0 when the ground pushes) of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_R.friction_needed" valueReference="115" description="Friction coefficient the load needs, |f_t| / f_n of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="contact_R.cop.x" valueReference="116" description="Centre of pressure, x in the inertial frame, of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="contact_R.cop.y" valueReference="117" description="Centre of pressure, y in the inertial frame, of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="contact_R.cop_margin" valueReference="118" description="Signed distance of the centre of pressure inside the contact area (&gt; 0 inside; at best 0 on a toe or heel line) of the right foot (0 while it carries no load)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="contact_feasible" valueReference="119" description="The ground can produce both foot loads at this instant: total and each loaded foot's normal force &gt; 0, friction needed &lt;= friction_coefficient, each centre of pressure inside its foot's contact area (whole sole, or toe/heel line while the foot rotates). The first instant of a run where it is false is logged (logStatusWarning)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="shoulder_L.acc.x" valueReference="120" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the left shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="shoulder_L.acc.y" valueReference="121" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the left shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="shoulder_L.acc.z" valueReference="122" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the left shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="shoulder_L.omega.x" valueReference="123" description="Angular velocity of the left shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="shoulder_L.omega.y" valueReference="124" description="Angular velocity of the left shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="shoulder_L.omega.z" valueReference="125" description="Angular velocity of the left shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="shoulder_L.alpha.x" valueReference="126" description="Angular acceleration of the left shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="shoulder_L.alpha.y" valueReference="127" description="Angular acceleration of the left shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="shoulder_L.alpha.z" valueReference="128" description="Angular acceleration of the left shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="shoulder_R.acc.x" valueReference="129" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the right shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="shoulder_R.acc.y" valueReference="130" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the right shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="shoulder_R.acc.z" valueReference="131" description="Linear acceleration with the tilt of gravity folded in, R^T(a - g) + (0, 0, -|g|), of the right shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="shoulder_R.omega.x" valueReference="132" description="Angular velocity of the right shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="shoulder_R.omega.y" valueReference="133" description="Angular velocity of the right shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="shoulder_R.omega.z" valueReference="134" description="Angular velocity of the right shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="shoulder_R.alpha.x" valueReference="135" description="Angular acceleration of the right shoulder, x in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="shoulder_R.alpha.y" valueReference="136" description="Angular acceleration of the right shoulder, y in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="shoulder_R.alpha.z" valueReference="137" description="Angular acceleration of the right shoulder, z in the shoulder frame (for KubirArm's base inputs)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="34" dependencies="" dependenciesKind=""/>
-    <Output valueReference="35" dependencies="" dependenciesKind=""/>
-    <Output valueReference="36" dependencies="" dependenciesKind=""/>
-    <Output valueReference="37" dependencies="" dependenciesKind=""/>
-    <Output valueReference="38" dependencies="" dependenciesKind=""/>
-    <Output valueReference="39" dependencies="" dependenciesKind=""/>
     <Output valueReference="40" dependencies="" dependenciesKind=""/>
     <Output valueReference="41" dependencies="" dependenciesKind=""/>
     <Output valueReference="42" dependencies="" dependenciesKind=""/>
@@ -208,31 +211,31 @@
     <Output valueReference="59" dependencies="" dependenciesKind=""/>
     <Output valueReference="60" dependencies="" dependenciesKind=""/>
     <Output valueReference="61" dependencies="" dependenciesKind=""/>
-    <Output valueReference="62" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="63" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="64" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="65" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="66" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="67" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="68" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="69" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="70" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="71" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="72" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="73" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="74" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="75" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="76" dependencies="" dependenciesKind=""/>
-    <Output valueReference="77" dependencies="" dependenciesKind=""/>
-    <Output valueReference="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="81" dependencies="" dependenciesKind=""/>
+    <Output valueReference="62" dependencies="" dependenciesKind=""/>
+    <Output valueReference="63" dependencies="" dependenciesKind=""/>
+    <Output valueReference="64" dependencies="" dependenciesKind=""/>
+    <Output valueReference="65" dependencies="" dependenciesKind=""/>
+    <Output valueReference="66" dependencies="" dependenciesKind=""/>
+    <Output valueReference="67" dependencies="" dependenciesKind=""/>
+    <Output valueReference="68" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="69" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="70" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="71" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="72" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="73" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="74" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="75" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="76" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="77" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="78" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="79" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="80" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="81" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="82" dependencies="" dependenciesKind=""/>
     <Output valueReference="83" dependencies="" dependenciesKind=""/>
-    <Output valueReference="84" dependencies="" dependenciesKind=""/>
-    <Output valueReference="85" dependencies="" dependenciesKind=""/>
-    <Output valueReference="86" dependencies="" dependenciesKind=""/>
+    <Output valueReference="84" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="85" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="86" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="87" dependencies="" dependenciesKind=""/>
     <Output valueReference="88" dependencies="" dependenciesKind=""/>
     <Output valueReference="89" dependencies="" dependenciesKind=""/>
@@ -243,29 +246,29 @@
     <Output valueReference="94" dependencies="" dependenciesKind=""/>
     <Output valueReference="95" dependencies="" dependenciesKind=""/>
     <Output valueReference="96" dependencies="" dependenciesKind=""/>
-    <Output valueReference="97" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="98" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="99" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="100" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="101" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="102" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="103" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="104" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="105" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="106" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="107" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="108" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="109" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="110" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="111" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="112" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="113" dependencies="22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="114" dependencies="" dependenciesKind=""/>
-    <Output valueReference="115" dependencies="" dependenciesKind=""/>
-    <Output valueReference="116" dependencies="" dependenciesKind=""/>
-    <Output valueReference="117" dependencies="" dependenciesKind=""/>
-    <Output valueReference="118" dependencies="" dependenciesKind=""/>
-    <Output valueReference="119" dependencies="" dependenciesKind=""/>
+    <Output valueReference="97" dependencies="" dependenciesKind=""/>
+    <Output valueReference="98" dependencies="" dependenciesKind=""/>
+    <Output valueReference="99" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100" dependencies="" dependenciesKind=""/>
+    <Output valueReference="101" dependencies="" dependenciesKind=""/>
+    <Output valueReference="102" dependencies="" dependenciesKind=""/>
+    <Output valueReference="103" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="104" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="105" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="106" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="107" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="108" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="109" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="110" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="111" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="112" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="113" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="114" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="115" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="116" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="117" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="118" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="119" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="120" dependencies="" dependenciesKind=""/>
     <Output valueReference="121" dependencies="" dependenciesKind=""/>
     <Output valueReference="122" dependencies="" dependenciesKind=""/>
@@ -278,12 +281,12 @@
     <Output valueReference="129" dependencies="" dependenciesKind=""/>
     <Output valueReference="130" dependencies="" dependenciesKind=""/>
     <Output valueReference="131" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
-    <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="38"/>
-    <InitialUnknown valueReference="39"/>
+    <Output valueReference="132" dependencies="" dependenciesKind=""/>
+    <Output valueReference="133" dependencies="" dependenciesKind=""/>
+    <Output valueReference="134" dependencies="" dependenciesKind=""/>
+    <Output valueReference="135" dependencies="" dependenciesKind=""/>
+    <Output valueReference="136" dependencies="" dependenciesKind=""/>
+    <Output valueReference="137" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
     <InitialUnknown valueReference="42"/>
@@ -376,5 +379,11 @@
     <InitialUnknown valueReference="129"/>
     <InitialUnknown valueReference="130"/>
     <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -113,6 +113,8 @@ const CONTACT: [(&str, &str, &str); 5] = [
         "Signed distance of the centre of pressure inside the contact area (> 0 inside; at best 0 on a toe or heel line)",
     ),
 ];
+/// Components of an inertia tensor.
+pub const INERTIA: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
 /// Components of a pose: position, then yaw and pitch.
 const POSE: [&str; 5] = ["x", "y", "z", "yaw", "pitch"];
 
@@ -183,6 +185,16 @@ crate::declare_variables! {
                 0.0,
                 (Some(-5.0), Some(5.0)),
                 &format!("Centre of the expected mass of each side relative to its shoulder, {} in the shoulder frame (mirrored in y for the right side); e.g. the centre of mass of arm and payload in the working pose", XYZ[k]),
+            )
+        }),
+        /// Inertia of each side's expected load about its centre, shoulder frame: xx yy zz xy xz yz.
+        payload_inertia: Reals<6> = Array::from_fn(|k| {
+            d.param(
+                &format!("payload_inertia.{}", INERTIA[k]),
+                "kg.m2",
+                0.0,
+                (Some(-100.0), Some(100.0)),
+                &format!("Inertia tensor of each side's expected load about its centre (payload_offset), component {} in the shoulder frame (mirrored in y for the right side); 0: point masses. E.g. arm and payload frozen in the working pose", INERTIA[k]),
             )
         }),
         /// Coulomb friction coefficient of sole and ground.
@@ -482,7 +494,8 @@ moved by a C&sup2; cycloid between the feet.</li>
 <li>Legs: closed-form 6-DOF IK of Table 2 with rates and accelerations from the geometric Jacobian.</li>
 <li>Trunk: the ZMP equation (3.5), K<sub>1</sub>(q<sub>T</sub>) q&#776;<sub>T</sub> + K<sub>2</sub> = &phi;,
 solved without linearisation by RK4 + multiple shooting + Newton on a 1 ms grid, for the robot carrying
-<code>{payload}</code> (half at each shoulder, at <code>{PAYLOAD_OFFSET}</code>); between grid points the angles
+<code>{payload}</code> (half at each shoulder, a rigid body centred at <code>{PAYLOAD_OFFSET}</code> with the
+inertia <code>payload_inertia</code>); between grid points the angles
 and rates are quintic Hermite interpolants and the accelerations come from (3.5) itself.</li>
 <li>Loads: the shoulder wrench inputs act on the trunk; ground reaction = &Sigma; m (r&#776; &minus; g) (+ the
 rate of angular momentum) &minus; shoulder wrenches; actual ZMP where its horizontal moment vanishes; shared by the
@@ -528,6 +541,7 @@ impl BipedGait {
         k.push(v.t_stand.get(x).to_bits());
         k.push(v.payload.get(x).to_bits());
         k.extend(v.payload_offset.get(x).iter().map(|w| w.to_bits()));
+        k.extend(v.payload_inertia.get(x).iter().map(|w| w.to_bits()));
         k.push(v.n_steps.get(x) as u64);
         k.push(v.continuous.get(x) as u64);
         k
@@ -580,12 +594,15 @@ impl BipedGait {
                 zmp,
             )
         }?;
-        let solved = Arc::new(SolvedGait::solve(
+        let [xx, yy, zz, xy, xz, yz] = v.payload_inertia.get(x);
+        let inertia = nalgebra::Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+        let solved = Arc::new(SolvedGait::solve_with_inertia(
             &self.robot,
             plan,
             SOLVE_DT,
             v.payload.get(x),
             Vector3::from(v.payload_offset.get(x)),
+            &inertia,
         )?);
         self.solved = Some((key, solved.clone()));
         Ok(solved)

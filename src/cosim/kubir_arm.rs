@@ -37,8 +37,9 @@ const XYZ: [&str; 3] = ["x", "y", "z"];
 const Q_START: [f64; N] = [0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0];
 /// The structural model the compliance is computed from (shipped only through its result).
 pub const STRUCTURE_DATA: &str = include_str!("../../data/kubir2_structure.toml");
-/// Layout of the arm's part of a saved FMU state (2: with the integrator's linearisation point).
-const ARM_STATE_LAYOUT: u32 = 2;
+/// Layout of the arm's part of a saved FMU state (2: with the integrator's linearisation point; 3: with the
+/// pending start-at-rest settle).
+const ARM_STATE_LAYOUT: u32 = 3;
 /// Name of the arm data file in `resources/`.
 pub const DATA_FILE: &str = "kubir2.toml";
 /// Name of the compliance file in `resources/`.
@@ -290,7 +291,7 @@ crate::declare_variables! {
         start_at_rest: Bool = d.param_bool(
             "start_at_rest",
             true,
-            "Start at rest in static equilibrium: the joint angles at which the servo loops hold the set-points q_set against gravity, the payload and the base acceleration of the start time (q0 is Newton's first guess), so a system starts without a transient. false: start at q0 with zero servo error (the arm then sags into its load)",
+            "Start at rest in static equilibrium: the joint angles at which the servo loops hold the set-points q_set against gravity, the payload and the base acceleration (q0 is Newton's first guess), found when initialisation ends and again at the start of the first doStep with the inputs the master has connected by then, so a system starts without a transient. false: start at q0 with zero servo error (the arm then sags into its load)",
         ),
     }
 }
@@ -332,6 +333,9 @@ pub struct KubirArm {
     compliance: nalgebra::Matrix3<f64>,
     resource_hash: u64,
     values: Values,
+    /// `start_at_rest`: the equilibrium is found again at the first doStep with the inputs the master has
+    /// transferred by then (masters such as ecos and libcosim connect values only after initialisation).
+    settle_at_first_step: bool,
 }
 
 impl Model for KubirArm {
@@ -384,6 +388,7 @@ impl Model for KubirArm {
             info,
             model,
             sim: None,
+            settle_at_first_step: false,
             compliance,
             resource_hash: fnv1a(&hashed),
             values,
@@ -412,9 +417,10 @@ integrated by the method of <code>servo.integrator</code> (default <code>etd2</c
 solved exactly through a matrix exponential, the rest explicitly, one internal step per 1 ms); shoulder reaction
 wrench by Newton&ndash;Euler.</li>
 <li>Start (<code>start_at_rest</code>, default true): at rest in static equilibrium, the joint angles at which the
-servo loops hold the set-points against gravity, the payload and the base acceleration of the start time (Newton
-from <code>q0</code>), so a system starts without a catch transient; false: at <code>q0</code> with zero servo
-error.</li>
+servo loops hold the set-points against gravity, the payload and the base acceleration (Newton from
+<code>q0</code>), found when initialisation ends and again at the start of the first doStep with the inputs the
+master has connected by then (most masters transfer connected values only after initialisation), so a system
+starts without a catch transient; false: at <code>q0</code> with zero servo error.</li>
 <li>Deflection &delta; = C m<sub>payload</sub> (g &minus; a<sub>base</sub>), C the translational gripper
 compliance computed by the fea crate at packaging (<code>resources/{COMPLIANCE_FILE}</code>, load-test
 posture, calibrated to Table 5.3).</li>
@@ -496,9 +502,11 @@ impl CosimModel for KubirArm {
         let mut sim = ArmSim::new(self.model.clone(), q0)?;
         sim.set_state(t0, q0, Vector5::zeros())?;
         let inp = self.inputs();
-        if self.vars.start_at_rest.get(&self.values) {
+        let at_rest = self.vars.start_at_rest.get(&self.values);
+        if at_rest {
             sim.settle(&inp)?;
         }
+        self.settle_at_first_step = at_rest;
         let o = sim.outputs(&inp)?;
         self.write_outputs(&o, &inp);
         self.sim = Some(sim);
@@ -521,6 +529,15 @@ impl CosimModel for KubirArm {
             .expect("do_step after initialize (the FMI state machine guarantees it)");
         let (t_saved, q, qd) = sim.state();
         let lin_saved = sim.linearization_point();
+        if std::mem::take(&mut self.settle_at_first_step) {
+            // the connected inputs (base acceleration, payload) are known only now in most masters
+            sim.settle(&inp).map_err(|e| CosimError::StepFailed {
+                t,
+                h,
+                last_successful_time: t,
+                reason: Box::new(e),
+            })?;
+        }
         match sim.step(h, &inp) {
             Ok(o) => {
                 self.write_outputs(&o, &inp);
@@ -553,6 +570,7 @@ impl CosimModel for KubirArm {
                 w.f64(t);
                 w.f64s(q.as_slice());
                 w.f64s(qd.as_slice());
+                w.bool(self.settle_at_first_step);
                 match sim.linearization_point() {
                     None => w.bool(false),
                     Some(p) => {
@@ -579,6 +597,7 @@ impl CosimModel for KubirArm {
         let t = r.f64()?;
         let q = Vector5::from_vec(r.f64s(N)?);
         let qd = Vector5::from_vec(r.f64s(N)?);
+        let settle = r.bool()?;
         let lin = if r.bool()? {
             let q = Vector5::from_vec(r.f64s(N)?);
             let h = r.f64()?;
@@ -596,6 +615,7 @@ impl CosimModel for KubirArm {
             .and_then(|_| sim.set_linearization_point(lin))
             .map_err(|source| CosimError::StateRejected { source })?;
         self.sim = Some(sim);
+        self.settle_at_first_step = settle;
         Ok(())
     }
     fn resource_hash(&self) -> u64 {

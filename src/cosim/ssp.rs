@@ -172,21 +172,60 @@ pub fn connections() -> Vec<ConnectionSpec> {
 /// from the arm data the FMU ships (`data/kubir2.toml`). This is what BipedGait's trunk plan should balance
 /// (`payload_expected`, `payload_offset`); the actual load reaches the gait through the wrench inputs.
 pub fn arm_load(arm_info: &ModelInfo, payload: f64) -> Result<(f64, [f64; 3]), CosimError> {
+    let (m, c, _) = arm_body(arm_info, payload)?;
+    Ok((m, c))
+}
+
+/// [`arm_load`] with the inertia tensor of arm and payload about their common centre, frozen in the start
+/// posture, in the arm base (shoulder) frame: xx yy zz xy xz yz (kg·m²). Each link's own inertia rotated into
+/// the base frame plus the parallel-axis terms; the payload is a point mass at the gripper centre.
+pub fn arm_body(
+    arm_info: &ModelInfo,
+    payload: f64,
+) -> Result<(f64, [f64; 3], [f64; 6]), CosimError> {
     let model = crate::arm::io::builtin_model().map_err(|source| CosimError::ArmData { source })?;
     let q0 = &kubir_arm::vars().q0;
     let q = crate::arm::Vector5::from_fn(|i, _| {
         arm_info.var(q0.vr(i)).and_then(|v| v.start).unwrap_or(0.0)
     });
     let frames = model.frames(&q);
-    let mut m = payload;
-    let mut mc = model.gripper_position(&q) * payload;
+    // (mass, centre, own inertia in base axes) of every part
+    let mut parts = vec![(
+        payload,
+        model.gripper_position(&q),
+        nalgebra::Matrix3::zeros(),
+    )];
     for i in 1..=model.links.len() {
-        let mi = model.links[i - 1].mass;
-        m += mi;
-        mc += model.com_world(&frames, &model.links, i).coords * mi;
+        let l = &model.links[i - 1];
+        let r = frames[i - 1].rotation;
+        parts.push((
+            l.mass,
+            model.com_world(&frames, &model.links, i).coords,
+            r.matrix() * l.inertia * r.matrix().transpose(),
+        ));
     }
+    let m: f64 = parts.iter().map(|p| p.0).sum();
+    let mc = parts
+        .iter()
+        .fold(nalgebra::Vector3::zeros(), |a, p| a + p.1 * p.0);
     let c = if m > 0.0 { mc / m } else { mc };
-    Ok((m, [c.x, c.y, c.z]))
+    let mut j = nalgebra::Matrix3::zeros();
+    for (mi, ci, own) in &parts {
+        let d = ci - c;
+        j += own + (nalgebra::Matrix3::identity() * d.norm_squared() - d * d.transpose()) * *mi;
+    }
+    Ok((
+        m,
+        [c.x, c.y, c.z],
+        [
+            j[(0, 0)],
+            j[(1, 1)],
+            j[(2, 2)],
+            j[(0, 1)],
+            j[(0, 2)],
+            j[(1, 2)],
+        ],
+    ))
 }
 
 fn bad(name: &str, value: f64, limit: String) -> CosimError {
@@ -346,10 +385,11 @@ impl Scenario {
         let (gv, av) = (biped_gait::vars(), kubir_arm::vars());
         let gait_info = ModelKind::BipedGait.info();
         let arm_info = ModelKind::KubirArm.info();
-        let (side_mass, side_com) = arm_load(&arm_info, self.payload / 2.0)?;
-        let (expected, offset) = match self.payload_expected {
-            Some(m) => (m, side_com),
-            None => (2.0 * side_mass, side_com),
+        let (side_mass, side_com, side_inertia) = arm_body(&arm_info, self.payload / 2.0)?;
+        // the arms as they hang, or a user's mass as point masses at their centre
+        let (expected, offset, inertia) = match self.payload_expected {
+            Some(m) => (m, side_com, [0.0; 6]),
+            None => (2.0 * side_mass, side_com, side_inertia),
         };
         let name = |h: &super::vars::Real| h.name().to_string();
         let mut gait_params: Vec<(String, f64)> = gv
@@ -370,6 +410,9 @@ impl Scenario {
         gait_params.push((name(&gv.payload), expected));
         for (k, h) in gv.payload_offset.iter().enumerate() {
             gait_params.push((name(h), offset[k]));
+        }
+        for (k, h) in gv.payload_inertia.iter().enumerate() {
+            gait_params.push((name(h), inertia[k]));
         }
         let arm_params = vec![(name(&av.payload), self.payload / 2.0)];
 

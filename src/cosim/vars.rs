@@ -167,6 +167,7 @@ pub fn standard_units() -> Vec<UnitDef> {
         u("rad/s", 0, 0, -1, 1, vec![d("deg/s", deg)]),
         u("rad/s2", 0, 0, -2, 1, vec![d("deg/s2", deg)]),
         u("kg", 1, 0, 0, 0, vec![]),
+        u("kg.m2", 1, 2, 0, 0, vec![]),
         u("N", 1, 1, -2, 0, vec![]),
         u("N.m", 1, 2, -2, 0, vec![d("N.mm", 1e-3)]),
         u("m/N", -1, 0, 2, 0, vec![d("mm/N", 1e-3)]),

@@ -9,8 +9,8 @@
 //! (place). On a line contact the CoP must lie on that line: a line cannot resist a moment about itself.
 //!
 //! The ground plane is z = 0 of the world frame (on a slope the frame lies in the slope surface, so z is its
-//! normal). A foot is *loaded* (in contact) where its wrench is not zero: (4.2) gives the swing foot exactly
-//! zero while it is in the air.
+//! normal). A foot is *loaded* (in contact) where its wrench is not zero (above [`LOAD_TOLERANCE`]): (4.2)
+//! gives the swing foot exactly zero while it is in the air.
 
 use super::plan::{convex_hull, polygon_margin, FrameState, GaitPlan};
 use super::FootLoad;
@@ -24,6 +24,10 @@ pub const DEFAULT_FRICTION: f64 = 0.6;
 /// How far (m) a centre of pressure may lie outside its contact area before it counts as a violation: the
 /// numerical noise of a CoP that (4.2) puts on a toe or heel line, well below a sole's compliance.
 pub const COP_TOLERANCE: f64 = 1e-6;
+
+/// A foot load (N, and N·m) at or below which the foot counts as unloaded: rounding of a contact coefficient a
+/// few ulps from 0 at lift-off or touch-down (seen: −3.5e-14 N), a billionth of the robot's weight.
+pub const LOAD_TOLERANCE: f64 = 1e-9;
 
 /// The load of one foot judged against the ground.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,7 +62,7 @@ impl FootContact {
     /// origin, world frame), with its contact area the sole corners of `plan` that touch the ground.
     pub fn of(plan: &GaitPlan, frame: &FrameState, load: &FootLoad) -> FootContact {
         let (f, m) = load;
-        if f.iter().chain(m.iter()).all(|c| *c == 0.0) {
+        if f.norm() <= LOAD_TOLERANCE && m.norm() <= LOAD_TOLERANCE {
             return Self::UNLOADED;
         }
         let normal = f.z;

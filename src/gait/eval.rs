@@ -30,7 +30,12 @@ use super::robot::BipedRobot;
 use super::{known_at, sample_with, simulate, trunk, GaitSample};
 use crate::dynamics::Wrench;
 use crate::kinematics::Pose;
-use nalgebra::{Point3, Vector2, Vector3};
+use nalgebra::{Matrix3, Point3, Vector2, Vector3};
+
+/// Relative time tolerance at the end of a walk from standing to standing: a host that accumulates its
+/// communication steps (`t += h`) reaches the stop time a few hundred ulps late, which must not count as after
+/// the end (where the trunk's accelerations drop to zero).
+const END_TOLERANCE: f64 = 1e-9;
 
 /// Force (N) and moment about the shoulder (N·m) that an arm exerts on the trunk, in the shoulder frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -166,7 +171,20 @@ impl SolvedGait {
         expected_mass: f64,
         offset: Vector3<f64>,
     ) -> Result<Self> {
-        let planning = robot.with_shoulder_loads(0.5 * expected_mass, offset)?;
+        Self::solve_with_inertia(robot, plan, dt, expected_mass, offset, &Matrix3::zeros())
+    }
+
+    /// [`SolvedGait::solve`] with each side's expected load a rigid body of inertia `inertia_each` about its
+    /// centre (kg·m², left shoulder frame; see [`BipedRobot::with_shoulder_bodies`]).
+    pub fn solve_with_inertia(
+        robot: &BipedRobot,
+        plan: GaitPlan,
+        dt: f64,
+        expected_mass: f64,
+        offset: Vector3<f64>,
+        inertia_each: &Matrix3<f64>,
+    ) -> Result<Self> {
+        let planning = robot.with_shoulder_bodies(0.5 * expected_mass, offset, inertia_each)?;
         let result = simulate(&planning, plan, dt)?;
         let trunk = result
             .samples
@@ -245,7 +263,12 @@ impl SolvedGait {
                 let tb = (t - k * duration).clamp(0.0, duration);
                 (tb, (k > 0.0).then(|| power(d, k as u64)), false)
             }
-            None => (t.clamp(0.0, duration), None, t > duration),
+            // a communication point a rounding past the end (a host that accumulates its steps) is the end
+            None => (
+                t.clamp(0.0, duration),
+                None,
+                t > duration + END_TOLERANCE * duration.max(1.0),
+            ),
         };
         let known = known_at(&self.robot, &self.plan, &self.gravity, tb)?;
         let (q, qd, qdd) = if after_end {

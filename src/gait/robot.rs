@@ -355,7 +355,22 @@ impl BipedRobot {
     /// shoulder in its shoulder frame (mirrored in y for the right one): what a trunk plan sees of an expected
     /// load carried by the arms, taken as rigid.
     pub fn with_shoulder_loads(&self, mass_each: f64, offset: Vector3<f64>) -> Result<BipedRobot> {
+        self.with_shoulder_bodies(mass_each, offset, &Matrix3::zeros())
+    }
+
+    /// [`BipedRobot::with_shoulder_loads`] with each load a rigid body: `inertia_each` is its inertia tensor
+    /// about its own centre (kg·m²) in the left shoulder frame, mirrored in y for the right side (e.g. an arm
+    /// holding a payload, frozen in its working pose).
+    pub fn with_shoulder_bodies(
+        &self,
+        mass_each: f64,
+        offset: Vector3<f64>,
+        inertia_each: &Matrix3<f64>,
+    ) -> Result<BipedRobot> {
         check_range("shoulder load", mass_each, 0.0, 1e3)?;
+        for (k, v) in inertia_each.iter().enumerate() {
+            check_range(&format!("shoulder load inertia[{k}]"), *v, -1e3, 1e3)?;
+        }
         for (k, v) in offset.iter().enumerate() {
             check_range(&format!("shoulder load offset[{k}]"), *v, -5.0, 5.0)?;
         }
@@ -376,8 +391,15 @@ impl BipedRobot {
             mass * (Matrix3::identity() * d.norm_squared() - d * d.transpose())
         };
         let mut inertia = b.inertia + shift(b.mass, b.com - c);
-        for p in points {
-            inertia += shift(mass_each, p - c);
+        let mirror = Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 1.0));
+        for (k, p) in points.into_iter().enumerate() {
+            let own = if k == 0 {
+                *inertia_each
+            } else {
+                mirror * inertia_each * mirror
+            };
+            let r = self.shoulders[k].rotation;
+            inertia += shift(mass_each, p - c) + r.matrix() * own * r.matrix().transpose();
         }
         b.mass = m;
         b.com = c;

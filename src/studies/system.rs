@@ -172,7 +172,8 @@ pub struct SystemSummary {
     pub step_s: f64,
     pub stop_time_s: f64,
     pub samples: usize,
-    /// Smallest ZMP margin over the whole run (m; < 0: outside the support polygon).
+    /// Smallest ZMP margin over the whole run from the first step on (m; < 0: outside the support polygon; a
+    /// master's row at t = 0 precedes its first transfer of connected values).
     pub zmp_margin_min_m: WithWithout,
     /// Smallest ZMP margin during the walk, between the standing phases (m).
     pub zmp_margin_min_walk_m: WithWithout,
@@ -387,15 +388,18 @@ fn summary(
     let mu = spec
         .value(ssp::GAIT, biped_gait::vars().friction.name())
         .unwrap_or(crate::gait::contact::DEFAULT_FRICTION);
-    let contact = contact_of(ow, &t, mu)?;
+    // ecos records a row at the start time before it transfers any connected value (the gait sees no arm
+    // wrench there); libcosim records none. The flags judge the connected system, from the first step on.
+    let first = usize::from(t.first().is_some_and(|t0| *t0 <= 0.0));
+    let contact = contact_of(ow, &t, mu, first)?;
     let mut flags = Vec::new();
-    if let Some(k) = (0..t.len()).min_by(|a, b| mw[*a].total_cmp(&mw[*b])) {
+    if let Some(k) = (first..t.len()).min_by(|a, b| mw[*a].total_cmp(&mw[*b])) {
         if mw[k] < 0.0 {
             flags.push(format!(
                 "the actual ZMP leaves the support polygon: by up to {:.1} mm, at t = {:.3} s (first at t = {:.3} s)",
                 -1e3 * mw[k],
                 t[k],
-                t[mw.iter().position(|m| *m < 0.0).unwrap_or(k)]
+                t[(first..t.len()).find(|&i| mw[i] < 0.0).unwrap_or(k)]
             ));
         }
     }
@@ -421,7 +425,7 @@ fn summary(
         step_s: spec.step,
         stop_time_s: spec.stop_time,
         samples: t.len(),
-        zmp_margin_min_m: pair(&|_| true),
+        zmp_margin_min_m: pair(&|ti| first == 0 || ti > t[0]),
         zmp_margin_min_walk_m: pair(&|ti| ti >= t_stand - 1e-9 && ti <= end + 1e-9),
         zmp_margin_min_standing_after_m: pair(&|ti| ti > end + 1e-9),
         walk_s: [t_stand, end],
@@ -441,14 +445,19 @@ fn contact_col(s: usize, k: usize) -> String {
     format!("{}.{}", ssp::GAIT, biped_gait::vars().contact[s].name(k))
 }
 
-/// The contact figures of a master's result table, from BipedGait's contact outputs (a foot whose normal
-/// force output is exactly 0 carries no load).
-fn contact_of(table: &NumTable, t: &[f64], mu: f64) -> Result<ContactSummary, StudyError> {
+/// The contact figures of a master's result table from row `first` on, from BipedGait's contact outputs (a
+/// foot whose normal force output is exactly 0 carries no load).
+fn contact_of(
+    table: &NumTable,
+    t: &[f64],
+    mu: f64,
+    first: usize,
+) -> Result<ContactSummary, StudyError> {
     let cols: Vec<Vec<Vec<f64>>> = (0..2)
         .map(|s| (0..5).map(|k| table.values(&contact_col(s, k))).collect())
         .collect::<Result<_, _>>()?;
     let mut summary = ContactSummary::new(mu);
-    for (i, ti) in t.iter().enumerate() {
+    for (i, ti) in t.iter().enumerate().skip(first) {
         let feet: [FootContact; 2] = std::array::from_fn(|s| {
             let c = |k: usize| cols[s][k][i];
             let normal = c(0);

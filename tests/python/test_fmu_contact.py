@@ -19,8 +19,11 @@ import json, sys
 from fmpy import simulate_fmu
 path, stop, starts = sys.argv[1], float(sys.argv[2]), json.loads(sys.argv[3])
 messages = []
-def logger(env, name, status, category, message):
-    messages.append((status, category.decode(), message.decode()))
+def logger(*args):
+    # FMI 2: (env, instanceName, status, category, message); FMI 3: (env, status, category, message)
+    status, category, message = args[-3:]
+    text = lambda b: b.decode() if isinstance(b, bytes) else str(b)
+    messages.append((int(status), text(category), text(message)))
 res = simulate_fmu(path, stop_time=stop, output_interval=1e-3, start_values=starts, logger=logger,
                    output=['contact_feasible', 'contact_L.friction_needed', 'contact_R.friction_needed',
                            'contact_L.normal_force', 'contact_R.normal_force'])
