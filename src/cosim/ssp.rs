@@ -67,7 +67,8 @@ impl Value {
 /// What the SSP describes: the experiment, the payload and any further parameter values.
 #[derive(Clone, Debug)]
 pub struct Scenario {
-    /// Experiment of Kim & Kim, Table 4 (1 flat, 2 slope, 3 turning).
+    /// Experiment of Kim & Kim, Table 4 (1 flat, 2 slope, 3 turning); 0 for a walk of a configuration file
+    /// ([`Scenario::walk`]).
     pub experiment: u32,
     /// Total payload carried by the two arms (kg), split equally (`payload.mass` of each arm).
     pub payload: f64,
@@ -338,6 +339,8 @@ impl Scenario {
             }
         }
         Ok(Scenario {
+            // not an experiment of Table 4
+            experiment: 0,
             payload,
             t_stand: Some(*stand),
             n_steps: steps.len() as i32,

@@ -93,12 +93,16 @@ fn experiments(dir: &Path) -> Vec<PathBuf> {
             p.is_dir()
                 && p.file_name()
                     .and_then(|n| n.to_str())
-                    .is_some_and(|n| n.starts_with("experiment"))
+                    .is_some_and(|n| n.starts_with("experiment") || n == CARRY)
         })
         .collect();
-    v.sort();
+    // the walk a real robot could do first, then the paper's experiments
+    v.sort_by_key(|p| (!p.ends_with(CARRY), p.clone()));
     v
 }
+
+/// The directory of the carrying walk (`data/walks/carry.toml`) in the gait and system outputs.
+const CARRY: &str = "carry";
 
 fn files_with_ext(dir: &Path, ext: &str, found: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
@@ -274,7 +278,28 @@ fn gait(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
         ),
         String::new(),
     ]);
-    md.extend(contact_table(runs.iter().map(|(s, _)| s)));
+    let carry: Option<GaitSummary> = {
+        let p = out.join("gait").join(CARRY).join("summary.json");
+        if p.is_file() {
+            Some(read_json(&p)?)
+        } else {
+            None
+        }
+    };
+    md.extend(contact_table(
+        carry.iter().chain(runs.iter().map(|(s, _)| s)),
+    ));
+    if let Some(c) = &carry {
+        md.push(format!(
+            "The walk `data/walks/carry.toml` (flat feet, 0.2 m steps, slow phases; every choice commented in the \
+             file) is the one a real robot could do: largest joint torque {:.0} N·m, against {:.0}–{:.0} N·m in \
+             the paper's experiments.",
+            c.max_leg_torque().max(c.max_trunk_torque()),
+            min_of(runs.iter().map(|(s, _)| s.max_leg_torque())),
+            max_of(runs.iter().map(|(s, _)| s.max_leg_torque()))
+        ));
+        md.push(String::new());
+    }
     for n in 1..=3 {
         md.push(format!(
             "Experiment {n}: ![stick figure](gait/experiment{n}/stick_figure.svg) ![ZMP](gait/experiment{n}/zmp.svg)"
@@ -785,9 +810,10 @@ fn system(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
             "The trunk plan carries both arms and the payload as rigid point masses at their centre of mass in the \
              arms' start posture (`payload_expected`, `payload_offset`), moving with the trunk. Standing after the walk the smallest ZMP margin \
              of all runs is {:.1} mm; during the walk it is {:.1} mm with the payload and {:.1} mm without (< 0: the \
-             ZMP leaves the support polygon): the arms' dynamic reaction (servo-compliant joints, the payload at the \
-             gripper) is not in the plan. The overall minimum includes the first step, in which the arms, released \
-             at rest with zero servo error, catch their load.",
+             ZMP leaves the support polygon): the arms' servo-compliant reaction to the trunk's motion is not in \
+             the plan (it carries them as rigid bodies). The arms start at rest in their static equilibrium \
+             (`start_at_rest`), so no run starts with a catch transient; the master's first recorded row, which \
+             precedes its first transfer of the arms' wrenches to the gait, is not judged.",
             1e3 * stand,
             1e3 * walk,
             1e3 * walk0

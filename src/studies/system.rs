@@ -166,14 +166,17 @@ pub struct WithWithout {
 pub struct SystemSummary {
     pub master: String,
     pub fmi: String,
+    /// Experiment of Table 4, or 0 for a walk of a configuration file.
     pub experiment: u32,
+    /// The walk's name: `experimentN` or the configuration file's stem (the SSP's ParameterSet).
+    pub walk: String,
     pub description: String,
     pub payload_kg: f64,
     pub step_s: f64,
     pub stop_time_s: f64,
     pub samples: usize,
-    /// Smallest ZMP margin over the whole run from the first step on (m; < 0: outside the support polygon; a
-    /// master's row at t = 0 precedes its first transfer of connected values).
+    /// Smallest ZMP margin over the whole run after the first recorded row (m; < 0: outside the support
+    /// polygon; that row precedes the master's first transfer of the arms' wrenches to the gait).
     pub zmp_margin_min_m: WithWithout,
     /// Smallest ZMP margin during the walk, between the standing phases (m).
     pub zmp_margin_min_walk_m: WithWithout,
@@ -284,8 +287,8 @@ pub fn run(req: &SystemRun, work: &Path) -> Result<SystemStudy, StudyError> {
     let ssp_without =
         write_ssp(&without, &[req.version], &req.lib, &work.join("no_payload"))?.remove(0);
     eprintln!(
-        "cosim system: experiment {} in {} (FMI {}), with {} kg and without payload",
-        req.scenario.experiment,
+        "cosim system: {} in {} (FMI {}), with {} kg and without payload",
+        req.scenario.parameter_set_name(),
         req.master,
         req.fmi(),
         req.scenario.payload
@@ -388,9 +391,11 @@ fn summary(
     let mu = spec
         .value(ssp::GAIT, biped_gait::vars().friction.name())
         .unwrap_or(crate::gait::contact::DEFAULT_FRICTION);
-    // ecos records a row at the start time before it transfers any connected value (the gait sees no arm
-    // wrench there); libcosim records none. The flags judge the connected system, from the first step on.
-    let first = usize::from(t.first().is_some_and(|t0| *t0 <= 0.0));
+    // The first recorded row of either master precedes its first transfer of the arms' wrenches to the gait:
+    // ecos records the start time before any transfer, libcosim's observer reads the gait's direct-feedthrough
+    // outputs of its first step before the transfer (one step of lag). The gait has walked that row without
+    // arms; the flags judge the connected system from the next row on.
+    let first = usize::from(t.len() > 1);
     let contact = contact_of(ow, &t, mu, first)?;
     let mut flags = Vec::new();
     if let Some(k) = (first..t.len()).min_by(|a, b| mw[*a].total_cmp(&mw[*b])) {
@@ -420,6 +425,7 @@ fn summary(
         master: req.master.clone(),
         fmi: req.fmi().to_string(),
         experiment: req.scenario.experiment,
+        walk: req.scenario.parameter_set_name(),
         description: spec.description.clone(),
         payload_kg: req.scenario.payload,
         step_s: spec.step,
@@ -527,7 +533,10 @@ impl SystemStudy {
             table.push(cols.iter().map(|c| Cell::Num(c[k])).collect());
         }
 
-        let label = format!("experiment {} ({})", s.experiment, s.master);
+        let label = match s.experiment {
+            0 => format!("walk {} ({})", s.walk, s.master),
+            n => format!("experiment {n} ({})", s.master),
+        };
         let (mw, mn) = (ow.values(&margin_col())?, on.values(&margin_col())?);
         let (t0, t1) = (t[0], t[t.len() - 1]);
         let zmp = Plot::new(

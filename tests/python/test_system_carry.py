@@ -38,7 +38,9 @@ def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi)
     names, y = load(out / "outputs_payload.csv")
     col = {n: y[:, k] for k, n in enumerate(names)}
     t = col["time"]
-    keep = t > 0.0  # ecos's row at t = 0 precedes its first transfer of connected values
+    # the first row precedes the master's first transfer of the arms' wrenches to the gait (ecos: t = 0; libcosim:
+    # its observer reads the gait's outputs of the first step before the transfer)
+    keep = np.arange(len(t)) >= 1
     margin = col["gait.zmp.margin"][keep]
     assert margin.min() >= 0.010, f"{master} FMI {fmi}: min ZMP margin {margin.min() * 1e3:.1f} mm"
     assert np.isclose(margin.min(), s["zmp_margin_min_m"]["payload"])
