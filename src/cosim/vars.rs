@@ -638,6 +638,27 @@ impl Declare {
         Int { vr, index, name }
     }
 
+    fn boolean(&mut self, v: Variable) -> Bool {
+        let name = v.name.clone();
+        let (vr, index) = self.push(v);
+        Bool { vr, index, name }
+    }
+
+    /// A discrete output of type `ty`, calculated, depending directly on the inputs `depends_on`.
+    fn discrete_output(ty: VarType, name: &str, depends_on: &[u32], desc: &str) -> Variable {
+        let mut v = Self::base(
+            name,
+            ty,
+            Causality::Output,
+            Variability::Discrete,
+            None,
+            desc,
+        );
+        v.initial = Some(Initial::Calculated);
+        v.depends_on = Some(depends_on.to_vec());
+        v
+    }
+
     fn base(
         name: &str,
         ty: VarType,
@@ -728,9 +749,7 @@ impl Declare {
         );
         v.initial = Some(Initial::Exact);
         v.start = Some(if start { 1.0 } else { 0.0 });
-        let name = v.name.clone();
-        let (vr, index) = self.push(v);
-        Bool { vr, index, name }
+        self.boolean(v)
     }
 
     /// A continuous real input with its start value.
@@ -778,34 +797,14 @@ impl Declare {
 
     /// A discrete integer output (e.g. the support phase).
     pub fn output_int(&mut self, name: &str, depends_on: &[u32], desc: &str) -> Int {
-        let mut v = Self::base(
-            name,
-            VarType::Integer,
-            Causality::Output,
-            Variability::Discrete,
-            None,
-            desc,
-        );
-        v.initial = Some(Initial::Calculated);
-        v.depends_on = Some(depends_on.to_vec());
+        let v = Self::discrete_output(VarType::Integer, name, depends_on, desc);
         self.int(v)
     }
 
     /// A discrete boolean output (e.g. a feasibility flag).
     pub fn output_bool(&mut self, name: &str, depends_on: &[u32], desc: &str) -> Bool {
-        let mut v = Self::base(
-            name,
-            VarType::Boolean,
-            Causality::Output,
-            Variability::Discrete,
-            None,
-            desc,
-        );
-        v.initial = Some(Initial::Calculated);
-        v.depends_on = Some(depends_on.to_vec());
-        let name = v.name.clone();
-        let (vr, index) = self.push(v);
-        Bool { vr, index, name }
+        let v = Self::discrete_output(VarType::Boolean, name, depends_on, desc);
+        self.boolean(v)
     }
 
     /// Sets the display unit of a declared variable (mm for deflections); returns the handle.

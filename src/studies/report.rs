@@ -807,8 +807,9 @@ fn system(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
     md.extend([
         String::new(),
         format!(
-            "The trunk plan carries both arms and the payload as rigid point masses at their centre of mass in the \
-             arms' start posture (`payload_expected`, `payload_offset`), moving with the trunk. Standing after the walk the smallest ZMP margin \
+            "The trunk plan carries each arm with its payload as a rigid body frozen in the arms' start posture \
+             (mass, centre and inertia: `payload_expected`, `payload_offset`, `payload_inertia`), moving with the \
+             trunk. Standing after the walk the smallest ZMP margin \
              of all runs is {:.1} mm; during the walk it is {:.1} mm with the payload and {:.1} mm without (< 0: the \
              ZMP leaves the support polygon): the arms' servo-compliant reaction to the trunk's motion is not in \
              the plan (it carries them as rigid bodies). The arms start at rest in their static equilibrium \
