@@ -292,3 +292,70 @@ fn kubir_arm_starts_at_rest_under_its_payload() {
     );
     eprintln!("gripper speed over the first 10 ms with 10 kg: {rest:.2e} m/s at rest, {sag:.2e} m/s from q0");
 }
+
+/// `distribution = "friction-aware"` in a gait configuration: the feet carry the friction-aware share. On
+/// experiment 1 the double-support CoP violations of (4.2) are gone (the first violation moves from the first
+/// depart phase to single support, where the motion itself needs more friction than the ground has); on the
+/// carrying walk, where (4.2) is feasible, nothing changes, bit for bit.
+#[test]
+fn friction_aware_distribution_as_an_option() {
+    use biped_cosim::gait::config::GaitConfig;
+    use biped_cosim::gait::plan::Distribution;
+    let robot = BipedRobot::default_robot();
+    let carry = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/walks/carry.toml"
+    ))
+    .unwrap();
+    let mut runs = Vec::new();
+    for text in [
+        carry.clone(),
+        format!("distribution = \"friction-aware\"\n{carry}"),
+    ] {
+        let cfg = GaitConfig::from_toml(&text, "carry").unwrap();
+        let case = gait::GaitCase {
+            robot: robot.clone(),
+            plan: cfg.plan(&robot).unwrap(),
+            dt: cfg.dt,
+            label: "carry".into(),
+        };
+        runs.push(gait::run(case).unwrap());
+    }
+    for (a, b) in runs[0].result.samples.iter().zip(&runs[1].result.samples) {
+        assert_eq!(
+            a.tau.map(f64::to_bits),
+            b.tau.map(f64::to_bits),
+            "t = {}",
+            a.t
+        );
+    }
+    let p = experiment(1).unwrap().params;
+    let mut plan = GaitPlan::cyclic(&robot, &p, 1, ZmpDesign::default()).unwrap();
+    let paper = study(1);
+    plan.distribution = Distribution::FrictionAware;
+    let aware = gait::run(gait::GaitCase {
+        robot,
+        plan,
+        dt: 1e-3,
+        label: "experiment 1, friction-aware".into(),
+    })
+    .unwrap();
+    let (cp, ca) = (&paper.summary.contact, &aware.summary.contact);
+    assert_eq!(cp.first_violation_kind, Some(Violation::CentreOfPressure));
+    assert_eq!(ca.first_violation_kind, Some(Violation::Friction), "{ca:?}");
+    assert!(
+        ca.first_violation.unwrap() > cp.first_violation.unwrap() + 0.1,
+        "{ca:?}"
+    );
+    let changed = paper
+        .result
+        .samples
+        .iter()
+        .zip(&aware.result.samples)
+        .filter(|(a, b)| a.tau != b.tau)
+        .count();
+    assert!(
+        changed > 0,
+        "the share changes the joint torques where (4.2) is infeasible"
+    );
+}

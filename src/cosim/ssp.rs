@@ -27,6 +27,7 @@ use super::vars::{Causality, ModelInfo, Reals, VarType, Variable};
 use super::{biped_gait, kubir_arm, package, xml, FmiVersion};
 use crate::gait::config::{GaitConfig, Mode};
 use crate::gait::params::{experiment, WalkingParams};
+use crate::gait::plan::Distribution;
 use crate::gait::{BipedRobot, ZmpDesign};
 use serde::Serialize;
 use std::io::Write;
@@ -299,6 +300,12 @@ impl Scenario {
         if let Some(r) = &cfg.robot {
             return Err(refuse(format!(
                 "it names the robot file `{r}`; the BipedGait FMU walks the robot of its resources/BipedGait.toml (edit that file in the FMU instead)"
+            )));
+        }
+        if cfg.distribution != Distribution::Paper {
+            return Err(refuse(format!(
+                "its distribution is {:?}; the BipedGait FMU shares the ground reaction by (4.2)",
+                cfg.distribution
             )));
         }
         if cfg.zmp != ZmpDesign::default() {

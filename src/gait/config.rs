@@ -3,7 +3,8 @@
 //!
 //! ```toml
 //! dt = 0.001                  # sample spacing (s)
-//! robot = "my_biped.toml"     # optional; default: the built-in data/biped.toml; relative to this file
+//! # robot = "my_biped.toml"   # optional; default: the built-in data/biped.toml; relative to this file
+//! # distribution = "friction-aware"   # optional; default "paper": the feet share the load by (4.2)
 //! [walk]                      # the ten walking parameters and the phase durations (Table 4 names)
 //! s_x = 0.4
 //! s_theta = 0.0
@@ -21,8 +22,11 @@
 //! [mode]
 //! kind = "cyclic"             # periodic two-step cycles, trunk periodic (3.6)
 //! cycles = 2
-//! # or: kind = "sequence", first_support = "left", stand = 0.6,
-//! #     steps = [[0.2, -0.27, 0.0], [0.4, 0.27, 0.0], [0.2, -0.27, 0.0]]   # forward, lateral, turn
+//! # or, from standing to standing (replace the two lines above):
+//! # kind = "sequence"
+//! # first_support = "left"
+//! # stand = 0.6               # standing time before and after (s)
+//! # steps = [[0.2, -0.27, 0.0], [0.4, 0.27, 0.0], [0.2, -0.27, 0.0]]   # forward, lateral, turn of each landing
 //! [zmp]                       # optional
 //! forward = 0.025
 //! inset = 0.04
@@ -30,7 +34,7 @@
 
 use super::error::{GaitError, Result};
 use super::params::WalkingParams;
-use super::plan::{GaitPlan, ZmpDesign};
+use super::plan::{Distribution, GaitPlan, ZmpDesign};
 use super::robot::{BipedRobot, Side};
 use serde::Deserialize;
 
@@ -70,6 +74,9 @@ pub struct GaitConfig {
     /// ZMP design.
     #[serde(default)]
     pub zmp: ZmpDesign,
+    /// How the feet share the ground reaction: `"paper"` ((4.2), the default) or `"friction-aware"`.
+    #[serde(default)]
+    pub distribution: Distribution,
 }
 
 fn default_dt() -> f64 {
@@ -87,6 +94,12 @@ impl GaitConfig {
 
     /// The plan of this configuration on `robot`.
     pub fn plan(&self, robot: &BipedRobot) -> Result<GaitPlan> {
+        let mut plan = self.plan_paper(robot)?;
+        plan.distribution = self.distribution;
+        Ok(plan)
+    }
+
+    fn plan_paper(&self, robot: &BipedRobot) -> Result<GaitPlan> {
         match &self.mode {
             Mode::Cyclic { cycles } => GaitPlan::cyclic(robot, &self.walk, *cycles, self.zmp),
             Mode::Sequence {

@@ -355,7 +355,18 @@ pub(crate) fn sample_with(
     let zmp = zmp_of(&ground);
     let pl = Point3::from(inst.left.pose.translation.vector);
     let pr = Point3::from(inst.right.pose.translation.vector);
-    let (wl, wr) = distribute(&ground, zmp, &pl, &pr, inst.contact);
+    let (mut wl, mut wr) = distribute(&ground, zmp, &pl, &pr, inst.contact);
+    if plan.distribution == plan::Distribution::FrictionAware {
+        if let Some((l, r)) = contact::distribute_feasible(
+            plan,
+            [&inst.left, &inst.right],
+            &ground,
+            (&wl, &wr),
+            robot.friction_coefficient,
+        ) {
+            (wl, wr) = (l, r);
+        }
+    }
     let mut q = [0.0; 14];
     let mut qd = [0.0; 14];
     let mut qdd = [0.0; 14];

@@ -117,6 +117,18 @@ pub enum Boundary {
     RestToRest,
 }
 
+/// How the ground reaction is shared between the two feet.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Distribution {
+    /// Kim & Kim's (4.2): by the feet's distances to the ZMP and the contact coefficients (the reproduction).
+    #[default]
+    Paper,
+    /// [`super::contact::distribute_feasible`]: (4.2) where it is feasible, otherwise forces at the touching
+    /// sole corners inside the friction pyramids with minimal norm (where that exists).
+    FrictionAware,
+}
+
 /// ZMP design parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -175,6 +187,8 @@ pub struct GaitPlan {
     pub times: Vec<f64>,
     /// Trunk boundary conditions.
     pub boundary: Boundary,
+    /// How the ground reaction is shared between the feet (default: the paper's (4.2)).
+    pub distribution: Distribution,
     geometry: (f64, f64, f64, f64),
     /// Forward offset of the foot ZMP points actually used (m): `zmp_design.forward` moved downhill by
     /// $H_h\tan g_\theta$ on a slope, at least 20 mm inside heel and toe.
@@ -424,6 +438,7 @@ impl GaitPlan {
             segments,
             times,
             boundary,
+            distribution: Distribution::default(),
             geometry: (g.hip_width, g.toe, g.heel, g.sole_width),
             zmp_forward,
             zmp_keys: Vec::new(),
