@@ -8,7 +8,14 @@ cd "$(dirname "$0")/.."
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -q -- -D warnings
 cargo build --release --workspace
-cargo nextest run --release --workspace --no-fail-fast
+# cargo-nextest runs each test in its own process (a crashing FMU test cannot take the others down); where it is
+# not installed, cargo's own runner runs the same tests.
+if cargo nextest --version >/dev/null 2>&1; then
+    cargo nextest run --release --workspace --no-fail-fast
+else
+    echo "test: cargo-nextest not found (cargo install --locked cargo-nextest); running cargo test instead"
+    cargo test --release --workspace --no-fail-fast
+fi
 
 # Host and peer tests use the release binaries built above.
 .venv/bin/python -m pytest -q tests/python
