@@ -26,7 +26,7 @@ pub const DEFAULT_FRICTION: f64 = 0.6;
 pub const COP_TOLERANCE: f64 = 1e-6;
 
 /// A foot load (N, and N·m) at or below which the foot counts as unloaded: rounding of a contact coefficient a
-/// few ulps from 0 at lift-off or touch-down (seen: −3.5e-14 N), a billionth of the robot's weight.
+/// few ulps from 0 at lift-off or touch-down (seen: −3.5e-14 N), far below any physical load.
 pub const LOAD_TOLERANCE: f64 = 1e-9;
 
 /// The load of one foot judged against the ground.
