@@ -30,7 +30,7 @@ run "$BIN" cosim payload --out "$OUT/cosim_payload"
 # --- begin: walking system as SSP in existing masters (issue 6 item 2) ---
 ./scripts/setup.sh  # the masters (ecospy, libcosimpy) live in .venv; idempotent
 run "$BIN" ssp --out "$OUT/ssp"
-run "$BIN" cosim system --config data/walks/carry.toml --master ecospy --out "$OUT/cosim_system/carry"
+run "$BIN" cosim system --config data/walks/carry.toml --replan 2 --master ecospy --out "$OUT/cosim_system/carry"
 for n in 1 2 3; do
     run "$BIN" cosim system --experiment "$n" --master ecospy --out "$OUT/cosim_system/experiment$n"
 done

@@ -29,6 +29,10 @@ pub struct Args {
     /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
     #[arg(long)]
     pub lib: Option<PathBuf>,
+    /// Re-plan the trunk from the recorded runs up to N times (the actual ZMP's error subtracted from the trunk's
+    /// ZMP target, shipped in the SSP's BipedGait as resources/zmp_correction.csv), until it is below 0.5 mm.
+    #[arg(long, default_value_t = 0)]
+    pub replan: usize,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
 }
@@ -45,6 +49,7 @@ pub fn run(a: Args) -> CliResult {
         version,
         python: PathBuf::new(),
         lib: PathBuf::new(),
+        replan: a.replan,
     };
     // Bad values are reported before looking for the library and the Python.
     req.check()?;
@@ -76,6 +81,27 @@ pub fn run(a: Args) -> CliResult {
         s.wall_time_s.payload,
         s.wall_time_s.no_payload
     );
+    if let Some(replan) = &s.replan {
+        for (what, r) in ["with the payload", "without"].iter().zip(replan) {
+            let mm: Vec<String> = r
+                .zmp_error_max_m
+                .iter()
+                .map(|e| format!("{:.3}", e * 1e3))
+                .collect();
+            let verdict = if r.converged {
+                "converged".to_string()
+            } else {
+                format!(
+                    "warning: not converged to {} mm",
+                    system::REPLAN_TOLERANCE * 1e3
+                )
+            };
+            eprintln!(
+                "cosim system: re-planning {what}: actual ZMP from plan per run {} mm; {verdict}",
+                mm.join(" -> ")
+            );
+        }
+    }
     if s.flags.is_empty() {
         println!("cosim system: the system stands: {}", s.contact.message());
     }

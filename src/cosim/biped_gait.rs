@@ -409,6 +409,8 @@ pub struct BipedGait {
     info: Arc<ModelInfo>,
     vars: &'static GaitVars,
     robot: BipedRobot,
+    /// The ZMP correction of the trunk plan from `resources/`, if any.
+    correction: Option<Arc<crate::gait::plan::ZmpCorrection>>,
     resource_hash: u64,
     values: Values,
     /// The solved walk and the parameter values it was solved for.
@@ -441,6 +443,35 @@ fn yaw_pitch(r: &nalgebra::Rotation3<f64>) -> (f64, f64) {
 
 /// Name of the robot data file in `resources/`.
 pub const DATA_FILE: &str = "BipedGait.toml";
+/// Name of the optional ZMP correction of the trunk plan in `resources/` (`time [s],dx [m],dy [m]`), learned
+/// by `biped-cosim cosim system --replan` from co-simulations with the arms.
+pub const CORRECTION_FILE: &str = "zmp_correction.csv";
+
+/// The ZMP correction of `resources/zmp_correction.csv`, if the file is there: columns time, dx, dy.
+fn read_correction(
+    resource_dir: &Path,
+) -> Result<Option<(String, crate::gait::plan::ZmpCorrection)>, CosimError> {
+    let path = resource_dir.join(CORRECTION_FILE);
+    if !path.is_file() {
+        return Ok(None);
+    }
+    let (path, text) = read_resource(resource_dir, CORRECTION_FILE)?;
+    let bad = |e: Box<dyn std::error::Error + Send + Sync>| CosimError::ResourceInvalid {
+        path: path.clone(),
+        source: e,
+    };
+    let table =
+        crate::io::csv::parse(&text, &path.display().to_string()).map_err(|e| bad(Box::new(e)))?;
+    let col = |n: &str| table.values(n).map_err(|e| bad(Box::new(e)));
+    let (t, dx, dy) = (col("time")?, col("dx")?, col("dy")?);
+    if t.windows(2).any(|w| !(w[1] > w[0])) || dx.iter().chain(&dy).any(|x| !x.is_finite()) {
+        return Err(bad(
+            "times must increase and offsets be finite numbers".into()
+        ));
+    }
+    let offset = dx.into_iter().zip(dy).collect();
+    Ok(Some((text, crate::gait::plan::ZmpCorrection { t, offset })))
+}
 
 impl Model for BipedGait {
     const IDENTIFIER: &'static str = "BipedGait";
@@ -467,11 +498,17 @@ impl Model for BipedGait {
             }
         })?;
         let values = Values::from_starts(&info);
+        let correction = read_correction(resource_dir)?;
+        let mut hashed = text.clone();
+        if let Some((c, _)) = &correction {
+            hashed.push_str(c);
+        }
         Ok(BipedGait {
             vars: Self::vars(),
             info,
             robot,
-            resource_hash: fnv1a(text.as_bytes()),
+            correction: correction.map(|(_, c)| Arc::new(c)),
+            resource_hash: fnv1a(hashed.as_bytes()),
             values,
             solved: None,
             t0: 0.0,
@@ -594,6 +631,8 @@ impl BipedGait {
                 zmp,
             )
         }?;
+        let mut plan = plan;
+        plan.zmp_correction = self.correction.clone();
         let [xx, yy, zz, xy, xz, yz] = v.payload_inertia.get(x);
         let inertia = nalgebra::Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
         let solved = Arc::new(SolvedGait::solve_with_inertia(

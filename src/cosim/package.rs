@@ -51,6 +51,17 @@ pub fn write_fmu(
     lib: &[u8],
     path: &Path,
 ) -> Result<(), CosimError> {
+    write_fmu_with(kind, version, lib, path, &[])
+}
+
+/// [`write_fmu`] with further files in `resources/` (name, contents), e.g. a learned correction.
+pub fn write_fmu_with(
+    kind: ModelKind,
+    version: FmiVersion,
+    lib: &[u8],
+    path: &Path,
+    extra_resources: &[(String, String)],
+) -> Result<(), CosimError> {
     let info = kind.info();
     let zerr = |source: zip::result::ZipError| CosimError::Zip {
         path: path.into(),
@@ -88,7 +99,7 @@ pub fn write_fmu(
         lib,
         bin_opts,
     )?;
-    for (name, text) in kind.resources()? {
+    for (name, text) in kind.resources()?.iter().chain(extra_resources) {
         add(format!("resources/{name}"), text.as_bytes(), opts)?;
     }
     add(

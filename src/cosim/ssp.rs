@@ -27,7 +27,7 @@ use super::vars::{Causality, ModelInfo, Reals, VarType, Variable};
 use super::{biped_gait, kubir_arm, package, xml, FmiVersion};
 use crate::gait::config::{GaitConfig, Mode};
 use crate::gait::params::{experiment, WalkingParams};
-use crate::gait::plan::Distribution;
+use crate::gait::plan::{Distribution, ZmpCorrection};
 use crate::gait::{BipedRobot, ZmpDesign};
 use serde::Serialize;
 use std::io::Write;
@@ -88,6 +88,9 @@ pub struct Scenario {
     /// A walk of a gait configuration file instead of the experiment: its name (the ParameterSet's) and its
     /// walking parameters ([`Scenario::from_gait_config`]).
     pub walk: Option<(String, WalkingParams)>,
+    /// A ZMP correction of the gait's trunk plan, shipped in BipedGait's `resources/` of the SSP (learned by
+    /// `cosim system --replan`).
+    pub zmp_correction: Option<ZmpCorrection>,
 }
 
 impl Default for Scenario {
@@ -101,6 +104,7 @@ impl Default for Scenario {
             step: DEFAULT_STEP,
             overrides: Vec::new(),
             walk: None,
+            zmp_correction: None,
         }
     }
 }
@@ -138,6 +142,9 @@ pub struct SystemSpec {
     pub step: f64,
     /// Description of the system (experiment and payload).
     pub description: String,
+    /// Files added to BipedGait's `resources/` in this SSP (name, contents): the learned ZMP correction of
+    /// the trunk plan, if any.
+    pub gait_resources: Vec<(String, String)>,
 }
 
 /// The connections of the walking system: for each side S (L, R) and arm A (left, right)
@@ -550,6 +557,11 @@ impl Scenario {
             stop_time,
             step: self.step,
             description,
+            gait_resources: self
+                .zmp_correction
+                .iter()
+                .map(|c| (biped_gait::CORRECTION_FILE.to_string(), c.to_csv()))
+                .collect(),
         })
     }
 }
@@ -1077,7 +1089,12 @@ impl SystemSpec {
             }
             for kind in kinds {
                 let p = fmu_tmp.join(format!("{}.fmu", kind.identifier()));
-                package::write_fmu(kind, version, lib, &p)?;
+                let extra: &[(String, String)] = if kind == ModelKind::BipedGait {
+                    &self.gait_resources
+                } else {
+                    &[]
+                };
+                package::write_fmu_with(kind, version, lib, &p, extra)?;
                 let bytes = std::fs::read(&p).map_err(io(&p))?;
                 add(&fmu_path(kind), &bytes)?;
             }

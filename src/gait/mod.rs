@@ -152,7 +152,14 @@ pub(crate) fn known_at(
             hip: inst.hip,
             known,
             mass,
-            zmp: (inst.zmp.0.v, inst.zmp.1.v),
+            zmp: match &plan.zmp_correction {
+                None => (inst.zmp.0.v, inst.zmp.1.v),
+                Some(c) => match c.at(t) {
+                    // no offset: the desired ZMP itself, bit for bit
+                    (0.0, 0.0) => (inst.zmp.0.v, inst.zmp.1.v),
+                    (dx, dy) => (inst.zmp.0.v + dx, inst.zmp.1.v + dy),
+                },
+            },
         },
         inst,
     })
@@ -403,14 +410,14 @@ pub(crate) fn sample_with(
         qd,
         qdd,
         tau,
-        zmp_plan: k.ctx.zmp,
+        zmp_plan: (inst.zmp.0.v, inst.zmp.1.v),
         zmp,
         support: inst.support,
         phase: inst.phase,
         contact: inst.contact,
         left_wrench: wl,
         right_wrench: wr,
-        zmp_margin: plan.support_margin(inst, k.ctx.zmp.0, k.ctx.zmp.1),
+        zmp_margin: plan.support_margin(inst, inst.zmp.0.v, inst.zmp.1.v),
         foot_contact: [
             contact::FootContact::of(plan, &inst.left, &wl),
             contact::FootContact::of(plan, &inst.right, &wr),

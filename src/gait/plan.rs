@@ -117,6 +117,48 @@ pub enum Boundary {
     RestToRest,
 }
 
+/// An offset (x, y, m) of the ZMP target of the trunk equation over the walk's time (s from its start),
+/// linear between the samples and held beyond them. It carries what the plan's model of the arms misses: a
+/// co-simulation with the real arms measures the actual ZMP's error from the desired one, and the next trunk
+/// plan aims that much the other way (`biped-cosim cosim system --replan`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ZmpCorrection {
+    /// Sample times (s), increasing.
+    pub t: Vec<f64>,
+    /// Offsets (m) at the samples.
+    pub offset: Vec<(f64, f64)>,
+}
+
+impl ZmpCorrection {
+    /// The offset at time `t`.
+    pub fn at(&self, t: f64) -> (f64, f64) {
+        let n = self.t.len();
+        if n == 0 {
+            return (0.0, 0.0);
+        }
+        if t <= self.t[0] {
+            return self.offset[0];
+        }
+        if t >= self.t[n - 1] {
+            return self.offset[n - 1];
+        }
+        let k = self.t.partition_point(|x| *x <= t).clamp(1, n - 1);
+        let (t0, t1) = (self.t[k - 1], self.t[k]);
+        let s = (t - t0) / (t1 - t0);
+        let (a, b) = (self.offset[k - 1], self.offset[k]);
+        (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1))
+    }
+
+    /// CSV text `time [s],dx [m],dy [m]`, full precision.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("time [s],dx [m],dy [m]\n");
+        for (t, (x, y)) in self.t.iter().zip(&self.offset) {
+            s.push_str(&format!("{t:?},{x:?},{y:?}\n"));
+        }
+        s
+    }
+}
+
 /// How the ground reaction is shared between the two feet.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -189,6 +231,9 @@ pub struct GaitPlan {
     pub boundary: Boundary,
     /// How the ground reaction is shared between the feet (default: the paper's (4.2)).
     pub distribution: Distribution,
+    /// A correction of the ZMP the trunk is solved for (not of the desired ZMP the results are judged against):
+    /// learned from a co-simulation of the arms ([`ZmpCorrection`]); `None`: the desired ZMP itself.
+    pub zmp_correction: Option<std::sync::Arc<ZmpCorrection>>,
     geometry: (f64, f64, f64, f64),
     /// Forward offset of the foot ZMP points actually used (m): `zmp_design.forward` moved downhill by
     /// $H_h\tan g_\theta$ on a slope, at least 20 mm inside heel and toe.
@@ -439,6 +484,7 @@ impl GaitPlan {
             times,
             boundary,
             distribution: Distribution::default(),
+            zmp_correction: None,
             geometry: (g.hip_width, g.toe, g.heel, g.sole_width),
             zmp_forward,
             zmp_keys: Vec::new(),

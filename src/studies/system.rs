@@ -14,6 +14,7 @@ use crate::cosim::package;
 use crate::cosim::ssp::{self, Scenario, SystemSpec};
 use crate::cosim::{biped_gait, kubir_arm, FmiVersion};
 use crate::gait::contact::{ContactSummary, FootContact};
+use crate::gait::plan::ZmpCorrection;
 use crate::io::csv::{self, Cell, NumTable, Table};
 use crate::io::plot::{Plot, Series};
 use crate::io::IoError;
@@ -123,6 +124,23 @@ pub struct SystemRun {
     pub python: PathBuf,
     /// The FMI cdylib packaged into the SSP.
     pub lib: PathBuf,
+    /// Re-plans of the trunk from the recorded runs (0: the plan of the SSP as written): after each run the
+    /// actual ZMP's error from the desired one is subtracted from the trunk's ZMP target
+    /// ([`crate::gait::plan::ZmpCorrection`], shipped in the SSP), until the error is below
+    /// [`REPLAN_TOLERANCE`] or it stops falling.
+    pub replan: usize,
+}
+
+/// The actual ZMP's distance from plan (m) below which re-planning stops.
+pub const REPLAN_TOLERANCE: f64 = 5e-4;
+
+/// The convergence of the re-planning of one scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Replan {
+    /// Largest distance of the actual ZMP from the desired one after each run (m), from the first step on.
+    pub zmp_error_max_m: Vec<f64>,
+    /// The last run is below [`REPLAN_TOLERANCE`].
+    pub converged: bool,
 }
 
 impl SystemRun {
@@ -188,8 +206,10 @@ pub struct SystemSummary {
     pub tau_max_abs_Nm: BTreeMap<String, WithWithout>,
     /// Largest |motor torque / rated torque| of the five drives of each arm, with the payload.
     pub arm_torque_ratio_max: BTreeMap<String, Vec<f64>>,
-    /// Wall time of the two master runs (s).
+    /// Wall time of the two master runs (s; the last run of each when re-planned).
     pub wall_time_s: WithWithout,
+    /// The re-planning of the runs with and without the payload (`--replan`), if any.
+    pub replan: Option<[Replan; 2]>,
     /// Whether the ground can produce the foot loads of the run with the payload, recomputed from BipedGait's
     /// contact outputs ([`crate::gait::contact`]).
     pub contact: ContactSummary,
@@ -248,7 +268,13 @@ fn run_master(
     ssp: &Path,
     csv: &Path,
 ) -> Result<(), StudyError> {
+    // A temporary directory of its own for the master: ecos extracts each FMU to $TMPDIR/ecos_<model>_<guid> and
+    // reuses an extraction of the same GUID, which would hide a changed resource (a re-planned correction); the
+    // extractions then go with the work directory instead of piling up in /tmp.
+    let tmp = csv.with_extension("tmp");
+    std::fs::create_dir_all(&tmp).map_err(|e| IoError::file(&tmp, e))?;
     let status = Command::new(python)
+        .env("TMPDIR", &tmp)
         .arg(driver)
         .args(["run", "--master", master, "--ssp"])
         .arg(ssp)
@@ -283,9 +309,6 @@ pub fn run(req: &SystemRun, work: &Path) -> Result<SystemStudy, StudyError> {
     let without = req.without();
     let driver = work.join("cosim_system.py");
     std::fs::write(&driver, DRIVER).map_err(|e| IoError::file(&driver, e))?;
-    let ssp_with = write_ssp(&req.scenario, &[req.version], &req.lib, work)?.remove(0);
-    let ssp_without =
-        write_ssp(&without, &[req.version], &req.lib, &work.join("no_payload"))?.remove(0);
     eprintln!(
         "cosim system: {} in {} (FMI {}), with {} kg and without payload",
         req.scenario.parameter_set_name(),
@@ -294,27 +317,26 @@ pub fn run(req: &SystemRun, work: &Path) -> Result<SystemStudy, StudyError> {
         req.scenario.payload
     );
     let [csv_with, csv_without] = MASTER_OUTPUTS.map(|n| work.join(n));
-    let t0 = std::time::Instant::now();
-    run_master(&req.python, &driver, &req.master, &ssp_with, &csv_with)?;
-    let wall_with = t0.elapsed().as_secs_f64();
-    let t1 = std::time::Instant::now();
-    run_master(
-        &req.python,
+    let (with, wall_with, replan_with) =
+        run_scenario(req, &req.scenario, &driver, work, &csv_with, "payload")?;
+    let (without, wall_without, replan_without) = run_scenario(
+        req,
+        &without,
         &driver,
-        &req.master,
-        &ssp_without,
+        &work.join("no_payload"),
         &csv_without,
+        "no payload",
     )?;
-    let wall_without = t1.elapsed().as_secs_f64();
-    let with = csv::read(&csv_with)?;
-    let without = csv::read(&csv_without)?;
     if with.rows.len() != without.rows.len() {
         return Err(StudyError::SampleCounts {
             with: with.rows.len(),
             without: without.rows.len(),
         });
     }
-    let summary = summary(req, &spec, &with, &without, [wall_with, wall_without])?;
+    let mut summary = summary(req, &spec, &with, &without, [wall_with, wall_without])?;
+    if req.replan > 0 {
+        summary.replan = Some([replan_with, replan_without]);
+    }
     let mut staged: Vec<String> = MASTER_OUTPUTS.iter().map(|s| s.to_string()).collect();
     staged.push(ssp::ssp_file_name(req.version));
     Ok(SystemStudy {
@@ -323,6 +345,85 @@ pub fn run(req: &SystemRun, work: &Path) -> Result<SystemStudy, StudyError> {
         without,
         staged,
     })
+}
+
+/// The actual ZMP's offset from the desired one at every recorded row after the first (time, dx, dy).
+fn zmp_errors(table: &NumTable) -> Result<Vec<(f64, f64, f64)>, StudyError> {
+    let v = biped_gait::vars();
+    let col = |h: &crate::cosim::vars::Real| table.values(&format!("{}.{}", ssp::GAIT, h.name()));
+    let t = table.values("time")?;
+    let (ax, ay) = (col(&v.zmp_actual[0])?, col(&v.zmp_actual[1])?);
+    let (px, py) = (col(&v.zmp_planned[0])?, col(&v.zmp_planned[1])?);
+    Ok((1..t.len())
+        .map(|i| (t[i], ax[i] - px[i], ay[i] - py[i]))
+        .collect())
+}
+
+/// Writes the SSP of `scenario` into `dir`, runs it in the master into `csv`, and re-plans up to
+/// `req.replan` times: returns the last run's table, its wall time and the convergence.
+fn run_scenario(
+    req: &SystemRun,
+    scenario: &Scenario,
+    driver: &Path,
+    dir: &Path,
+    csv: &Path,
+    what: &str,
+) -> Result<(NumTable, f64, Replan), StudyError> {
+    let mut sc = scenario.clone();
+    let mut errors: Vec<f64> = Vec::new();
+    loop {
+        let ssp_path = write_ssp(&sc, &[req.version], &req.lib, dir)?.remove(0);
+        let t0 = std::time::Instant::now();
+        run_master(&req.python, driver, &req.master, &ssp_path, csv)?;
+        let wall = t0.elapsed().as_secs_f64();
+        let table = csv::read(csv)?;
+        let e = zmp_errors(&table)?;
+        let worst = e.iter().fold(0.0f64, |m, r| m.max(r.1.hypot(r.2)));
+        if req.replan > 0 {
+            eprintln!(
+                "cosim system: {what}, run {}: actual ZMP up to {:.3} mm from plan",
+                errors.len() + 1,
+                1e3 * worst
+            );
+        }
+        let falling = errors.last().is_none_or(|last| worst < *last);
+        errors.push(worst);
+        let done = worst <= REPLAN_TOLERANCE || errors.len() > req.replan || !falling;
+        if done {
+            if !falling {
+                eprintln!(
+                    "cosim system: {what}: the re-planning does not converge (the error rose from {:.3} to {:.3} mm); stopped",
+                    1e3 * errors[errors.len() - 2],
+                    1e3 * worst
+                );
+            }
+            let converged = worst <= REPLAN_TOLERANCE;
+            return Ok((
+                table,
+                wall,
+                Replan {
+                    zmp_error_max_m: errors,
+                    converged,
+                },
+            ));
+        }
+        // the next trunk plan aims that much the other way
+        let old = sc.zmp_correction.take();
+        let at = |t: f64| old.as_ref().map_or((0.0, 0.0), |c| c.at(t));
+        let mut t = Vec::with_capacity(e.len() + 1);
+        let mut offset = Vec::with_capacity(e.len() + 1);
+        for (ti, dx, dy) in &e {
+            let (cx, cy) = at(*ti);
+            if t.is_empty() && *ti > 0.0 {
+                // the start of the walk takes the first step's value (the first row precedes any transfer)
+                t.push(0.0);
+                offset.push((cx - dx, cy - dy));
+            }
+            t.push(*ti);
+            offset.push((cx - dx, cy - dy));
+        }
+        sc.zmp_correction = Some(ZmpCorrection { t, offset });
+    }
 }
 
 fn max_abs(y: &[f64]) -> f64 {
@@ -443,6 +544,7 @@ fn summary(
         },
         contact,
         flags,
+        replan: None,
     })
 }
 

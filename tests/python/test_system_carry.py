@@ -4,13 +4,16 @@
 Asserted from the masters' own result tables (independently of the summary, which is checked against them):
 - the system stands from the first step on: the actual ZMP inside the support polygon with >= 10 mm margin,
   every foot's contact feasible (BipedGait's contact_feasible), the arms' motors within their ratings;
-- the actual ZMP stays within 10 mm of the plan (the arms' servo compliance is not in the plan: measured
-  6.7 mm; the issue's target is 5 mm);
+- re-planned twice from the recorded runs (`--replan 2`: the actual ZMP's error subtracted from the trunk's ZMP
+  target, shipped in the SSP), the error falls at every run and the actual ZMP stays within 5 mm of the plan;
+  the SSP that ran carries the correction;
 - the arms start at rest: after the first step (in which KubirArm settles again under the inputs the master
   has connected by then) the gripper moves less than 1 mm/s over the next 10 ms.
 """
+import io
 import json
 import os
+import zipfile
 import subprocess
 import sys
 
@@ -29,10 +32,10 @@ def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi)
     out = tmp_path / "system"
     env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
     r = subprocess.run([str(cli), "cosim", "system", "--out", str(out), "--master", master, "--fmi", fmi,
-                        "--config", str(root / "data" / "walks" / "carry.toml")],
+                        "--config", str(root / "data" / "walks" / "carry.toml"), "--replan", "2"],
                        capture_output=True, text=True, env=env, timeout=1200)
     assert r.returncode == 0, r.stderr
-    assert "warning" not in r.stderr, r.stderr
+    assert "cosim system: warning:" not in r.stderr, r.stderr  # no flag (re-planning may not reach 0.5 mm)
     s = json.loads((out / "summary.json").read_text())
     assert s["flags"] == [], s["flags"]
     names, y = load(out / "outputs_payload.csv")
@@ -47,7 +50,13 @@ def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi)
     assert col["gait.contact_feasible"][keep].min() == 1.0
     err = np.hypot(col["gait.zmp.actual.x"] - col["gait.zmp.planned.x"],
                    col["gait.zmp.actual.y"] - col["gait.zmp.planned.y"])[keep]
-    assert err.max() <= 0.010, f"{master} FMI {fmi}: actual ZMP {err.max() * 1e3:.2f} mm from plan"
+    assert err.max() <= 0.005, f"{master} FMI {fmi}: actual ZMP {err.max() * 1e3:.2f} mm from plan"
+    runs = s["replan"][0]["zmp_error_max_m"]
+    assert len(runs) == 3 and all(b < a for a, b in zip(runs, runs[1:])), runs
+    assert np.isclose(runs[-1], err.max()), (runs, err.max())
+    with zipfile.ZipFile(out / ("CarryPayload_fmi3.ssp" if fmi == "3" else "CarryPayload.ssp")) as z:
+        with zipfile.ZipFile(io.BytesIO(z.read("resources/BipedGait.fmu"))) as g:
+            assert "resources/zmp_correction.csv" in g.namelist()
     for arm in ["left", "right"]:
         ratio = np.max([np.abs(col[f"{arm}.torque_ratio[{i}]"]).max() for i in range(1, 6)])
         assert ratio <= 1.0, f"{arm} arm at {ratio:.3f} of its rating"
