@@ -271,8 +271,10 @@ fn run_master(
     // A temporary directory of its own for the master: ecos extracts each FMU to $TMPDIR/ecos_<model>_<guid> and
     // reuses an extraction of the same GUID, which would hide a changed resource (a re-planned correction); the
     // extractions then go with the work directory instead of piling up in /tmp.
+    // (absolute: ecos builds the FMUs' resource URIs from it)
     let tmp = csv.with_extension("tmp");
     std::fs::create_dir_all(&tmp).map_err(|e| IoError::file(&tmp, e))?;
+    let tmp = std::fs::canonicalize(&tmp).map_err(|e| IoError::file(&tmp, e))?;
     let status = Command::new(python)
         .env("TMPDIR", &tmp)
         .arg(driver)

@@ -31,9 +31,10 @@ def load(path):
 def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi):
     out = tmp_path / "system"
     env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
-    r = subprocess.run([str(cli), "cosim", "system", "--out", str(out), "--master", master, "--fmi", fmi,
+    # a relative --out, as a user types it (the master's files must still get absolute paths)
+    r = subprocess.run([str(cli), "cosim", "system", "--out", "system", "--master", master, "--fmi", fmi,
                         "--config", str(root / "data" / "walks" / "carry.toml"), "--replan", "2"],
-                       capture_output=True, text=True, env=env, timeout=1200)
+                       capture_output=True, text=True, env=env, timeout=1200, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert "cosim system: warning:" not in r.stderr, r.stderr  # no flag (re-planning may not reach 0.5 mm)
     s = json.loads((out / "summary.json").read_text())
