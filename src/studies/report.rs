@@ -773,6 +773,19 @@ fn system(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
             .file_name()
             .map(|n| n.to_string_lossy())
             .unwrap_or_default();
+        if let Some([w, _]) = &s.replan {
+            let mm: Vec<String> = w
+                .zmp_error_max_m
+                .iter()
+                .map(|e| format!("{:.2}", 1e3 * e))
+                .collect();
+            md.push(format!(
+                "- {name}: trunk re-planned against the recorded arm loads (`--replan`): the actual ZMP's largest \
+                 distance from plan per run {} mm with the payload{}.",
+                mm.join(" → "),
+                if w.converged { ", converged" } else { "" }
+            ));
+        }
         if s.flags.is_empty() {
             md.push(format!(
                 "- {name}: the system stands ({}).",
