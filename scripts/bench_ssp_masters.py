@@ -7,6 +7,7 @@ process: load the SSP, instantiate three FMUs, step to the DefaultExperiment's s
 SSP_DIR holds CarryPayload.ssp and CarryPayload_fmi3.ssp (`biped-cosim ssp --out SSP_DIR`). Prints the median
 and the spread per case and the ratios to ecospy/FMI 2.
 """
+import argparse
 import pathlib
 import statistics
 import subprocess
@@ -15,9 +16,19 @@ import tempfile
 import time
 
 here = pathlib.Path(__file__).resolve().parent
-ssp_dir = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "out/ssp")
-n = int(sys.argv[2]) if len(sys.argv) > 2 else 5
+ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                             formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("ssp_dir", nargs="?", default="out/ssp", type=pathlib.Path,
+                help="directory with CarryPayload.ssp and CarryPayload_fmi3.ssp (default: out/ssp)")
+ap.add_argument("n", nargs="?", default=5, type=int, help="runs per case (default: 5)")
+args = ap.parse_args()
+ssp_dir, n = args.ssp_dir, args.n
+if n < 1:
+    ap.error(f"n = {n}: give at least 1 run per case")
 cases = [("ecospy", "CarryPayload.ssp"), ("libcosim", "CarryPayload.ssp"), ("ecospy", "CarryPayload_fmi3.ssp")]
+for _, ssp in cases:
+    if not (ssp_dir / ssp).is_file():
+        ap.error(f"{ssp_dir / ssp} not found: write it with `target/release/biped-cosim ssp --out {ssp_dir}`")
 res = {}
 with tempfile.TemporaryDirectory() as tmp:
     for master, ssp in cases:
