@@ -441,6 +441,22 @@ fn yaw_pitch(r: &nalgebra::Rotation3<f64>) -> (f64, f64) {
     )
 }
 
+/// The `n` steps BipedGait walks from standing to standing, as `(forward, lateral, turn)` of each landing
+/// relative to the supporting foot: left support first, the right foot lands S_x ahead of the left one (turned
+/// by S_theta, as in the cyclic gait), then the left S_x ahead of the right one, and so on; `hip_width` = H_w.
+pub fn step_pattern(params: &WalkingParams, hip_width: f64, n: usize) -> Vec<(f64, f64, f64)> {
+    let sy = params.s_x * params.s_theta.tan();
+    (0..n)
+        .map(|k| {
+            if k % 2 == 0 {
+                (params.s_x, sy - hip_width, params.s_theta)
+            } else {
+                (params.s_x, hip_width, 0.0)
+            }
+        })
+        .collect()
+}
+
 /// Name of the robot data file in `resources/`.
 pub const DATA_FILE: &str = "BipedGait.toml";
 /// Name of the optional ZMP correction of the trunk plan in `resources/` (`time [s],dx [m],dy [m]`), learned
@@ -609,19 +625,7 @@ impl BipedGait {
                     ),
                 });
             }
-            // left support first: the right foot lands S_x ahead of the left one (turned by S_theta, as in the
-            // cyclic gait), then the left S_x ahead of the right one, ...
-            let hw = self.robot.geometry.hip_width;
-            let sy = params.s_x * params.s_theta.tan();
-            let steps: Vec<(f64, f64, f64)> = (0..n)
-                .map(|k| {
-                    if k % 2 == 0 {
-                        (params.s_x, sy - hw, params.s_theta)
-                    } else {
-                        (params.s_x, hw, 0.0)
-                    }
-                })
-                .collect();
+            let steps = step_pattern(&params, self.robot.geometry.hip_width, n as usize);
             GaitPlan::sequence(
                 &self.robot,
                 &params,

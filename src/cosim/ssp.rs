@@ -338,13 +338,9 @@ impl Scenario {
             )));
         }
         let p = &cfg.walk;
-        let hw = robot.geometry.hip_width;
-        for (k, st) in steps.iter().enumerate() {
-            let want = if k % 2 == 0 {
-                [p.s_x, p.s_x * p.s_theta.tan() - hw, p.s_theta]
-            } else {
-                [p.s_x, hw, 0.0]
-            };
+        let pattern = biped_gait::step_pattern(p, robot.geometry.hip_width, steps.len());
+        for (k, (st, w)) in steps.iter().zip(pattern).enumerate() {
+            let want = [w.0, w.1, w.2];
             if st.iter().zip(&want).any(|(a, b)| (a - b).abs() > 1e-9) {
                 return Err(refuse(format!(
                     "step {} is {st:?}; the FMU's pattern gives {want:?} there",
