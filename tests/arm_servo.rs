@@ -1,7 +1,7 @@
-//! Servo error (seed 001 §5.4, Table 5.5): the identification of the encoder resolution and of the servo gains
+//! Servo error (Lim 2007, Table 5.5): the identification of the encoder resolution and of the servo gains
 //! (re-run here and compared with data/kubir2.toml), the count → joint → gripper chain, the forward model, and
-//! the Table 5.4 − 5.5 − 5.3 residuals. Fixtures: tests/fixtures/arm_table5_{3,4,5}_*.csv (copies of
-//! ../shared/spec, origin in their first line).
+//! the Table 5.4 − 5.5 − 5.3 residuals. Tables: data/lim2007_table5_{3,4,5}_*.csv (origin in
+//! their first line).
 
 mod arm_common;
 use arm_common::model;
@@ -16,14 +16,14 @@ use std::path::Path;
 fn fixture(name: &str) -> biped_cosim::arm::io::Table {
     read_csv(
         &Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("tests/fixtures")
+            .join("data")
             .join(name),
     )
     .unwrap()
 }
 
 fn table5_5() -> Vec<ServoRow> {
-    servo_rows_from_table(&fixture("arm_table5_5_servo_correction.csv"), "5.5").unwrap()
+    servo_rows_from_table(&fixture("lim2007_table5_5_servo_correction.csv"), "5.5").unwrap()
 }
 
 #[test]
@@ -143,9 +143,9 @@ fn servo_gains_are_identified_and_the_forward_model_reproduces_the_table() {
 fn measured_minus_servo_minus_fem_residuals_as_printed() {
     let rows = table5_5();
     let (l3, fem) =
-        deflection_from_table(&fixture("arm_table5_3_fem_deflection.csv"), "5.3").unwrap();
+        deflection_from_table(&fixture("lim2007_table5_3_fem_deflection.csv"), "5.3").unwrap();
     let (l4, meas) =
-        deflection_from_table(&fixture("arm_table5_4_measured_deflection.csv"), "5.4").unwrap();
+        deflection_from_table(&fixture("lim2007_table5_4_measured_deflection.csv"), "5.4").unwrap();
     let mut res = Vec::new();
     for (n, r) in rows.iter().enumerate() {
         assert_eq!((l3[n], l4[n]), (r.load, r.load));
@@ -181,7 +181,8 @@ fn fits_reject_empty_data() {
         fit_servo_gain(&m, &m.test_posture, &[], 2000.0),
         Err(ArmError::Fit { .. })
     ));
-    let e = servo_rows_from_table(&fixture("arm_table5_3_fem_deflection.csv"), "5.3").unwrap_err();
+    let e =
+        servo_rows_from_table(&fixture("lim2007_table5_3_fem_deflection.csv"), "5.3").unwrap_err();
     assert!(
         e.to_string().contains("missing column `wrist_pulse`"),
         "{e}"

@@ -1,4 +1,4 @@
-//! The payload study of seed 001 ch. 5 through the packaged KubirArm FMU, loaded from disk by the FMI 2 importer
+//! The payload study of Lim (2007) ch. 5 through the packaged KubirArm FMU, loaded from disk by the FMI 2 importer
 //! (`fmi_importer`): the co-simulated table against the library's computation of the same cases and against
 //! Table 5.4, the host's errors for missing / corrupt FMUs and wrong variables, bad payloads reported by the FMU
 //! through the host, and the CLI leaving its output directory untouched on error.
@@ -6,8 +6,8 @@
 //! The FMU is packaged here with the library's packaging code from the cdylib that
 //! `cargo build --release --workspace` puts next to the test binary's directory (as in tests/fmu_fmi_crate.rs).
 use biped_cosim::arm::io as aio;
-use biped_cosim::cosim::payload::{self, PayloadError, Settle, TABLE_PAYLOADS_KG};
 use biped_cosim::cosim::{package, reference, FmiVersion, ModelKind};
+use biped_cosim::studies::payload::{self, PayloadError, Settle, TABLE_PAYLOADS_KG};
 use fmi_importer::{Fmu, HostError, Status};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -31,8 +31,8 @@ fn table(text: &str, col: &str) -> Vec<f64> {
         .unwrap()
 }
 
-const TABLE5_3: &str = include_str!("fixtures/arm_table5_3_fem_deflection.csv");
-const TABLE5_4: &str = include_str!("fixtures/arm_table5_4_measured_deflection.csv");
+const TABLE5_3: &str = include_str!("../data/lim2007_table5_3_fem_deflection.csv");
+const TABLE5_4: &str = include_str!("../data/lim2007_table5_4_measured_deflection.csv");
 
 #[test]
 fn cosimulated_table_equals_library_computation_and_meets_table_5_4() {
@@ -46,13 +46,13 @@ fn cosimulated_table_equals_library_computation_and_meets_table_5_4() {
 
     // Independent structural reference: the fea crate's full finite-element solve of each load case (the
     // README's "Structural check"), not the compliance matrix the FMU was packaged with.
-    let geo: fea::kubir2::Geometry =
+    let geo: biped_cosim::arm::structure::Geometry =
         toml::from_str(biped_cosim::cosim::kubir_arm::STRUCTURE_DATA).unwrap();
-    let servo = fea::kubir2::Servo {
+    let servo = biped_cosim::studies::deflection::Servo {
         source: "unused".into(),
         mm: vec![0.0; 10],
     };
-    let fe = fea::kubir2::study(&geo, &servo).unwrap();
+    let fe = biped_cosim::studies::deflection::study(&geo, &servo).unwrap();
 
     for (r, fem) in study.rows.iter().zip(&fe.fem_mm) {
         let lib = payload::library_case(&model, &c, &model.test_posture, r.payload_kg).unwrap();

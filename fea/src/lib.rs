@@ -8,8 +8,10 @@
 //! - [`solver`]: sparse direct Cholesky (faer) and preconditioned CG, rigid-body-mode check;
 //! - [`analysis`]: one linear-static solve with displacements, reactions and von Mises stress;
 //! - [`generate`]: parametric meshes (bars, tubes);
-//! - [`io`]: TOML model files, Gmsh `.msh` 4.1, CSV, VTU, CalculiX `.inp`, SVG;
-//! - [`kubir2`]: the KUBIR-2 arm deflection study of seed 001 ch. 5 and the gripper compliance.
+//! - [`io`]: TOML model files, Gmsh `.msh` 4.1, CSV, VTU, CalculiX `.inp`, SVG.
+//!
+//! The crate is generic: the KUBIR-2 arm's structure and its deflection study live in the `biped-cosim` crate
+//! (`arm::structure`, `studies::deflection`).
 #![deny(unsafe_code)]
 // Index loops mirror the element formulas (i, j, k over DOFs); `!(x > tol)` is deliberate: it also rejects NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
@@ -20,7 +22,6 @@ pub mod beam;
 pub mod error;
 pub mod generate;
 pub mod io;
-pub mod kubir2;
 pub mod material;
 pub mod model;
 pub mod solid;

@@ -210,39 +210,6 @@ fn cg_matches_direct_and_reports_non_convergence() {
             "{e}"
         );
     }
-    // Beams, rotations and rigid couplings (the KUBIR-2 arm) through the two-level CG.
-    let g = fea::kubir2::Geometry::read(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/kubir2_structure.toml"),
-    )
-    .unwrap();
-    let mut arm = g.build().unwrap();
-    arm.model.loads.push(fea::model::PointLoad {
-        node: arm.gripper,
-        force: Vector3::new(0.0, 0.0, -98.0),
-        moment: Vector3::zeros(),
-    });
-    let d = solve(
-        &arm.model,
-        &Options {
-            solver: SolverKind::Direct,
-            ..Options::default()
-        },
-    )
-    .unwrap();
-    let c = solve(
-        &arm.model,
-        &Options {
-            solver: SolverKind::Cg,
-            cg_tol: 1e-12,
-            ..Options::default()
-        },
-    )
-    .unwrap();
-    let (a, b) = (d.u[arm.gripper][2], c.u[arm.gripper][2]);
-    assert!(
-        (a / b - 1.0).abs() < 1e-7,
-        "arm: direct {a} vs two-level cg {b}"
-    );
 }
 
 /// Writes a model's solids and groups as Gmsh 4.1 ASCII (groups as point elements), VTK → Gmsh node order.

@@ -222,6 +222,18 @@ pub struct Series<'a> {
     pub dashed: bool,
 }
 
+impl<'a> Series<'a> {
+    /// The curve `label` through `points` in CSS colour `color`, dashed or not.
+    pub fn line(label: &'a str, points: &'a [(f64, f64)], color: &'a str, dashed: bool) -> Self {
+        Series {
+            label,
+            points,
+            color,
+            dashed,
+        }
+    }
+}
+
 /// The study figure of `series` ([`crate::io::plot::Plot::to_study_svg`]).
 pub fn svg_line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> String {
     let mut p = crate::io::plot::Plot::new(title, xlabel, ylabel);
@@ -258,4 +270,71 @@ pub fn deflection_from_table(t: &Table, file: &str) -> ArmResult<(Vec<f64>, Vec<
         t.column("load_kg", file)?,
         t.column("displacement_mm", file)?,
     ))
+}
+
+/// A table of Lim (2007) shipped in `data/` and compiled in (so the studies need no file at run time): its
+/// path from the repository root (also its name in errors) and its text, read through [`crate::io::csv`].
+#[derive(Clone, Copy, Debug)]
+pub struct ThesisTable {
+    /// Path from the repository root.
+    pub path: &'static str,
+    /// The file's text.
+    pub text: &'static str,
+}
+
+impl ThesisTable {
+    /// The table ([`parse_csv`]).
+    pub fn table(&self) -> ArmResult<Table> {
+        parse_csv(self.text, self.path)
+    }
+
+    /// `(x, y)` pairs of the columns `x` and `y`.
+    pub fn pairs(&self, x: &str, y: &str) -> ArmResult<Vec<(f64, f64)>> {
+        let t = self.table()?;
+        Ok(t.column(x, self.path)?
+            .into_iter()
+            .zip(t.column(y, self.path)?)
+            .collect())
+    }
+}
+
+/// Lim (2007) Table 5.3: the thesis's FEM displacement of the gripper per payload (`load_kg,
+/// displacement_mm`).
+pub const FEM_DEFLECTION: ThesisTable = ThesisTable {
+    path: "data/lim2007_table5_3_fem_deflection.csv",
+    text: include_str!("../../data/lim2007_table5_3_fem_deflection.csv"),
+};
+
+/// Lim (2007) Table 5.4: the measured displacement of the gripper per payload (`load_kg, displacement_mm`).
+pub const MEASURED_DEFLECTION: ThesisTable = ThesisTable {
+    path: "data/lim2007_table5_4_measured_deflection.csv",
+    text: include_str!("../../data/lim2007_table5_4_measured_deflection.csv"),
+};
+
+/// Lim (2007) Table 5.5: the encoder counts of the wrist, elbow and shoulder motors per payload and the
+/// gripper displacement they cause (`load_kg, wrist_pulse, elbow_pulse, shoulder_pulse,
+/// gripper_displacement_mm`).
+pub const SERVO_CORRECTION: ThesisTable = ThesisTable {
+    path: "data/lim2007_table5_5_servo_correction.csv",
+    text: include_str!("../../data/lim2007_table5_5_servo_correction.csv"),
+};
+
+/// The gripper displacements of Tables 5.3–5.5 as (payload kg, displacement mm) pairs, as printed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DisplacementTables {
+    /// Table 5.3, the thesis's FEM.
+    pub fem: Vec<(f64, f64)>,
+    /// Table 5.4, measured.
+    pub measured: Vec<(f64, f64)>,
+    /// Table 5.5, the servo part.
+    pub servo: Vec<(f64, f64)>,
+}
+
+/// Tables 5.3–5.5 ([`FEM_DEFLECTION`], [`MEASURED_DEFLECTION`], [`SERVO_CORRECTION`]).
+pub fn displacement_tables() -> ArmResult<DisplacementTables> {
+    Ok(DisplacementTables {
+        fem: FEM_DEFLECTION.pairs("load_kg", "displacement_mm")?,
+        measured: MEASURED_DEFLECTION.pairs("load_kg", "displacement_mm")?,
+        servo: SERVO_CORRECTION.pairs("load_kg", "gripper_displacement_mm")?,
+    })
 }

@@ -12,7 +12,9 @@
 //! - [`servo`]: encoder counts → joint error → gripper displacement, the Table 5.5 identification of the encoder
 //!   resolution and the servo gains, the payload → sag forward model;
 //! - [`sim`]: the servo-driven arm stepped in time ([`sim::ArmSim`]), the model behind the `KubirArm` FMU;
-//! - [`io`]: TOML arm data, CSV, URDF, SVG.
+//! - [`structure`]: the arm's structure as a finite-element model of the `fea` crate (ch. 5), and the gripper
+//!   compliance the FMU ships;
+//! - [`io`]: TOML arm data, the tables of Lim (2007) in `data/`, CSV, URDF, SVG.
 //!
 //! Public API for a host (the `KubirArm` co-simulation unit):
 //!
@@ -43,6 +45,7 @@ pub mod screw_space;
 pub mod servo;
 pub mod sim;
 pub mod slider_crank;
+pub mod structure;
 
 pub use error::{ArmError, ArmResult};
 pub use model::{add_point_mass, ArmModel, LinkInertia, Matrix5, ScrewDrive, Vector5};

@@ -11,6 +11,7 @@ pub mod arm;
 pub mod cosim;
 pub mod cosim_payload;
 pub mod cosim_system;
+pub mod deflection;
 pub mod fea;
 pub mod fmu;
 pub mod gait;
@@ -45,7 +46,7 @@ pub enum Command {
     /// Run a finite-element model (TOML).
     Fea(fea::FeaArgs),
     /// The KUBIR-2 deflection-versus-payload study (Lim 2007, ch. 5).
-    Deflection(fea::DeflectionArgs),
+    Deflection(deflection::Args),
     /// Package the FMI 2 and FMI 3 Co-Simulation FMUs.
     Fmu(fmu::Args),
     /// Co-simulations through the packaged FMUs (payload study, walking system).
@@ -62,7 +63,7 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Urdf(a) => urdf::run(a),
         Command::Arm(a) => arm::run(a),
         Command::Fea(a) => fea::run_fea(a),
-        Command::Deflection(a) => fea::run_deflection(a),
+        Command::Deflection(a) => deflection::run(a),
         Command::Fmu(a) => fmu::run(a),
         Command::Cosim(a) => cosim::run(a),
         Command::Ssp(a) => ssp::run(a),

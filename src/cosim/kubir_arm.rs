@@ -47,13 +47,14 @@ pub const COMPLIANCE_FILE: &str = "kubir2_compliance.toml";
 
 /// `resources/kubir2_compliance.toml`: the translational block of the fea gripper compliance (m/N).
 pub fn compliance_resource() -> Result<String, CosimError> {
-    let geo: fea::kubir2::Geometry =
+    let geo: crate::arm::structure::Geometry =
         toml::from_str(STRUCTURE_DATA).map_err(|e| CosimError::Compliance {
             source: Box::new(e),
         })?;
-    let c = fea::kubir2::gripper_compliance(&geo).map_err(|e| CosimError::Compliance {
-        source: Box::new(e),
-    })?;
+    let c =
+        crate::arm::structure::gripper_compliance(&geo).map_err(|e| CosimError::Compliance {
+            source: Box::new(e),
+        })?;
     let row = |i: usize| format!("[{:e}, {:e}, {:e}]", c[(i, 0)], c[(i, 1)], c[(i, 2)]);
     Ok(format!(
         "# Translational gripper compliance of the KUBIR-2 arm (m/N), arm base frame, rows ux uy uz per Fx Fy Fz:\n\

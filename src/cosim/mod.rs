@@ -16,9 +16,9 @@
 //! - [`ssp`]: the walking system as an SSP 1.0 file, its connectors and connections named by the handles;
 //! - [`reference`]: the library's own run of a case, what host tests compare an FMU against;
 //! - [`state`]: the versioned byte format of a saved FMU state;
-//! - the models: [`biped_gait`] (Kim & Kim), [`kubir_arm`] (Lim 2007), and the example [`oscillator`];
-//! - [`payload`]: the payload study of Lim (2007) ch. 5 run through the packaged KubirArm FMU, loaded from disk
-//!   by the FMI 2 importer crate [`fmi_importer`] (the other side of the ABI).
+//! - the models: [`biped_gait`] (Kim & Kim), [`kubir_arm`] (Lim 2007), and the example [`oscillator`].
+//!
+//! The payload study through the packaged KubirArm FMU is a study: `crate::studies::payload`.
 //!
 //! No FMI type appears in the models: the FMI layer maps the standard's calls onto [`model::CosimModel`].
 
@@ -31,7 +31,6 @@ pub mod kubir_arm;
 pub mod model;
 pub mod oscillator;
 pub mod package;
-pub mod payload;
 pub mod reference;
 pub mod registry;
 pub mod ssp;

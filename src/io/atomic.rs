@@ -34,6 +34,17 @@ pub fn write_outputs(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<Path
     Ok(written)
 }
 
+/// Writes `files` (name relative to `out`; contents) into a fresh [`Staging`] directory beside `out`, then moves
+/// them into `out` (created only now), so a failed run leaves no partial output. Returns the paths written.
+pub fn publish_staged(out: &Path, files: &[(String, Vec<u8>)]) -> Result<Vec<PathBuf>, IoError> {
+    let stage = Staging::new(out)?;
+    for (name, bytes) in files {
+        stage.write(name, bytes)?;
+    }
+    let names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+    stage.publish(&names)
+}
+
 /// A temporary directory beside an output directory: a run writes there (directly, or through tools it
 /// starts), then [`Staging::publish`] moves the named files into the output directory, created only then.
 /// Dropping it removes the temporary directory and whatever was left in it.

@@ -11,7 +11,7 @@ pub mod urdf;
 /// The SVG plots under their former path (`io::svg`).
 pub use plot::svg;
 
-pub use atomic::{write_atomic, write_outputs, Staging};
+pub use atomic::{publish_staged, write_atomic, write_outputs, Staging};
 pub use error::IoError;
 
 /// Pretty JSON text of `value` with the keys of every object in sorted order (as every `summary.json` of the

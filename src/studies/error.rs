@@ -1,4 +1,5 @@
 //! The error of the studies layer: what a study run can fail on, with the cause as its source.
+use super::payload::PayloadError;
 use crate::arm::ArmError;
 use crate::cosim::CosimError;
 use crate::gait::GaitError;
@@ -22,6 +23,22 @@ pub enum StudyError {
     /// Reading or writing a file, or a CSV that is not the expected table.
     #[error(transparent)]
     Io(#[from] IoError),
+    /// The finite-element model of the arm's structure failed.
+    #[error(transparent)]
+    Fea(#[from] fea::FeaError),
+    /// The payload co-simulation failed.
+    #[error(transparent)]
+    Payload(#[from] PayloadError),
+    /// Tables 5.3–5.5 do not list the same payloads.
+    #[error("Tables 5.3-5.5: load column mismatch at row {row}")]
+    LoadColumns { row: usize },
+    /// A table of the thesis without the rows 1, 2, …, N kg.
+    #[error("{table}: {rows} rows, expected the payloads 1..{expected} kg")]
+    TableLoads {
+        table: String,
+        rows: usize,
+        expected: usize,
+    },
     /// A result that cannot be written as JSON.
     #[error("JSON of {what}")]
     Json {

@@ -707,7 +707,7 @@ fn cosim_payload(out: &Path, lib_rms: f64, md: &mut Vec<String>) -> Result<(), S
              predict them), hence its larger RMS."
         ),
         format!(
-            "- **co-simulation vs library static computation** (`cosim::payload::library_case`: the same forward \
+            "- **co-simulation vs library static computation** (`studies::payload::library_case`: the same forward \
              model evaluated statically at the pose, plus C_zz·m·g): {:.2} % to {:.2} % of the servo sag, second \
              order in the droop (the library linearises the slider-crank stroke–angle relation and the gravity \
              torque at the undrooped pose). The structural parts are equal to rounding.",

@@ -1,7 +1,8 @@
-//! The payload study of seed 001 ch. 5 as a co-simulation: the packaged KubirArm FMU, loaded from disk by the
-//! FMI 2 importer [`fmi_importer`], holds the load-test pose (arm stretched forward, Table 5.5's posture) with a
-//! payload at the gripper centre until it is at rest; the gripper drop is what the payload adds to the drop
-//! of the unloaded arm:
+//! The payload study of Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", M.S. thesis, Korea
+//! Maritime University, 2007, ch. 5 (Tables 5.3–5.5) as a co-simulation: the packaged KubirArm FMU, loaded from
+//! disk by the FMI 2 importer [`fmi_importer`] (not by calling the model directly), holds the load-test pose
+//! (arm stretched forward, Table 5.5's posture) with a payload at the gripper centre until it is at rest; the
+//! gripper drop is what the payload adds to the drop of the unloaded arm:
 //!
 //! ```text
 //! drop(m)       = z_total(0) − z_total(m)   = servo sag + structural deflection
@@ -16,10 +17,22 @@
 //! [`library_case`] is the library's own computation of the same case, without the FMU: the static forward
 //! model of [`crate::arm::servo::payload_sag`] (payload torque → counts through the identified gains → joint
 //! droop → gripper through the forward kinematics) plus `C_zz m g` from the same compliance file.
-use crate::arm::{io as arm_io, servo, ArmModel, Vector5};
+//!
+//! [`run`] does the whole study (packaging the FMU if none is given) and returns a [`PayloadRun`]: the
+//! co-simulated table, the library's, Tables 5.3–5.5 (from `data/`) and its files `payload.csv`, `payload.svg`,
+//! `summary.txt` and, when it packaged the FMU, `fmu/KubirArm.fmu`.
+use super::system::fmi_library;
+use super::{Files, StudyError};
+use crate::arm::io::{self as arm_io, DisplacementTables};
+use crate::arm::{servo, ArmModel, Vector5};
+use crate::cosim::{package, FmiVersion, ModelKind};
+use crate::io::csv::{Cell, Table};
+use crate::io::plot::{Plot, Series};
+use crate::io::IoError;
 use fmi_importer::{Fmu, HostError, Instance};
 use nalgebra::Matrix3;
-use std::path::Path;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
 
 /// The payloads of Tables 5.3–5.5 (kg).
 pub const TABLE_PAYLOADS_KG: [f64; 10] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0];
@@ -57,7 +70,7 @@ pub enum PayloadError {
 }
 
 /// When the arm counts as at rest, and how it is stepped.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Settle {
     /// Communication step (s).
     pub step: f64,
@@ -112,7 +125,7 @@ impl Settle {
 }
 
 /// The arm at rest with one payload: what the FMU reports (SI, arm base frame).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SteadyState {
     /// Payload (kg).
     pub payload_kg: f64,
@@ -242,7 +255,7 @@ pub fn steady_state(
 }
 
 /// One row of the co-simulated table (mm, pulses).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PayloadRow {
     /// Payload (kg).
     pub payload_kg: f64,
@@ -259,7 +272,7 @@ pub struct PayloadRow {
 }
 
 /// The co-simulated study: the unloaded arm and one row per payload.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PayloadStudy {
     /// The arm at rest without payload (the reference the drops are measured from).
     pub unloaded: SteadyState,
@@ -330,7 +343,7 @@ pub fn resources_of(fmu: &Fmu) -> Result<(ArmModel, Matrix3<f64>), PayloadError>
 pub fn resources_in(dir: &Path) -> Result<(ArmModel, Matrix3<f64>), PayloadError> {
     let model = arm_io::load_model(&dir.join("kubir2.toml"))
         .map_err(|e| PayloadError::Library(e.to_string()))?;
-    let p = dir.join(super::kubir_arm::COMPLIANCE_FILE);
+    let p = dir.join(crate::cosim::kubir_arm::COMPLIANCE_FILE);
     let text = std::fs::read_to_string(&p)
         .map_err(|e| PayloadError::Library(format!("{}: {e}", p.display())))?;
     let v: toml::Value = toml::from_str(&text)
@@ -360,7 +373,7 @@ pub fn resources_in(dir: &Path) -> Result<(ArmModel, Matrix3<f64>), PayloadError
 }
 
 /// The library's computation of one case (mm, pulses), static: see the module docs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LibraryCase {
     pub payload_kg: f64,
     pub drop_mm: f64,
@@ -407,4 +420,249 @@ pub fn rms(a: &[f64], b: &[f64]) -> f64 {
         b.len()
     );
     (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
+}
+
+/// What [`run`] runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PayloadInput {
+    /// The FMI 2 KubirArm FMU to run; `None`: package one from the FMI library `lib` (default: the one next to
+    /// the running executable), which then is one of the files.
+    pub fmu: Option<PathBuf>,
+    /// The FMI shared library to package when `fmu` is `None`.
+    pub lib: Option<PathBuf>,
+    /// Payloads (kg); the FMU checks them.
+    pub payloads: Vec<f64>,
+    pub settle: Settle,
+    /// The output directory the files go to (named in the summary).
+    pub out: PathBuf,
+}
+
+/// The study's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct PayloadRun {
+    /// The co-simulated table.
+    pub study: PayloadStudy,
+    /// The library's computation of the same cases.
+    pub library: Vec<LibraryCase>,
+    /// Tables 5.3–5.5 (payload kg, mm).
+    #[serde(skip)]
+    pub tables: DisplacementTables,
+    /// `summary.txt`.
+    pub summary: String,
+    /// The files (name in the output directory, contents).
+    #[serde(skip)]
+    pub files: Files,
+}
+
+/// The value of `t` at payload `kg`, if the table has that row.
+pub fn lookup(t: &[(f64, f64)], kg: f64) -> Option<f64> {
+    t.iter().find(|(x, _)| *x == kg).map(|(_, y)| *y)
+}
+
+/// RMS of (ours, table) over the payloads the table has; `None` when it has none of them.
+fn rms_vs(ours: &[(f64, f64)], table: &[(f64, f64)]) -> Option<(f64, usize)> {
+    let (a, b): (Vec<f64>, Vec<f64>) = ours
+        .iter()
+        .filter_map(|(kg, v)| lookup(table, *kg).map(|t| (*v, t)))
+        .unzip();
+    (!a.is_empty()).then(|| (rms(&a, &b), a.len()))
+}
+
+/// Runs the study: packages the FMU (unless `input.fmu` names one), runs the unloaded arm and every payload
+/// through it, computes the library's cases; `log` sees the progress lines.
+pub fn run(input: &PayloadInput, log: &mut dyn FnMut(String)) -> Result<PayloadRun, StudyError> {
+    let tables = arm_io::displacement_tables()?;
+    let staging = tempfile::Builder::new()
+        .prefix("biped-cosim-payload-")
+        .tempdir()
+        .map_err(|e| IoError::file(std::env::temp_dir(), e))?;
+    let fmu_path = match &input.fmu {
+        Some(p) => p.clone(),
+        None => {
+            let lib = fmi_library(input.lib.as_deref())?;
+            let bytes = std::fs::read(&lib).map_err(|e| IoError::file(&lib, e))?;
+            let p = staging.path().join("KubirArm.fmu");
+            package::write_fmu(ModelKind::KubirArm, FmiVersion::Fmi2, &bytes, &p)?;
+            log(format!(
+                "cosim payload: packaged KubirArm.fmu from {}",
+                lib.display()
+            ));
+            p
+        }
+    };
+    let fmu = Fmu::load(&fmu_path).map_err(PayloadError::from)?;
+    let (model, compliance) = resources_of(&fmu)?;
+    let pose: [f64; 5] = std::array::from_fn(|i| model.test_posture[i]);
+    log(format!(
+        "cosim payload: {} ({}), load-test pose {:?} deg, {} payloads",
+        fmu.description().model_name,
+        fmu_path.display(),
+        pose.map(|q| (q.to_degrees() * 1e6).round() / 1e6),
+        input.payloads.len()
+    ));
+    let s = &input.settle;
+    let study = study(&fmu, &pose, &input.payloads, s, &mut |st| {
+        log(format!(
+            "cosim payload: {:>5} kg at rest after {:.3} s (gripper z {:.4} mm)",
+            st.payload_kg,
+            st.time_s,
+            st.total[2] * 1e3
+        ))
+    })?;
+    let library: Vec<LibraryCase> = input
+        .payloads
+        .iter()
+        .map(|&m| library_case(&model, &compliance, &model.test_posture, m))
+        .collect::<Result<_, _>>()?;
+    let fmu_shown = match &input.fmu {
+        Some(p) => p.clone(),
+        None => input.out.join("fmu").join("KubirArm.fmu"),
+    };
+    let summary = summary(&study, &library, &tables, &fmu_shown, s);
+    let mut files: Files = vec![
+        (
+            "payload.csv".into(),
+            csv(&study, &library, &tables).into_bytes(),
+        ),
+        ("payload.svg".into(), svg(&study, &tables).into_bytes()),
+        ("summary.txt".into(), summary.clone().into_bytes()),
+    ];
+    if input.fmu.is_none() {
+        let bytes = std::fs::read(&fmu_path).map_err(|e| IoError::file(&fmu_path, e))?;
+        files.push(("fmu/KubirArm.fmu".into(), bytes));
+    }
+    drop(fmu);
+    Ok(PayloadRun {
+        study,
+        library,
+        tables,
+        summary,
+        files,
+    })
+}
+
+fn fmt_opt(x: Option<f64>) -> Cell {
+    match x {
+        Some(v) => Cell::Num(v),
+        None => Cell::Text(String::new()),
+    }
+}
+
+/// `payload.csv`.
+fn csv(study: &PayloadStudy, lib: &[LibraryCase], t: &DisplacementTables) -> String {
+    let mut tab = Table::new([
+        "payload_kg",
+        "drop_mm",
+        "servo_sag_mm",
+        "structural_mm",
+        "servo_error_shoulder_pulse",
+        "servo_error_elbow_pulse",
+        "servo_error_wrist_pulse",
+        "settle_time_s",
+        "library_drop_mm",
+        "table5_3_fem_mm",
+        "table5_4_measured_mm",
+        "table5_5_servo_mm",
+    ]);
+    for (r, l) in study.rows.iter().zip(lib) {
+        let kg = r.payload_kg;
+        tab.push(vec![
+            kg.into(),
+            r.drop_mm.into(),
+            r.servo_sag_mm.into(),
+            r.structural_mm.into(),
+            r.servo_error_pulse[0].into(),
+            r.servo_error_pulse[1].into(),
+            r.servo_error_pulse[2].into(),
+            r.settle_time_s.into(),
+            l.drop_mm.into(),
+            fmt_opt(lookup(&t.fem, kg)),
+            fmt_opt(lookup(&t.measured, kg)),
+            fmt_opt(lookup(&t.servo, kg)),
+        ]);
+    }
+    tab.to_csv()
+}
+
+/// `payload.svg` (the title is part of the published figure and is kept as it has been written).
+fn svg(study: &PayloadStudy, t: &DisplacementTables) -> String {
+    let pts = |f: &dyn Fn(&PayloadRow) -> f64| -> Vec<(f64, f64)> {
+        let mut p = vec![(0.0, 0.0)];
+        p.extend(study.rows.iter().map(|r| (r.payload_kg, f(r))));
+        p
+    };
+    let with0 = |t: &[(f64, f64)]| {
+        let mut p = vec![(0.0, 0.0)];
+        p.extend_from_slice(t);
+        p
+    };
+    let mut drop = Series::new("co-sim drop", pts(&|r| r.drop_mm), 0);
+    drop.width = 2.5;
+    Plot::new(
+        "KUBIR-2 gripper drop vs payload (KubirArm FMU, seed 001 Tables 5.3-5.5)",
+        "payload (kg)",
+        "gripper drop (mm)",
+    )
+    .with(drop)
+    .with(Series::new("co-sim servo sag", pts(&|r| r.servo_sag_mm), 2))
+    .with(Series::new(
+        "co-sim structural",
+        pts(&|r| r.structural_mm),
+        3,
+    ))
+    .with(Series::new("Table 5.4 (measured)", with0(&t.measured), 6).dashed())
+    .with(Series::new("Table 5.3 (FEM)", with0(&t.fem), 3).dashed())
+    .with(Series::new("Table 5.5 (servo)", with0(&t.servo), 2).dashed())
+    .to_svg(800.0, 520.0)
+}
+
+/// `summary.txt`.
+fn summary(
+    study: &PayloadStudy,
+    lib: &[LibraryCase],
+    t: &DisplacementTables,
+    fmu: &Path,
+    s: &Settle,
+) -> String {
+    let col = |f: &dyn Fn(&PayloadRow) -> f64| -> Vec<(f64, f64)> {
+        study.rows.iter().map(|r| (r.payload_kg, f(r))).collect()
+    };
+    let line = |what: &str, r: Option<(f64, usize)>| match r {
+        Some((v, n)) => format!("{what}: {v:.3} mm over {n} payloads\n"),
+        None => format!("{what}: no table row for these payloads\n"),
+    };
+    let dev = study
+        .rows
+        .iter()
+        .zip(lib)
+        .map(|(r, l)| (r.drop_mm - l.drop_mm).abs())
+        .fold(0.0, f64::max);
+    let mut s_out = format!(
+        "FMU: {}\nsettling: step {} s, at rest when over {} s the gripper moved < {:e} m and each servo error \
+         changed < {:e} pulse (limit {} s); unloaded arm at rest after {:.3} s\n",
+        fmu.display(),
+        s.step,
+        s.window,
+        s.position_tol,
+        s.pulse_tol,
+        s.max_time,
+        study.unloaded.time_s
+    );
+    s_out += &line(
+        "RMS drop vs Table 5.4 (measured; target <= 1 mm)",
+        rms_vs(&col(&|r| r.drop_mm), &t.measured),
+    );
+    s_out += &line(
+        "RMS structural vs Table 5.3 (FEM)",
+        rms_vs(&col(&|r| r.structural_mm), &t.fem),
+    );
+    s_out += &line(
+        "RMS servo sag vs Table 5.5 (servo)",
+        rms_vs(&col(&|r| r.servo_sag_mm), &t.servo),
+    );
+    s_out += &format!(
+        "largest |co-simulated drop - library static computation|: {:.2e} mm\n",
+        dev
+    );
+    s_out
 }

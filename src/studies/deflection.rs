@@ -1,0 +1,431 @@
+//! The deflection study of Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", M.S. thesis,
+//! Korea Maritime University, 2007, ch. 5: the gripper deflection of the KUBIR-2 arm under 1–10 kg at the
+//! gripper centre, computed by the finite-element model of [`crate::arm::structure`], against the thesis's FEM
+//! (Table 5.3) and measured (Table 5.4) displacements; the servo part (Table 5.5) comes from the arm model's
+//! servo-error chain ([`servo_from_table5_5`]), so FEM + servo is compared with the measurement (Fig. 5.3).
+//!
+//! Self weight is **not** in the reported deflection: Tables 5.3 and 5.4 are proportional to payload with no
+//! offset at 0 kg, i.e. deflection is measured from the unloaded arm. The self-weight deflection is computed
+//! and reported separately (summary).
+//!
+//! Calibration: the wall thickness of the two link tubes (`link_wall`) is the one parameter identified from
+//! Table 5.3 (its least-squares slope through the origin); [`calibrate_link_wall`] re-runs that step.
+//!
+//! [`study`] returns a [`DeflectionStudy`]: its figures ([`DeflectionFigures`]) and, by
+//! [`DeflectionStudy::files`], `deflection.csv`, `fig5_3.svg`, `kubir2_10kg.vtu` and `summary.txt`.
+
+use super::{Files, StudyError};
+use crate::arm::io::{self as aio, DisplacementTables, SERVO_CORRECTION};
+use crate::arm::structure::{slope_mm_per_kg, unit_loads, Geometry, Part};
+use crate::arm::{servo, ArmModel};
+use fea::analysis::{solve_cases, Options, Solution};
+use fea::beam::Section;
+use fea::model::Model;
+use fea::FeaError;
+use nalgebra::{Matrix6, Vector3};
+use serde::Serialize;
+use std::fmt::Write;
+
+/// The payloads of the study and of Tables 5.3–5.5 (kg): 1, 2, …, 10.
+pub const PAYLOADS: usize = 10;
+
+/// Servo-induced gripper displacement per payload (mm) and where it comes from.
+#[derive(Debug, Clone)]
+pub struct Servo {
+    pub source: String,
+    pub mm: Vec<f64>,
+}
+
+/// The displacement columns of Tables 5.3–5.5 at 1..10 kg (mm).
+#[derive(Debug, Clone)]
+pub struct Tables {
+    /// Table 5.3, FEM.
+    pub fem_mm: Vec<f64>,
+    /// Table 5.4, measured.
+    pub measured_mm: Vec<f64>,
+    /// Table 5.5, servo part.
+    pub servo_mm: Vec<f64>,
+}
+
+impl Tables {
+    /// Tables 5.3–5.5 from `data/`; each must have the rows 1, 2, …, 10 kg.
+    pub fn read() -> Result<Self, StudyError> {
+        let DisplacementTables {
+            fem,
+            measured,
+            servo,
+        } = aio::displacement_tables()?;
+        let column = |t: Vec<(f64, f64)>, table: &str| -> Result<Vec<f64>, StudyError> {
+            let loads: Vec<f64> = t.iter().map(|p| p.0).collect();
+            if loads != (1..=PAYLOADS).map(|k| k as f64).collect::<Vec<_>>() {
+                return Err(StudyError::TableLoads {
+                    table: table.into(),
+                    rows: loads.len(),
+                    expected: PAYLOADS,
+                });
+            }
+            Ok(t.into_iter().map(|p| p.1).collect())
+        };
+        Ok(Tables {
+            fem_mm: column(fem, "Table 5.3")?,
+            measured_mm: column(measured, "Table 5.4")?,
+            servo_mm: column(servo, "Table 5.5")?,
+        })
+    }
+
+    /// Least-squares slope through the origin of Table 5.3, mm/kg.
+    pub fn table5_3_slope(&self) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for (i, d) in self.fem_mm.iter().enumerate() {
+            let m = (i + 1) as f64;
+            num += m * d;
+            den += m * m;
+        }
+        num / den
+    }
+}
+
+/// Least-squares slope through the origin of Table 5.3 (read from `data/`), mm/kg.
+pub fn table5_3_slope() -> Result<f64, StudyError> {
+    Ok(Tables::read()?.table5_3_slope())
+}
+
+/// Servo-induced gripper displacement per payload 1..10 kg, mm, from the arm model's servo-error chain
+/// ([`crate::arm::servo`]): Table 5.5's recorded encoder counts of the shoulder, elbow and wrist motors →
+/// ball-screw strokes → joint errors → gripper displacement through the arm's forward kinematics, with the
+/// encoder resolution identified by the arm model from Table 5.5 (`fit_encoder_resolution`). Labelled in
+/// deflection.csv (`servo_source`).
+pub fn servo_from_table5_5(m: &ArmModel) -> Result<Servo, StudyError> {
+    let rows = aio::servo_rows_from_table(&SERVO_CORRECTION.table()?, SERVO_CORRECTION.path)?;
+    if rows.len() != PAYLOADS {
+        return Err(StudyError::TableLoads {
+            table: "Table 5.5".into(),
+            rows: rows.len(),
+            expected: PAYLOADS,
+        });
+    }
+    let q0 = m.test_posture;
+    let fit = servo::fit_encoder_resolution(m, &q0, &rows)?;
+    Ok(Servo {
+        source: format!("arm_servo_chain_table5_5_counts_N{:.1}", fit.counts_per_rev),
+        mm: fit.predicted.iter().map(|d| d * 1e3).collect(),
+    })
+}
+
+/// Identifies the link wall thickness so that the FEM slope equals Table 5.3's (Illinois regula falsi on
+/// log t between 0.2 mm and just below half the tube size). Returns the wall, m.
+pub fn calibrate_link_wall(geo: &Geometry) -> Result<f64, StudyError> {
+    let target = table5_3_slope()?;
+    let tmax = geo
+        .parts
+        .iter()
+        .filter_map(|p| match p {
+            Part::Link {
+                section: Section::RectTube { b, h, .. },
+                calibrated: true,
+                ..
+            } => Some(0.499 * b.min(*h)),
+            Part::Link {
+                section: Section::RoundTube { d, .. },
+                calibrated: true,
+                ..
+            } => Some(0.499 * d),
+            _ => None,
+        })
+        .fold(f64::INFINITY, f64::min);
+    if !tmax.is_finite() {
+        return Err(FeaError::Invalid("no link is marked `calibrated = true`".into()).into());
+    }
+    let f = |t: f64| -> Result<f64, FeaError> {
+        let mut g = geo.clone();
+        g.link_wall = t;
+        Ok((slope_mm_per_kg(&g)? / target).ln())
+    };
+    let (mut a, mut b) = (2e-4f64.ln(), tmax.ln());
+    let (mut fa, mut fb) = (f(a.exp())?, f(b.exp())?);
+    if fa * fb > 0.0 {
+        return Err(FeaError::Invalid(format!(
+            "Table 5.3 slope {target:.4} mm/kg is not reachable by the link wall between 0.2 mm and {:.2} mm (slopes {:.4} .. {:.4} mm/kg)",
+            tmax * 1e3,
+            target * fb.exp(),
+            target * fa.exp()
+        ))
+        .into());
+    }
+    let mut side = 0;
+    for _ in 0..60 {
+        let c = (a * fb - b * fa) / (fb - fa);
+        let fc = f(c.exp())?;
+        if fc.abs() < 1e-12 || (b - a).abs() < 1e-12 {
+            return Ok(c.exp());
+        }
+        if fc * fb > 0.0 {
+            b = c;
+            fb = fc;
+            if side == -1 {
+                fa /= 2.0;
+            }
+            side = -1;
+        } else {
+            a = c;
+            fa = fc;
+            if side == 1 {
+                fb /= 2.0;
+            }
+            side = 1;
+        }
+    }
+    Ok(((a + b) / 2.0).exp())
+}
+
+/// The figures of the study (the lines of `summary.txt`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DeflectionFigures {
+    /// The calibrated wall of the link tubes (mm).
+    pub link_wall_mm: f64,
+    pub fem_slope_mm_per_kg: f64,
+    pub table5_3_slope_mm_per_kg: f64,
+    pub rms_fem_vs_table5_3_mm: f64,
+    pub rms_fem_plus_servo_vs_table5_4_mm: f64,
+    pub self_weight_deflection_mm: f64,
+    /// Diagonal of the translational gripper compliance, x, y, z (m/N).
+    pub compliance_diag_m_per_n: [f64; 3],
+}
+
+/// The study's result.
+#[derive(Debug, Clone)]
+pub struct DeflectionStudy {
+    pub link_wall: f64,
+    /// Downward gripper deflection under 1..10 kg (mm).
+    pub fem_mm: Vec<f64>,
+    pub servo: Servo,
+    pub self_weight_mm: f64,
+    /// Tables 5.3–5.5 the results are compared with.
+    pub tables: Tables,
+    /// The FE model with the 10 kg load, and its solution.
+    pub model: Model,
+    pub solution_10kg: Solution,
+    /// Gripper compliance, 6×6 (see [`crate::arm::structure::gripper_compliance`]).
+    pub compliance: Matrix6<f64>,
+}
+
+/// Runs the study of `geo` for 1..10 kg with the servo part `servo`.
+pub fn study(geo: &Geometry, servo: &Servo) -> Result<DeflectionStudy, StudyError> {
+    if servo.mm.len() != PAYLOADS {
+        return Err(FeaError::Invalid(format!(
+            "servo column needs 10 rows (1..10 kg), got {}",
+            servo.mm.len()
+        ))
+        .into());
+    }
+    let tables = Tables::read()?;
+    let arm = geo.build()?;
+    let mut sets = Vec::new();
+    for kg in 1..=PAYLOADS {
+        let mut l = vec![[0.0; 6]; arm.model.nodes.len()];
+        l[arm.gripper][2] = -(kg as f64) * geo.g;
+        sets.push(l);
+    }
+    sets.extend(unit_loads(&arm.model, arm.gripper));
+    let mut sols = solve_cases(&arm.model, &Options::default(), Some(sets))?;
+    let mut compliance = Matrix6::zeros();
+    for (j, s) in sols[PAYLOADS..].iter().enumerate() {
+        for i in 0..6 {
+            compliance[(i, j)] = s.u[arm.gripper][i];
+        }
+    }
+    let fem_mm: Vec<f64> = sols[..PAYLOADS]
+        .iter()
+        .map(|s| -s.u[arm.gripper][2] * 1e3)
+        .collect();
+    let mut sw = arm.model.clone();
+    sw.gravity = Some(Vector3::new(0.0, 0.0, -geo.g));
+    let self_weight_mm = -fea::analysis::solve(&sw, &Options::default())?.u[arm.gripper][2] * 1e3;
+    let mut model = arm.model;
+    model.loads = vec![fea::model::PointLoad {
+        node: arm.gripper,
+        force: Vector3::new(0.0, 0.0, -10.0 * geo.g),
+        moment: Vector3::zeros(),
+    }];
+    Ok(DeflectionStudy {
+        link_wall: geo.link_wall,
+        fem_mm,
+        servo: servo.clone(),
+        self_weight_mm,
+        tables,
+        model,
+        solution_10kg: sols.swap_remove(PAYLOADS - 1),
+        compliance,
+    })
+}
+
+fn rms(v: impl Iterator<Item = f64>) -> f64 {
+    let v: Vec<f64> = v.collect();
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+}
+
+impl DeflectionStudy {
+    /// FEM slope (mm/kg) by least squares through the origin.
+    pub fn slope(&self) -> f64 {
+        let (mut n, mut d) = (0.0, 0.0);
+        for (i, v) in self.fem_mm.iter().enumerate() {
+            n += (i + 1) as f64 * v;
+            d += ((i + 1) * (i + 1)) as f64;
+        }
+        n / d
+    }
+
+    /// RMS of (FEM + servo) − Table 5.4, mm.
+    pub fn rms_vs_table5_4(&self) -> f64 {
+        let t = &self.tables.measured_mm;
+        rms((0..PAYLOADS).map(|i| self.fem_mm[i] + self.servo.mm[i] - t[i]))
+    }
+
+    /// RMS of FEM − Table 5.3, mm.
+    pub fn rms_vs_table5_3(&self) -> f64 {
+        let t = &self.tables.fem_mm;
+        rms((0..PAYLOADS).map(|i| self.fem_mm[i] - t[i]))
+    }
+
+    /// The figures of the study.
+    pub fn figures(&self) -> DeflectionFigures {
+        let c = &self.compliance;
+        DeflectionFigures {
+            link_wall_mm: self.link_wall * 1e3,
+            fem_slope_mm_per_kg: self.slope(),
+            table5_3_slope_mm_per_kg: self.tables.table5_3_slope(),
+            rms_fem_vs_table5_3_mm: self.rms_vs_table5_3(),
+            rms_fem_plus_servo_vs_table5_4_mm: self.rms_vs_table5_4(),
+            self_weight_deflection_mm: self.self_weight_mm,
+            compliance_diag_m_per_n: [c[(0, 0)], c[(1, 1)], c[(2, 2)]],
+        }
+    }
+
+    /// The files: `deflection.csv`, `fig5_3.svg`, `kubir2_10kg.vtu`, `summary.txt`.
+    pub fn files(&self) -> Files {
+        vec![
+            ("deflection.csv".into(), self.csv().into_bytes()),
+            ("fig5_3.svg".into(), self.svg().into_bytes()),
+            (
+                "kubir2_10kg.vtu".into(),
+                fea::io::vtu::vtu(&self.model, Some(&self.solution_10kg)).into_bytes(),
+            ),
+            ("summary.txt".into(), self.summary().into_bytes()),
+        ]
+    }
+
+    /// deflection.csv.
+    pub fn csv(&self) -> String {
+        let t = &self.tables;
+        let mut o = String::from("payload_kg,fem_mm,servo_mm,fem_plus_servo_mm,table5_3_mm,table5_4_mm,table5_5_mm,servo_source\n");
+        for i in 0..PAYLOADS {
+            let _ = writeln!(
+                o,
+                "{},{:.4},{:.4},{:.4},{},{},{},{}",
+                i + 1,
+                self.fem_mm[i],
+                self.servo.mm[i],
+                self.fem_mm[i] + self.servo.mm[i],
+                t.fem_mm[i],
+                t.measured_mm[i],
+                t.servo_mm[i],
+                self.servo.source
+            );
+        }
+        o
+    }
+
+    /// Fig. 5.3: FEM, measured, measured − servo (the `fea` crate's line chart, as it has been drawn; the
+    /// title is part of the published figure and is kept as written).
+    pub fn svg(&self) -> String {
+        use fea::io::svg::{line_chart, Series};
+        let t = &self.tables;
+        let kg = |i: usize| (i + 1) as f64;
+        let curve = |f: &dyn Fn(usize) -> f64| (0..PAYLOADS).map(|i| (kg(i), f(i))).collect();
+        let s = [
+            Series {
+                label: "FEM (this model)",
+                color: "#1f77b4",
+                points: curve(&|i| self.fem_mm[i]),
+                dashed: false,
+            },
+            Series {
+                label: "FEM, Table 5.3",
+                color: "#17becf",
+                points: curve(&|i| t.fem_mm[i]),
+                dashed: true,
+            },
+            Series {
+                label: "measured, Table 5.4",
+                color: "#d62728",
+                points: curve(&|i| t.measured_mm[i]),
+                dashed: false,
+            },
+            Series {
+                label: "measured − servo (5.4 − servo)",
+                color: "#2ca02c",
+                points: curve(&|i| t.measured_mm[i] - self.servo.mm[i]),
+                dashed: false,
+            },
+            Series {
+                label: "FEM + servo",
+                color: "#9467bd",
+                points: curve(&|i| self.fem_mm[i] + self.servo.mm[i]),
+                dashed: true,
+            },
+        ];
+        line_chart(
+            "KUBIR-2 gripper deflection vs payload (seed 001 Fig. 5.3)",
+            "payload (kg)",
+            "deflection (mm)",
+            &s,
+        )
+    }
+
+    /// Human-readable summary with residuals.
+    pub fn summary(&self) -> String {
+        let f = self.figures();
+        let mut o = String::new();
+        let _ = writeln!(o, "calibrated parameter: link_wall = {:.4} mm (wall of the upper-arm and forearm tubes, fitted to the Table 5.3 slope)", f.link_wall_mm);
+        let _ = writeln!(o, "fem_slope_mm_per_kg {:.5}", f.fem_slope_mm_per_kg);
+        let _ = writeln!(
+            o,
+            "table5_3_slope_mm_per_kg {:.5}",
+            f.table5_3_slope_mm_per_kg
+        );
+        let _ = writeln!(
+            o,
+            "slope_rel_diff {:+.4e}",
+            f.fem_slope_mm_per_kg / f.table5_3_slope_mm_per_kg - 1.0
+        );
+        let _ = writeln!(o, "rows (kg: fem - table5_3 mm, relative):");
+        for i in 0..PAYLOADS {
+            let r = self.fem_mm[i] - self.tables.fem_mm[i];
+            let _ = writeln!(
+                o,
+                "  {:2}: {:+.3} mm {:+.2} %",
+                i + 1,
+                r,
+                100.0 * r / self.tables.fem_mm[i]
+            );
+        }
+        let _ = writeln!(o, "rms_fem_vs_table5_3_mm {:.4}", f.rms_fem_vs_table5_3_mm);
+        let _ = writeln!(o, "servo_source {}", self.servo.source);
+        let _ = writeln!(
+            o,
+            "rms_fem_plus_servo_vs_table5_4_mm {:.4}",
+            f.rms_fem_plus_servo_vs_table5_4_mm
+        );
+        let _ = writeln!(
+            o,
+            "self_weight_deflection_mm {:.4} (not included in fem_mm, see module docs)",
+            f.self_weight_deflection_mm
+        );
+        let [cx, cy, cz] = f.compliance_diag_m_per_n;
+        let _ = writeln!(
+            o,
+            "gripper compliance (m/N) diag x,y,z: {cx:.4e} {cy:.4e} {cz:.4e}"
+        );
+        o
+    }
+}
