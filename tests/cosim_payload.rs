@@ -31,8 +31,8 @@ fn table(text: &str, col: &str) -> Vec<f64> {
         .unwrap()
 }
 
-const TABLE5_3: &str = include_str!("../data/lim2007_table5_3_fem_deflection.csv");
-const TABLE5_4: &str = include_str!("../data/lim2007_table5_4_measured_deflection.csv");
+const FEM_TABLE: &str = include_str!("../data/lim2007_table5_3_fem_deflection.csv");
+const MEASURED_TABLE: &str = include_str!("../data/lim2007_table5_4_measured_deflection.csv");
 
 #[test]
 fn cosimulated_table_equals_library_computation_and_meets_table_5_4() {
@@ -96,11 +96,11 @@ fn cosimulated_table_equals_library_computation_and_meets_table_5_4() {
         assert!(r.settle_time_s < settle.max_time);
     }
     let drop: Vec<f64> = study.rows.iter().map(|r| r.drop_mm).collect();
-    let rms = payload::rms(&drop, &table(TABLE5_4, "displacement_mm"));
+    let rms = payload::rms(&drop, &table(MEASURED_TABLE, "displacement_mm"));
     println!("RMS drop vs Table 5.4: {rms:.4} mm");
     assert!(rms <= 1.0, "RMS vs Table 5.4 = {rms} mm > 1 mm");
     let structural: Vec<f64> = study.rows.iter().map(|r| r.structural_mm).collect();
-    let rms3 = payload::rms(&structural, &table(TABLE5_3, "displacement_mm"));
+    let rms3 = payload::rms(&structural, &table(FEM_TABLE, "displacement_mm"));
     // The link wall is calibrated to Table 5.3's slope (README "Calibration"): RMS 0.034 mm.
     assert!(rms3 < 0.05, "RMS structural vs Table 5.3 = {rms3} mm");
 }

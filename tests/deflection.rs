@@ -3,7 +3,7 @@
 //! compliance, and the structural model through the `fea` crate's two-level CG.
 use biped_cosim::arm::io::{read_csv, Table};
 use biped_cosim::arm::structure::{self, Geometry};
-use biped_cosim::studies::deflection::{self as kubir2, Servo};
+use biped_cosim::studies::deflection::{self, Servo};
 use fea::analysis::{solve, Options};
 use fea::solver::SolverKind;
 use nalgebra::Vector3;
@@ -36,7 +36,7 @@ fn fixture() -> Servo {
     }
 }
 
-/// The tables in data/ are the spec's CSV tables (checked when ../shared is present, as in CI).
+/// The tables in data/ equal their origin, ../shared/spec/arm_table5_*.csv (checked when ../shared is present, as in CI).
 #[test]
 fn data_tables_equal_the_spec_csv() {
     let spec = root().join("../shared/spec");
@@ -74,7 +74,7 @@ fn data_tables_equal_the_spec_csv() {
 
 #[test]
 fn slope_within_two_percent_of_table5_3_on_every_row() {
-    let s = kubir2::study(&geometry(), &fixture()).unwrap();
+    let s = deflection::study(&geometry(), &fixture()).unwrap();
     println!("{}", s.summary());
     let table5_3 = column("lim2007_table5_3_fem_deflection.csv", "displacement_mm");
     for (i, (f, t)) in s.fem_mm.iter().zip(table5_3).enumerate() {
@@ -84,8 +84,8 @@ fn slope_within_two_percent_of_table5_3_on_every_row() {
             i + 1
         );
     }
-    assert!((s.slope() / kubir2::table5_3_slope().unwrap() - 1.0).abs() < 1e-4);
-    // The thesis's own closure (Table 5.4 − 5.5 vs 5.3) has RMS 0.234 mm and max 0.63 mm (spec §10.3); the
+    assert!((s.slope() / deflection::table5_3_slope().unwrap() - 1.0).abs() < 1e-4);
+    // The thesis's own closure (Table 5.4 − 5.5 vs 5.3) has RMS 0.234 mm and max 0.63 mm; the
     // FEM + servo fixture against the measurement must be within that spread.
     let rms = s.rms_vs_table5_4();
     println!("RMS (fem + servo) - Table 5.4 = {rms:.4} mm");
@@ -97,7 +97,7 @@ fn slope_within_two_percent_of_table5_3_on_every_row() {
 #[test]
 fn calibration_is_reproducible() {
     let g = geometry();
-    let t = kubir2::calibrate_link_wall(&g).unwrap();
+    let t = deflection::calibrate_link_wall(&g).unwrap();
     println!(
         "re-identified link_wall = {:.6} mm, stored {:.6} mm",
         t * 1e3,
@@ -117,7 +117,7 @@ fn gripper_compliance_is_symmetric_positive_definite_and_matches_the_study() {
     let asym = (c - c.transpose()).amax() / c.amax();
     assert!(asym < 1e-8, "Maxwell–Betti reciprocity violated: {asym:e}");
     assert!(c.symmetric_eigenvalues().min() > 0.0);
-    let s = kubir2::study(&g, &fixture()).unwrap();
+    let s = deflection::study(&g, &fixture()).unwrap();
     // 10 kg downward = 10 g N along -z.
     assert!((c[(2, 2)] * 10.0 * g.g * 1e3 / s.fem_mm[9] - 1.0).abs() < 1e-9);
 }
