@@ -1,4 +1,5 @@
-//! Seed 001: the KUBIR-2 arm (Lim 2007) — a 5-DOF arm whose three pitch joints are ball-screw slider-cranks.
+//! The KUBIR-2 arm of G.-W. Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", M.S. thesis,
+//! Korea Maritime University, 2007 — a 5-DOF arm whose three pitch joints are ball-screw slider-cranks.
 //!
 //! What this module owns:
 //! - [`model`]: the immutable [`ArmModel`] (DH Table 3.1 with chosen lengths, link masses consistent with §4.1,
@@ -6,7 +7,7 @@
 //! - [`lagrange`]: `D(q)`, `C(q, q̇)`, `Φ(q)` by Euler–Lagrange through the link Jacobians (eqs. (3.6)–(3.7));
 //! - [`slider_crank`]: stroke `d(θ)`, `∂d/∂θ`, `∂²d/∂θ²`, the inverse, `q = 90° − α − θ`, force ↔ torque
 //!   (eqs. (3.8)–(3.27));
-//! - [`screw_space`]: the dynamics in screw coordinates `H(d) d̈ + Q ḋ + h = F` (eq. (3.28), spec IN-A6);
+//! - [`screw_space`]: the dynamics in screw coordinates `H(d) d̈ + Q ḋ + h = F` (eq. (3.28));
 //! - [`load_torque`]: motor load torque of the screw joints, static, dynamic and the thesis's lumped form
 //!   (eqs. (4.1)–(4.5), Table 4.1);
 //! - [`servo`]: encoder counts → joint error → gripper displacement, the Table 5.5 identification of the encoder

@@ -69,4 +69,4 @@ pub fn run(cli: Cli) -> CliResult {
     }
 }
 
-pub use args::{parse_assignment, parse_value, ScenarioArgs};
+pub use args::{parse_assignment, ScenarioArgs};
