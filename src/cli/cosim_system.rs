@@ -29,8 +29,9 @@ pub struct Args {
     /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
     #[arg(long)]
     pub lib: Option<PathBuf>,
-    /// Re-plan the trunk from the recorded runs up to N times (the actual ZMP's error subtracted from the trunk's
-    /// ZMP target, shipped in the SSP's BipedGait as resources/zmp_correction.csv), until it is below 0.5 mm.
+    /// Re-plan the trunk against the arms first, in up to N whole-system runs in this process coupled as the
+    /// master couples them (the ZMP target corrected by the actual ZMP's error, Anderson-accelerated; shipped in
+    /// the SSP's BipedGait as resources/zmp_correction.csv), until the error is below 0.5 mm or stalls.
     #[arg(long, default_value_t = 0)]
     pub replan: usize,
     #[command(flatten)]
@@ -91,13 +92,13 @@ pub fn run(a: Args) -> CliResult {
             let verdict = if r.converged {
                 "converged".to_string()
             } else {
-                format!(
-                    "warning: not converged to {} mm",
-                    system::REPLAN_TOLERANCE * 1e3
-                )
+                format!("not converged to {} mm", r.tolerance_m * 1e3)
             };
+            let master = r.master_zmp_error_max_m.map_or(String::new(), |e| {
+                format!("; in {}: {:.3} mm", s.master, e * 1e3)
+            });
             eprintln!(
-                "cosim system: re-planning {what}: actual ZMP from plan per run {} mm; {verdict}",
+                "cosim system: re-planning {what}: actual ZMP from plan per in-process run {} mm ({verdict}){master}",
                 mm.join(" -> ")
             );
         }

@@ -3,8 +3,9 @@
 //! `biped_cosim::cosim::ssp` for the layout.
 use super::{CliResult, ScenarioArgs};
 use biped_cosim::cosim::ssp;
+use biped_cosim::cosim::system::Scheme;
 use biped_cosim::cosim::FmiVersion;
-use biped_cosim::studies::system;
+use biped_cosim::studies::{replan, system};
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
@@ -18,6 +19,14 @@ pub struct Args {
     /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
     #[arg(long)]
     pub lib: Option<PathBuf>,
+    /// Re-plan the trunk against the arms before writing, in up to N whole-system runs in this process (see
+    /// `cosim system --replan`); the SSP then carries the best ZMP correction in BipedGait's resources.
+    #[arg(long, default_value_t = 0)]
+    pub replan: usize,
+    /// How the master that will run the SSP couples the components, for --replan: sequential (as Ecos) or jacobi
+    /// (as libcosim).
+    #[arg(long, default_value = "sequential", value_parser = ["sequential", "jacobi"])]
+    pub coupling: String,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
 }
@@ -29,9 +38,35 @@ pub fn run(a: Args) -> CliResult {
         _ => &FmiVersion::ALL,
     };
     // Check the scenario before looking for the library, so a bad value is reported first.
-    let scenario = a.scenario.scenario()?;
+    let mut scenario = a.scenario.scenario()?;
     let spec = scenario.check()?;
     let lib = system::fmi_library(a.lib.as_deref())?;
+    if a.replan > 0 {
+        let scheme = if a.coupling == "jacobi" {
+            Scheme::Jacobi
+        } else {
+            Scheme::Sequential
+        };
+        let (s, r) = replan::replan(
+            &scenario,
+            scheme,
+            a.replan + 1,
+            replan::TOLERANCE,
+            |k, e| eprintln!("ssp: run {k}: actual ZMP up to {:.3} mm from plan", 1e3 * e),
+        )?;
+        scenario = s;
+        let verdict = if r.converged {
+            "converged"
+        } else {
+            "not converged"
+        };
+        println!(
+            "ssp: re-planned against the arms: {:.3} mm -> {:.3} mm ({verdict} to {} mm)",
+            1e3 * r.zmp_error_max_m[0],
+            1e3 * r.best(),
+            1e3 * r.tolerance_m
+        );
+    }
     for p in system::write_ssp(&scenario, versions, &lib, &a.out)? {
         println!("wrote {}", p.display());
     }

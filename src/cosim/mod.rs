@@ -15,6 +15,7 @@
 //! - [`package`]: the `.fmu` zip files (binaries, resources with the robot TOML, documentation);
 //! - [`ssp`]: the walking system as an SSP 1.0 file, its connectors and connections named by the handles;
 //! - [`reference`]: the library's own run of a case, what host tests compare an FMU against;
+//! - [`system`]: the walking system of an SSP run in this process by a fixed-step Jacobi master, as Ecos runs it;
 //! - [`state`]: the versioned byte format of a saved FMU state;
 //! - the models: [`biped_gait`] (Kim & Kim), [`kubir_arm`] (Lim 2007), and the example [`oscillator`].
 //!
@@ -35,6 +36,7 @@ pub mod reference;
 pub mod registry;
 pub mod ssp;
 pub mod state;
+pub mod system;
 pub mod vars;
 pub mod xml;
 

@@ -12,6 +12,7 @@
 //!   5.4 (Fig. 5.3);
 //! - [`payload`]: Lim ch. 5, Tables 5.3–5.5 as a co-simulation through the packaged KubirArm FMU;
 //! - [`system`]: BipedGait with two KubirArm arms carrying a payload, as SSP, in an existing master;
+//! - [`replan`]: the trunk re-planned against the arms, by whole system runs in this process;
 //! - [`report`]: `report.md` from the results the other studies wrote.
 
 pub mod deflection;
@@ -19,6 +20,7 @@ pub mod error;
 pub mod gait;
 pub mod load_torque;
 pub mod payload;
+pub mod replan;
 pub mod report;
 pub mod servo;
 pub mod system;

@@ -9,12 +9,13 @@
 //! the four plots); the master's own result tables and the SSP that ran stay in the work directory under
 //! [`SystemStudy::staged`].
 
+use super::replan::{self, Replan};
 use super::StudyError;
 use crate::cosim::package;
 use crate::cosim::ssp::{self, Scenario, SystemSpec};
+use crate::cosim::system::Scheme;
 use crate::cosim::{biped_gait, kubir_arm, FmiVersion};
 use crate::gait::contact::{ContactSummary, FootContact};
-use crate::gait::plan::ZmpCorrection;
 use crate::io::csv::{self, Cell, NumTable, Table};
 use crate::io::plot::{Plot, Series};
 use crate::io::IoError;
@@ -124,23 +125,10 @@ pub struct SystemRun {
     pub python: PathBuf,
     /// The FMI cdylib packaged into the SSP.
     pub lib: PathBuf,
-    /// Re-plans of the trunk from the recorded runs (0: the plan of the SSP as written): after each run the
-    /// actual ZMP's error from the desired one is subtracted from the trunk's ZMP target
-    /// ([`crate::gait::plan::ZmpCorrection`], shipped in the SSP), until the error is below
-    /// [`REPLAN_TOLERANCE`] or it stops falling.
+    /// Re-plans of the trunk against the arms before the master runs (0: the plan of the SSP as written): up to
+    /// this many system runs in this process, coupled as the master couples them ([`super::replan`]); the best
+    /// correction goes into the SSP the master runs.
     pub replan: usize,
-}
-
-/// The actual ZMP's distance from plan (m) below which re-planning stops.
-pub const REPLAN_TOLERANCE: f64 = 5e-4;
-
-/// The convergence of the re-planning of one scenario.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Replan {
-    /// Largest distance of the actual ZMP from the desired one after each run (m), from the first step on.
-    pub zmp_error_max_m: Vec<f64>,
-    /// The last run is below [`REPLAN_TOLERANCE`].
-    pub converged: bool,
 }
 
 impl SystemRun {
@@ -159,6 +147,15 @@ impl SystemRun {
         Scenario {
             payload: 0.0,
             ..self.scenario.clone()
+        }
+    }
+
+    /// How the master couples the components (what the in-process re-planning copies).
+    pub fn scheme(&self) -> Scheme {
+        if self.master == "libcosim" {
+            Scheme::Jacobi
+        } else {
+            Scheme::Sequential
         }
     }
 
@@ -336,8 +333,8 @@ pub fn run(req: &SystemRun, work: &Path) -> Result<SystemStudy, StudyError> {
         });
     }
     let mut summary = summary(req, &spec, &with, &without, [wall_with, wall_without])?;
-    if req.replan > 0 {
-        summary.replan = Some([replan_with, replan_without]);
+    if let (Some(a), Some(b)) = (replan_with, replan_without) {
+        summary.replan = Some([a, b]);
     }
     let mut staged: Vec<String> = MASTER_OUTPUTS.iter().map(|s| s.to_string()).collect();
     staged.push(ssp::ssp_file_name(req.version));
@@ -361,8 +358,8 @@ fn zmp_errors(table: &NumTable) -> Result<Vec<(f64, f64, f64)>, StudyError> {
         .collect())
 }
 
-/// Writes the SSP of `scenario` into `dir`, runs it in the master into `csv`, and re-plans up to
-/// `req.replan` times: returns the last run's table, its wall time and the convergence.
+/// Re-plans `scenario` in this process (`req.replan` times at most, see [`super::replan`]), writes its SSP into
+/// `dir` and runs it in the master into `csv`: returns the master's table, its wall time and the convergence.
 fn run_scenario(
     req: &SystemRun,
     scenario: &Scenario,
@@ -370,62 +367,37 @@ fn run_scenario(
     dir: &Path,
     csv: &Path,
     what: &str,
-) -> Result<(NumTable, f64, Replan), StudyError> {
+) -> Result<(NumTable, f64, Option<Replan>), StudyError> {
     let mut sc = scenario.clone();
-    let mut errors: Vec<f64> = Vec::new();
-    loop {
-        let ssp_path = write_ssp(&sc, &[req.version], &req.lib, dir)?.remove(0);
-        let t0 = std::time::Instant::now();
-        run_master(&req.python, driver, &req.master, &ssp_path, csv)?;
-        let wall = t0.elapsed().as_secs_f64();
-        let table = csv::read(csv)?;
-        let e = zmp_errors(&table)?;
-        let worst = e.iter().fold(0.0f64, |m, r| m.max(r.1.hypot(r.2)));
-        if req.replan > 0 {
+    let mut plan = None;
+    if req.replan > 0 {
+        let scheme = req.scheme();
+        let (s, r) = replan::replan(&sc, scheme, req.replan + 1, replan::TOLERANCE, |k, e| {
             eprintln!(
-                "cosim system: {what}, run {}: actual ZMP up to {:.3} mm from plan",
-                errors.len() + 1,
-                1e3 * worst
-            );
-        }
-        let falling = errors.last().is_none_or(|last| worst < *last);
-        errors.push(worst);
-        let done = worst <= REPLAN_TOLERANCE || errors.len() > req.replan || !falling;
-        if done {
-            if !falling {
-                eprintln!(
-                    "cosim system: {what}: the re-planning does not converge (the error rose from {:.3} to {:.3} mm); stopped",
-                    1e3 * errors[errors.len() - 2],
-                    1e3 * worst
-                );
-            }
-            let converged = worst <= REPLAN_TOLERANCE;
-            return Ok((
-                table,
-                wall,
-                Replan {
-                    zmp_error_max_m: errors,
-                    converged,
-                },
-            ));
-        }
-        // the next trunk plan aims that much the other way
-        let old = sc.zmp_correction.take();
-        let at = |t: f64| old.as_ref().map_or((0.0, 0.0), |c| c.at(t));
-        let mut t = Vec::with_capacity(e.len() + 1);
-        let mut offset = Vec::with_capacity(e.len() + 1);
-        for (ti, dx, dy) in &e {
-            let (cx, cy) = at(*ti);
-            if t.is_empty() && *ti > 0.0 {
-                // the start of the walk takes the first step's value (the first row precedes any transfer)
-                t.push(0.0);
-                offset.push((cx - dx, cy - dy));
-            }
-            t.push(*ti);
-            offset.push((cx - dx, cy - dy));
-        }
-        sc.zmp_correction = Some(ZmpCorrection { t, offset });
+                "cosim system: {what}, in-process run {k} ({scheme:?} as {}): actual ZMP up to {:.3} mm from plan",
+                req.master,
+                1e3 * e
+            )
+        })?;
+        (sc, plan) = (s, Some(r));
     }
+    let ssp_path = write_ssp(&sc, &[req.version], &req.lib, dir)?.remove(0);
+    let t0 = std::time::Instant::now();
+    run_master(&req.python, driver, &req.master, &ssp_path, csv)?;
+    let wall = t0.elapsed().as_secs_f64();
+    let table = csv::read(csv)?;
+    if let Some(r) = &mut plan {
+        let worst = zmp_errors(&table)?
+            .iter()
+            .fold(0.0f64, |m, e| m.max(e.1.hypot(e.2)));
+        eprintln!(
+            "cosim system: {what}, {} run of the re-planned SSP: actual ZMP up to {:.3} mm from plan",
+            req.master,
+            1e3 * worst
+        );
+        r.master_zmp_error_max_m = Some(worst);
+    }
+    Ok((table, wall, plan))
 }
 
 fn max_abs(y: &[f64]) -> f64 {
