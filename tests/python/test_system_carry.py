@@ -4,9 +4,10 @@
 Asserted from the masters' own result tables (independently of the summary, which is checked against them):
 - the system stands from the first step on: the actual ZMP inside the support polygon with >= 10 mm margin,
   every foot's contact feasible (BipedGait's contact_feasible), the arms' motors within their ratings;
-- re-planned twice from the recorded runs (`--replan 2`: the actual ZMP's error subtracted from the trunk's ZMP
-  target, shipped in the SSP), the error falls at every run and the actual ZMP stays within 5 mm of the plan;
-  the SSP that ran carries the correction;
+- re-planned in up to two more whole-system runs in the CLI's own process (`--replan 2`: the actual ZMP's error
+  taken off the trunk's ZMP target, shipped in the SSP), the error falls at every run, the master's run of the
+  shipped plan has the error of the in-process run it came from, and the actual ZMP stays within 5 mm of the
+  plan; the SSP that ran carries the correction;
 - the arms start at rest: after the first step (in which KubirArm settles again under the inputs the master
   has connected by then) the gripper moves less than 1 mm/s over the next 10 ms.
 """
@@ -52,9 +53,11 @@ def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi)
     err = np.hypot(col["gait.zmp.actual.x"] - col["gait.zmp.planned.x"],
                    col["gait.zmp.actual.y"] - col["gait.zmp.planned.y"])[keep]
     assert err.max() <= 0.005, f"{master} FMI {fmi}: actual ZMP {err.max() * 1e3:.2f} mm from plan"
-    runs = s["replan"][0]["zmp_error_max_m"]
+    rp = s["replan"][0]
+    runs = rp["zmp_error_max_m"]
     assert len(runs) == 3 and all(b < a for a, b in zip(runs, runs[1:])), runs
-    assert np.isclose(runs[-1], err.max()), (runs, err.max())
+    assert np.isclose(rp["master_zmp_error_max_m"], err.max(), rtol=0, atol=1e-12), (rp, err.max())
+    assert abs(err.max() - runs[-1]) <= 1e-6, (runs, err.max())
     with zipfile.ZipFile(out / ("CarryPayload_fmi3.ssp" if fmi == "3" else "CarryPayload.ssp")) as z:
         with zipfile.ZipFile(io.BytesIO(z.read("resources/BipedGait.fmu"))) as g:
             assert "resources/zmp_correction.csv" in g.namelist()
