@@ -29,12 +29,13 @@ run "$BIN" cosim payload --out "$OUT/cosim_payload"
 # --- end cosim payload ---
 # --- begin: walking system as SSP in existing masters (issue 6 item 2) ---
 ./scripts/setup.sh  # the masters (ecospy, libcosimpy) live in .venv; idempotent
-run "$BIN" ssp --out "$OUT/ssp"
+# the SSP of experiment 1 with 10 kg, its trunk re-planned against the arms (the correction ships inside)
+run "$BIN" ssp --replan 12 --out "$OUT/ssp"
 run "$BIN" cosim system --config data/walks/carry.toml --replan 2 --master ecospy --out "$OUT/cosim_system/carry"
 for n in 1 2 3; do
-    run "$BIN" cosim system --experiment "$n" --master ecospy --out "$OUT/cosim_system/experiment$n"
+    run "$BIN" cosim system --experiment "$n" --replan 12 --master ecospy --out "$OUT/cosim_system/experiment$n"
 done
-run "$BIN" cosim system --experiment 1 --master libcosim --out "$OUT/cosim_system/experiment1_libcosim"
+run "$BIN" cosim system --experiment 1 --replan 12 --master libcosim --out "$OUT/cosim_system/experiment1_libcosim"
 # --- end: walking system as SSP ---
 echo "$(( $(date +%s) - START )) s after the build" > "$OUT/timing.txt"
 "$BIN" report "$OUT"

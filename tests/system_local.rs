@@ -24,17 +24,14 @@ fn worst(e: &[(f64, f64, f64)]) -> f64 {
 fn replanning_brings_experiment_1_within_10_mm_of_plan() {
     let sc = experiment(1);
     let mut heard = Vec::new();
-    let (planned, r) = replan(&sc, Scheme::Sequential, 20, 5e-4, |k, e| heard.push((k, e))).unwrap();
+    let (planned, r) =
+        replan(&sc, Scheme::Sequential, 20, 5e-4, |k, e| heard.push((k, e))).unwrap();
     assert_eq!(heard.len(), r.zmp_error_max_m.len());
     assert!(heard.iter().enumerate().all(|(i, (k, _))| *k == i + 1));
     let (first, best) = (r.zmp_error_max_m[0], r.best());
     assert!(first > 0.1, "the plan as given is {first} m off");
     assert!(best <= 0.010, "re-planned: {best} m off plan");
-    let best_run = r
-        .zmp_error_max_m
-        .iter()
-        .position(|e| *e == best)
-        .unwrap();
+    let best_run = r.zmp_error_max_m.iter().position(|e| *e == best).unwrap();
     assert!(r.zmp_error_max_m.len() <= best_run + 1 + STALL_RUNS);
     assert!(!r.converged && r.tolerance_m == 5e-4);
     let again = worst(&zmp_errors(&planned, Scheme::Sequential).unwrap());
@@ -63,7 +60,11 @@ fn both_couplings_record_every_point_and_unknown_names_are_refused() {
         let rec = simulate(&spec, scheme, &[("gait", "zmp.actual.x"), ("left", "q[2]")]).unwrap();
         assert_eq!(rec.time.len(), n);
         assert!((rec.time[0] - spec.step).abs() < 1e-15);
-        assert!(rec.column("left.q[2]").unwrap().iter().all(|q| q.is_finite()));
+        assert!(rec
+            .column("left.q[2]")
+            .unwrap()
+            .iter()
+            .all(|q| q.is_finite()));
     }
     let e = simulate(&spec, Scheme::Sequential, &[("gait", "no_such_output")]).unwrap_err();
     assert!(e.to_string().contains("no_such_output"), "{e}");

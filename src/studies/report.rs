@@ -779,11 +779,24 @@ fn system(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
                 .iter()
                 .map(|e| format!("{:.2}", 1e3 * e))
                 .collect();
+            let master = w.master_zmp_error_max_m.map_or(String::new(), |e| {
+                format!(
+                    "; the {} run of the shipped plan: {:.2} mm",
+                    s.master,
+                    1e3 * e
+                )
+            });
             md.push(format!(
-                "- {name}: trunk re-planned against the recorded arm loads (`--replan`): the actual ZMP's largest \
-                 distance from plan per run {} mm with the payload{}.",
+                "- {name}: trunk re-planned against the arms (`--replan`, whole-system runs in process coupled \
+                 {:?} as {}): the actual ZMP's largest distance from plan per run {} mm with the payload{}{master}.",
+                w.scheme,
+                s.master,
                 mm.join(" → "),
-                if w.converged { ", converged" } else { "" }
+                if w.converged {
+                    format!(", converged to {:.1} mm", 1e3 * w.tolerance_m)
+                } else {
+                    String::new()
+                }
             ));
         }
         if s.flags.is_empty() {
