@@ -153,3 +153,39 @@ fn bad_inputs_are_errors() {
     bad[3] = 3.0;
     assert!(ArmSim::new(m, bad).is_err());
 }
+
+/// A communication step of 10⁹ s is refused at once with the limit in the message (it used to run 10¹² internal
+/// steps), and nothing of it is kept; a step a few ulp over 1 ms, as a master that accumulates its time sends,
+/// gives what an exact 1 ms step gives (it used to take a second, sliver step: 2.4e-6 relative in qd).
+#[test]
+fn long_steps_are_refused_and_a_step_an_ulp_off_changes_nothing() {
+    let m = model();
+    let q0 = m.test_posture;
+    let inp = ArmInputs {
+        q_set: q0,
+        payload: 5.0,
+        ..Default::default()
+    };
+    let mut sim = ArmSim::new(m.clone(), q0).unwrap();
+    settle(&mut sim, &inp, 0.05);
+    let before = sim.state();
+    let t0 = std::time::Instant::now();
+    let e = sim.step(1e9, &inp).unwrap_err();
+    assert!(t0.elapsed().as_secs_f64() < 1.0);
+    assert!(matches!(e, ArmError::StepTooLong { .. }), "{e}");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("1000000000") && msg.contains("1000000"),
+        "{msg}"
+    );
+    let after = sim.state();
+    assert_eq!(before.0, after.0);
+    assert_eq!(before.1, after.1);
+    let mut exact = sim.clone();
+    let mut off = sim.clone();
+    let h: f64 = 1e-3;
+    let h_up = f64::from_bits(h.to_bits() + 3);
+    let (a, b) = (exact.step(h, &inp).unwrap(), off.step(h_up, &inp).unwrap());
+    let rel = (a.qd - b.qd).abs().max() / a.qd.abs().max().max(1e-9);
+    assert!(rel < 1e-9, "qd differs by {rel:e} relative");
+}

@@ -20,6 +20,19 @@ pub enum ArmError {
         s: f64,
     },
 
+    /// A step so long that its internal steps would not end in reasonable time.
+    #[error(
+        "step of {dt} s would take {steps:.3e} internal steps of at most {max_step} s; at most {limit} are \
+         taken in one step: split it into steps of at most {longest} s"
+    )]
+    StepTooLong {
+        dt: f64,
+        steps: f64,
+        max_step: f64,
+        limit: usize,
+        longest: f64,
+    },
+
     /// A stroke lies outside the travel of its ball screw.
     #[error(
         "slider-crank {joint}: stroke {stroke:.4} m outside screw range [{min:.3}, {max:.3}] m"

@@ -102,6 +102,29 @@ fn motor_damping(model: &ArmModel, payload: f64) -> ArmResult<[f64; 3]> {
 /// Smallest internal step of the adaptive integration, as a fraction of the communication step.
 pub const MIN_STEP_FRACTION: f64 = 1.0 / 4096.0;
 
+/// Most internal steps of `max_step` one call of [`ArmSim::step`] takes (10⁶: 1000 s of arm time at 1 ms, a few
+/// seconds of computing); a longer step is refused instead of running for hours.
+pub const MAX_INTERNAL_STEPS: usize = 1_000_000;
+
+/// Relative slack of `dt / max_step` before a further internal step is taken: a communication step a few ulp
+/// over 1 ms (as masters that accumulate their time produce) takes one 1 ms step, not two.
+const STEP_COUNT_SLACK: f64 = 1e-9;
+
+/// The number of fixed internal steps of at most `max_step` (within [`STEP_COUNT_SLACK`]) that cover `dt`.
+fn internal_steps(dt: f64, max_step: f64) -> ArmResult<usize> {
+    let steps = dt / max_step;
+    if steps > MAX_INTERNAL_STEPS as f64 * (1.0 + STEP_COUNT_SLACK) {
+        return Err(ArmError::StepTooLong {
+            dt,
+            steps,
+            max_step,
+            limit: MAX_INTERNAL_STEPS,
+            longest: MAX_INTERNAL_STEPS as f64 * max_step,
+        });
+    }
+    Ok((steps - STEP_COUNT_SLACK * steps.max(1.0)).ceil().max(1.0) as usize)
+}
+
 /// Step-size factor after a step with local error `err` (in tolerances) for an error estimate of order 3 in
 /// `h`: `0.9 err^(−1/3)`, kept within [0.2, 5].
 fn step_factor(err: f64) -> f64 {
@@ -400,7 +423,9 @@ impl ArmSim {
     /// Advances by `dt` (s) and returns the outputs at the end of the step. The inputs are held over the step.
     /// With [`IntegratorKind::Ros34pw2`] the internal steps adapt to the local error (the first try of every
     /// call is `min(dt, max_step)`, so the result depends only on the state, the inputs and `dt`); with
-    /// [`IntegratorKind::Rk4`] they are fixed at `dt / ceil(dt / max_step)`.
+    /// [`IntegratorKind::Rk4`] and [`IntegratorKind::Etd2`] they are fixed at `dt / n`, `n = ceil(dt / max_step)`
+    /// within a relative 1e-9 (so 1 ms + 1 ulp is one step of 1 ms). A step of more than
+    /// [`MAX_INTERNAL_STEPS`] × `max_step` is refused ([`ArmError::StepTooLong`]).
     pub fn step(&mut self, dt: f64, inp: &ArmInputs) -> ArmResult<ArmOutputs> {
         finite("dt", dt)?;
         assert!(dt >= 0.0, "step size must be >= 0, got {dt}");
@@ -428,7 +453,7 @@ impl ArmSim {
         inp: &ArmInputs,
         set_strokes: &[f64; 3],
     ) -> ArmResult<(Vector5, Vector5)> {
-        let n = (dt / self.model.integration.max_step).ceil().max(1.0) as usize;
+        let n = internal_steps(dt, self.model.integration.max_step)?;
         let h = dt / n as f64;
         let f = |q: &Vector5, qd: &Vector5| -> ArmResult<Vector5> {
             let (tau, ..) = self.drive(q, qd, &inp.q_set, set_strokes)?;
@@ -459,6 +484,7 @@ impl ArmSim {
         set_strokes: &[f64; 3],
     ) -> ArmResult<(Vector5, Vector5)> {
         let integ = self.model.integration;
+        internal_steps(dt, integ.max_step)?;
         let h_min = dt * MIN_STEP_FRACTION;
         let (mut q, mut qd) = (self.q, self.qd);
         let mut done = 0.0;
@@ -579,7 +605,7 @@ impl ArmSim {
         Ok((q1, qd1, err))
     }
 
-    /// Fixed-step ETD2RK over `dt` from the current state: `n = ceil(dt / max_step)` steps of `dt / n`, the
+    /// Fixed-step ETD2RK over `dt` from the current state: `n` steps of `dt / n` ([`internal_steps`]), the
     /// linearisation refreshed when the arm has moved more than `relinearize_q` from it, the payload more than
     /// `relinearize_payload`, or the step changed. Returns the end state.
     fn etd2(
@@ -589,14 +615,14 @@ impl ArmSim {
         set_strokes: &[f64; 3],
     ) -> ArmResult<(Vector5, Vector5)> {
         let integ = self.model.integration;
-        let n = (dt / integ.max_step).ceil().max(1.0) as usize;
+        let n = internal_steps(dt, integ.max_step)?;
         let h = dt / n as f64;
         let (mut q, mut qd) = (self.q, self.qd);
         for _ in 0..n {
             let stale = match &self.lin {
                 None => true,
                 Some(l) => {
-                    l.at.h != h
+                    (l.at.h - h).abs() > STEP_COUNT_SLACK * h
                         || (self.payload - l.at.payload).abs() > integ.relinearize_payload
                         || (q - l.at.q).amax() > integ.relinearize_q
                 }
