@@ -106,16 +106,9 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
         .sum()
 }
 
-/// Jacobi-preconditioned conjugate gradient. `progress` gets (iteration, relative residual) every 100 steps.
-pub fn pcg(
-    k: &CsMatI<f64, u32>,
-    b: &[f64],
-    tol: f64,
-    max_iter: usize,
-    progress: &mut dyn FnMut(usize, f64),
-) -> Result<Vec<f64>> {
-    let n = b.len();
-    let mut diag = vec![1.0; n];
+/// Inverse of the diagonal of `k`; 1 where the diagonal entry is missing or not positive.
+fn inverse_diagonal(k: &CsMatI<f64, u32>) -> Vec<f64> {
+    let mut diag = vec![1.0; k.rows()];
     for (i, row) in k.outer_iterator().enumerate() {
         if let Some(d) = row.get(i) {
             if *d > 0.0 {
@@ -123,13 +116,30 @@ pub fn pcg(
             }
         }
     }
+    diag
+}
+
+/// Preconditioned conjugate gradient from x = 0, shared by [`pcg`] and [`pcg_two_level`]:
+/// `precondition(r, z)` sets z = M⁻¹ r; `progress` gets (iteration, relative residual) every
+/// `progress_every` steps. Returns the solution and the number of iterations.
+fn pcg_core(
+    k: &CsMatI<f64, u32>,
+    b: &[f64],
+    tol: f64,
+    max_iter: usize,
+    progress_every: usize,
+    progress: &mut dyn FnMut(usize, f64),
+    mut precondition: impl FnMut(&[f64], &mut [f64]),
+) -> Result<(Vec<f64>, usize)> {
+    let n = b.len();
     let bn = dot(b, b).sqrt();
     let mut x = vec![0.0; n];
     if bn == 0.0 {
-        return Ok(x);
+        return Ok((x, 0));
     }
     let mut r = b.to_vec();
-    let mut z: Vec<f64> = r.iter().zip(&diag).map(|(a, d)| a * d).collect();
+    let mut z = vec![0.0; n];
+    precondition(&r, &mut z);
     let mut p = z.clone();
     let mut q = vec![0.0; n];
     let mut rz = dot(&r, &z);
@@ -152,16 +162,13 @@ pub fn pcg(
             .zip(&q)
             .for_each(|(ri, qi)| *ri -= alpha * qi);
         res = dot(&r, &r).sqrt() / bn;
-        if it.is_multiple_of(100) {
+        if it.is_multiple_of(progress_every) {
             progress(it, res);
         }
         if res < tol {
-            return Ok(x);
+            return Ok((x, it + 1));
         }
-        z.par_iter_mut()
-            .zip(&r)
-            .zip(&diag)
-            .for_each(|((zi, ri), di)| *zi = ri * di);
+        precondition(&r, &mut z);
         let rz_new = dot(&r, &z);
         let beta = rz_new / rz;
         rz = rz_new;
@@ -174,6 +181,30 @@ pub fn pcg(
         residual: res,
         tolerance: tol,
     })
+}
+
+/// Jacobi-preconditioned conjugate gradient. `progress` gets (iteration, relative residual) every 100 steps.
+pub fn pcg(
+    k: &CsMatI<f64, u32>,
+    b: &[f64],
+    tol: f64,
+    max_iter: usize,
+    progress: &mut dyn FnMut(usize, f64),
+) -> Result<Vec<f64>> {
+    let diag = inverse_diagonal(k);
+    let jacobi = |r: &[f64], z: &mut [f64]| {
+        z.par_iter_mut()
+            .zip(r)
+            .zip(&diag)
+            .for_each(|((zi, ri), di)| *zi = ri * di);
+    };
+    pcg_core(k, b, tol, max_iter, 100, progress, jacobi).map(|(x, _)| x)
+}
+
+/// Component `d` (0..3) of the displacement θ × x of a point at `x` under a unit rotation θ about global
+/// x, y and z: the translational rows of the three rigid rotation modes.
+fn rotation_components(x: &Vector3<f64>, d: usize) -> [f64; 3] {
+    [Vector3::x(), Vector3::y(), Vector3::z()].map(|axis| axis.cross(x)[d])
 }
 
 const MODE_NAMES: [&str; 6] = [
@@ -206,10 +237,8 @@ pub fn check_rigid_modes(
         let x = (nodes[node] - c) / size;
         if d < 3 {
             r[d][e] = 1.0;
-            // θ × x for unit θ along axis j: component d.
-            let ex = [Vector3::x(), Vector3::y(), Vector3::z()];
-            for j in 0..3 {
-                r[3 + j][e] = ex[j].cross(&x)[d];
+            for (j, v) in rotation_components(&x, d).into_iter().enumerate() {
+                r[3 + j][e] = v;
             }
         } else {
             // Rotation DOF: scaled so that rotation modes are dimensionless like translations.
@@ -352,14 +381,7 @@ impl TwoLevel {
         nodes_per_aggregate: usize,
     ) -> Result<Self> {
         let n = k.rows();
-        let mut diag_inv = vec![1.0; n];
-        for (i, row) in k.outer_iterator().enumerate() {
-            if let Some(d) = row.get(i) {
-                if *d > 0.0 {
-                    diag_inv[i] = 1.0 / d;
-                }
-            }
-        }
+        let diag_inv = inverse_diagonal(k);
         // Geometric aggregates: cubic cells of the bounding box with about `nodes_per_aggregate` nodes each.
         let act: Vec<usize> = {
             let mut v: Vec<usize> = dofs.eq_owner.iter().map(|e| e.0).collect();
@@ -414,9 +436,7 @@ impl TwoLevel {
                 tri.add_triplet(e, 6 * a + d, 1.0);
                 if rot {
                     let x = (nodes[node] - centres[a]) / scale;
-                    let ex = [Vector3::x(), Vector3::y(), Vector3::z()];
-                    for j in 0..3 {
-                        let v = ex[j].cross(&x)[d];
+                    for (j, v) in rotation_components(&x, d).into_iter().enumerate() {
                         if v != 0.0 {
                             tri.add_triplet(e, 6 * a + 3 + j, v);
                         }
@@ -487,6 +507,18 @@ impl TwoLevel {
         self.ac.rows()
     }
 
+    /// `sweeps` damped-Jacobi sweeps z ← z + ω D⁻¹ (r − K z); `tmp` is scratch of the same length.
+    fn smooth(&self, k: &CsMatI<f64, u32>, r: &[f64], z: &mut [f64], tmp: &mut [f64]) {
+        for _ in 0..self.sweeps {
+            spmv(k, z, tmp);
+            z.par_iter_mut()
+                .zip(&*tmp)
+                .zip(r)
+                .zip(&self.diag_inv)
+                .for_each(|(((zi, ti), ri), di)| *zi += self.omega * di * (ri - ti));
+        }
+    }
+
     fn factor(&self) -> Result<faer::sparse::linalg::solvers::Llt<u32, f64>> {
         let mat = SparseColMatRef::new(sym_ref(&self.ac), self.ac.data());
         faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
@@ -517,17 +549,10 @@ pub fn pcg_two_level(
     let nc = pre.ac.rows();
     let mut tmp = vec![0.0; n];
     let mut rc = vec![0.0; nc];
-    let mut apply = |r: &[f64], z: &mut [f64]| {
+    let apply = |r: &[f64], z: &mut [f64]| {
         // Pre-smoothing from z = 0.
         z.iter_mut().for_each(|v| *v = 0.0);
-        for _ in 0..pre.sweeps {
-            spmv(k, z, &mut tmp);
-            z.par_iter_mut()
-                .zip(&tmp)
-                .zip(r)
-                .zip(&pre.diag_inv)
-                .for_each(|(((zi, ti), ri), di)| *zi += pre.omega * di * (ri - ti));
-        }
+        pre.smooth(k, r, z, &mut tmp);
         // Coarse correction.
         spmv(k, z, &mut tmp);
         let res: Vec<f64> = r.iter().zip(&tmp).map(|(a, b)| a - b).collect();
@@ -539,62 +564,7 @@ pub fn pcg_two_level(
         spmv(&pre.p, &rc, &mut tmp);
         z.par_iter_mut().zip(&tmp).for_each(|(zi, ti)| *zi += ti);
         // Post-smoothing.
-        for _ in 0..pre.sweeps {
-            spmv(k, z, &mut tmp);
-            z.par_iter_mut()
-                .zip(&tmp)
-                .zip(r)
-                .zip(&pre.diag_inv)
-                .for_each(|(((zi, ti), ri), di)| *zi += pre.omega * di * (ri - ti));
-        }
+        pre.smooth(k, r, z, &mut tmp);
     };
-    let bn = dot(b, b).sqrt();
-    let mut x = vec![0.0; n];
-    if bn == 0.0 {
-        return Ok((x, 0));
-    }
-    let mut r = b.to_vec();
-    let mut z = vec![0.0; n];
-    apply(&r, &mut z);
-    let mut p = z.clone();
-    let mut q = vec![0.0; n];
-    let mut rz = dot(&r, &z);
-    let mut res = 1.0;
-    for it in 0..max_iter {
-        spmv(k, &p, &mut q);
-        let pq = dot(&p, &q);
-        if !(pq > 0.0) {
-            return Err(FeaError::NoConvergence {
-                iterations: it,
-                residual: res,
-                tolerance: tol,
-            });
-        }
-        let alpha = rz / pq;
-        x.par_iter_mut()
-            .zip(&p)
-            .for_each(|(xi, pi)| *xi += alpha * pi);
-        r.par_iter_mut()
-            .zip(&q)
-            .for_each(|(ri, qi)| *ri -= alpha * qi);
-        res = dot(&r, &r).sqrt() / bn;
-        if it.is_multiple_of(10) {
-            progress(it, res);
-        }
-        if res < tol {
-            return Ok((x, it + 1));
-        }
-        apply(&r, &mut z);
-        let rz_new = dot(&r, &z);
-        let beta = rz_new / rz;
-        rz = rz_new;
-        p.par_iter_mut()
-            .zip(&z)
-            .for_each(|(pi, zi)| *pi = zi + beta * *pi);
-    }
-    Err(FeaError::NoConvergence {
-        iterations: max_iter,
-        residual: res,
-        tolerance: tol,
-    })
+    pcg_core(k, b, tol, max_iter, 10, progress, apply)
 }

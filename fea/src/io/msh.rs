@@ -47,6 +47,21 @@ const GMSH_HEX20: [usize; 20] = [
 /// Gmsh tet10 order → VTK order (nodes 8 and 9 swapped).
 const GMSH_TET10: [usize; 10] = [0, 1, 2, 3, 4, 5, 6, 7, 9, 8];
 
+/// Whitespace-separated integers of line `ln` (those that parse; none past the end of the text).
+fn ints<T: std::str::FromStr>(lines: &[&str], ln: usize) -> Vec<T> {
+    lines
+        .get(ln)
+        .unwrap_or(&"")
+        .split_whitespace()
+        .filter_map(|v| v.parse().ok())
+        .collect()
+}
+
+/// The four integers of a section or block header at line `ln`; `None` unless there are exactly four.
+fn header<T: std::str::FromStr>(lines: &[&str], ln: usize) -> Option<Vec<T>> {
+    Some(ints(lines, ln)).filter(|h: &Vec<T>| h.len() == 4)
+}
+
 /// Reads a `.msh` 4.1 ASCII file.
 pub fn read(path: &Path) -> Result<Mesh> {
     let text = std::fs::read_to_string(path).map_err(|e| FeaError::io(path, e))?;
@@ -102,15 +117,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
                 i += 2 + n;
             }
             "$Entities" => {
-                let c: Vec<usize> = lines
-                    .get(i + 1)
-                    .unwrap_or(&"")
-                    .split_whitespace()
-                    .filter_map(|v| v.parse().ok())
-                    .collect();
-                if c.len() != 4 {
-                    return Err(err(i + 1, "bad $Entities header".into()));
-                }
+                let c: Vec<usize> = header(&lines, i + 1)
+                    .ok_or_else(|| err(i + 1, "bad $Entities header".into()))?;
                 let mut ln = i + 2;
                 for (dim, &cnt) in c.iter().enumerate() {
                     for _ in 0..cnt {
@@ -139,26 +147,12 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
                 i = ln + 1;
             }
             "$Nodes" => {
-                let h: Vec<usize> = lines
-                    .get(i + 1)
-                    .unwrap_or(&"")
-                    .split_whitespace()
-                    .filter_map(|v| v.parse().ok())
-                    .collect();
-                if h.len() != 4 {
-                    return Err(err(i + 1, "bad $Nodes header".into()));
-                }
+                let h: Vec<usize> =
+                    header(&lines, i + 1).ok_or_else(|| err(i + 1, "bad $Nodes header".into()))?;
                 let mut ln = i + 2;
                 for _ in 0..h[0] {
-                    let b: Vec<usize> = lines
-                        .get(ln)
-                        .unwrap_or(&"")
-                        .split_whitespace()
-                        .filter_map(|v| v.parse().ok())
-                        .collect();
-                    if b.len() != 4 {
-                        return Err(err(ln, "bad node block header".into()));
-                    }
+                    let b: Vec<usize> = header(&lines, ln)
+                        .ok_or_else(|| err(ln, "bad node block header".into()))?;
                     if b[2] != 0 {
                         return Err(err(ln, "parametric nodes are not supported".into()));
                     }
@@ -188,37 +182,18 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
                 i = ln + 1;
             }
             "$Elements" => {
-                let h: Vec<usize> = lines
-                    .get(i + 1)
-                    .unwrap_or(&"")
-                    .split_whitespace()
-                    .filter_map(|v| v.parse().ok())
-                    .collect();
-                if h.len() != 4 {
-                    return Err(err(i + 1, "bad $Elements header".into()));
-                }
+                let h: Vec<usize> = header(&lines, i + 1)
+                    .ok_or_else(|| err(i + 1, "bad $Elements header".into()))?;
                 let mut ln = i + 2;
                 for _ in 0..h[0] {
-                    let b: Vec<i64> = lines
-                        .get(ln)
-                        .unwrap_or(&"")
-                        .split_whitespace()
-                        .filter_map(|v| v.parse().ok())
-                        .collect();
-                    if b.len() != 4 {
-                        return Err(err(ln, "bad element block header".into()));
-                    }
+                    let b: Vec<i64> = header(&lines, ln)
+                        .ok_or_else(|| err(ln, "bad element block header".into()))?;
                     let (dim, etag, ty, n) = (b[0] as usize, b[1], b[2] as usize, b[3] as usize);
                     let nn = nodes_of_type(ty)
                         .ok_or_else(|| err(ln, format!("unsupported Gmsh element type {ty}")))?;
                     let mut els = Vec::with_capacity(n);
                     for k in 0..n {
-                        let v: Vec<usize> = lines
-                            .get(ln + 1 + k)
-                            .unwrap_or(&"")
-                            .split_whitespace()
-                            .filter_map(|v| v.parse().ok())
-                            .collect();
+                        let v: Vec<usize> = ints(&lines, ln + 1 + k);
                         if v.len() != nn + 1 {
                             return Err(err(
                                 ln + 1 + k,
