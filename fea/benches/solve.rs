@@ -2,34 +2,16 @@
 //! study run one per process through `examples/scaling.rs` and `benches/compare_calculix.sh` (peak memory).
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use fea::assembly::Assembly;
-use fea::generate::{add_solid, GenElement, Generate, Shape};
+use fea::generate::{cantilever, GenElement, Generate};
 use fea::material::Material;
-use fea::model::{Model, Support};
+use fea::model::Model;
 use fea::solver::DirectSolver;
 use nalgebra::Vector3;
 
 fn bar(div: [usize; 3]) -> Model {
-    let mut m = Model::default();
-    m.materials.push(("al".into(), Material::al6061()));
-    let g = Generate {
-        shape: Shape::Bar {
-            length: 1.0,
-            width: 0.1,
-            height: 0.1,
-            x0: 0.0,
-        },
-        element: GenElement::Hex20,
-        divisions: div,
-    };
-    add_solid(&mut m, &g, 0, "");
-    let root = m.group("root").unwrap().to_vec();
-    let tip = m.group("tip").unwrap().to_vec();
-    m.supports.push(Support {
-        nodes: root,
-        dofs: [true; 6],
-    });
-    m.load_spread(&tip, Vector3::new(0.0, -1000.0, 0.0));
-    m
+    let g = Generate::bar(1.0, 0.1, 0.1, GenElement::Hex20, div);
+    let tip_load = Vector3::new(0.0, -1000.0, 0.0);
+    cantilever(&g, "al", Material::al6061(), tip_load)
 }
 
 fn bench(c: &mut Criterion) {

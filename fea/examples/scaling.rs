@@ -4,9 +4,8 @@
 //! Prints one CSV line: element,nodes,equations,nonzeros,solver,assembly_s,solve_s,peak_rss_mib,tip_uy_m.
 //! With INP_PATH it also writes the identical CalculiX deck (for fea/benches/compare_calculix.sh).
 use fea::analysis::{solve, Options};
-use fea::generate::{add_solid, GenElement, Generate, Shape};
+use fea::generate::{cantilever, GenElement, Generate};
 use fea::material::Material;
-use fea::model::{Model, Support};
 use fea::solver::SolverKind;
 use nalgebra::Vector3;
 
@@ -38,26 +37,10 @@ fn main() {
         Some("direct") => SolverKind::Direct,
         _ => SolverKind::Auto,
     };
-    let mut m = Model::default();
-    m.materials.push(("al".into(), Material::al6061()));
-    let g = Generate {
-        shape: Shape::Bar {
-            length: 1.0,
-            width: 0.1,
-            height: 0.1,
-            x0: 0.0,
-        },
-        element: el,
-        divisions: div,
-    };
-    add_solid(&mut m, &g, 0, "");
-    let root = m.group("root").unwrap().to_vec();
-    let tip = m.group("tip").unwrap().to_vec();
-    m.supports.push(Support {
-        nodes: root,
-        dofs: [true; 6],
-    });
-    m.load_spread(&tip, Vector3::new(0.0, -1000.0, 0.0));
+    let g = Generate::bar(1.0, 0.1, 0.1, el, div);
+    let tip_load = Vector3::new(0.0, -1000.0, 0.0);
+    let m = cantilever(&g, "al", Material::al6061(), tip_load);
+    let tip = m.group("tip").unwrap();
     if let Some(p) = a.get(6) {
         std::fs::write(p, fea::io::inp::inp(&m).unwrap()).unwrap();
     }
@@ -81,6 +64,6 @@ fn main() {
         s.t_assembly,
         s.t_solve,
         peak_rss_mib(),
-        s.mean_translation(&tip).y
+        s.mean_translation(tip).y
     );
 }

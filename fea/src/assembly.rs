@@ -8,7 +8,7 @@ use crate::beam::{self, SectionProps};
 use crate::error::{FeaError, Result};
 use crate::model::{Element, Model, DOF_NAMES};
 use crate::solid;
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::DMatrix;
 use rayon::prelude::*;
 use sprs::CsMatI;
 
@@ -64,11 +64,7 @@ impl DofMap {
         let nn = m.nodes.len();
         let mut active = vec![0u8; nn];
         for e in &m.elements {
-            let a = if matches!(e, Element::Beam { .. }) {
-                6
-            } else {
-                3
-            };
+            let a = e.dofs_per_node() as u8;
             for &n in e.nodes() {
                 active[n] = active[n].max(a);
             }
@@ -180,11 +176,7 @@ impl DofMap {
 
     /// Equation terms of every local DOF of an element (beam: 6 per node; solid: 3 per node).
     fn element_terms(&self, e: &Element) -> Vec<Vec<(usize, f64)>> {
-        let per = if matches!(e, Element::Beam { .. }) {
-            6
-        } else {
-            3
-        };
+        let per = e.dofs_per_node();
         let mut out = Vec::with_capacity(per * e.nodes().len());
         for &n in e.nodes() {
             for d in 0..per {
@@ -217,29 +209,26 @@ impl DofMap {
 
 /// Element matrix of element `i` (global frame), local DOF order as in [`DofMap`].
 pub fn element_matrix(m: &Model, props: &[SectionProps], e: &Element) -> DMatrix<f64> {
+    let material = &m.materials[e.material()].1;
     match e {
         Element::Beam {
-            nodes,
-            material,
+            nodes: [a, b],
             section,
             up,
+            ..
         } => {
-            let k = beam::stiffness(
-                &m.materials[*material].1,
-                &props[*section],
-                &m.nodes[nodes[0]],
-                &m.nodes[nodes[1]],
-                *up,
-            );
+            let k = beam::stiffness(material, &props[*section], &m.nodes[*a], &m.nodes[*b], *up);
             DMatrix::from_column_slice(12, 12, k.as_slice())
         }
-        Element::Solid {
-            kind,
-            nodes,
-            material,
-        } => {
-            let c: Vec<Vector3<f64>> = nodes.iter().map(|&i| m.nodes[i]).collect();
-            solid::stiffness(*kind, &m.materials[*material].1, &c)
+        Element::Solid { kind, nodes, .. } => solid::stiffness(*kind, material, &m.coords(nodes)),
+    }
+}
+
+/// Adds the element vector `fe` (`per` entries a node, in element node order) to the per-node rows of `out`.
+fn scatter(out: &mut [[f64; 6]], e: &Element, per: usize, fe: &[f64]) {
+    for (i, &n) in e.nodes().iter().enumerate() {
+        for d in 0..per {
+            out[n][d] += fe[per * i + d];
         }
     }
 }
@@ -414,37 +403,23 @@ impl Assembly {
         }
         if let Some(g) = m.gravity {
             for e in &m.elements {
-                let (fe, per): (Vec<f64>, usize) = match e {
+                // Weight per volume, N/m³.
+                let w = g * m.materials[e.material()].1.density;
+                let fe: Vec<f64> = match e {
                     Element::Beam {
-                        nodes,
-                        material,
+                        nodes: [a, b],
                         section,
                         up,
+                        ..
                     } => {
-                        let q = g * m.materials[*material].1.density * self.props[*section].a;
-                        (
-                            beam::uniform_load(&q, &m.nodes[nodes[0]], &m.nodes[nodes[1]], *up)
-                                .to_vec(),
-                            6,
-                        )
+                        let q = w * self.props[*section].a;
+                        beam::uniform_load(&q, &m.nodes[*a], &m.nodes[*b], *up).to_vec()
                     }
-                    Element::Solid {
-                        kind,
-                        nodes,
-                        material,
-                    } => {
-                        let c: Vec<Vector3<f64>> = nodes.iter().map(|&i| m.nodes[i]).collect();
-                        (
-                            solid::body_load(*kind, &c, &(g * m.materials[*material].1.density)),
-                            3,
-                        )
+                    Element::Solid { kind, nodes, .. } => {
+                        solid::body_load(*kind, &m.coords(nodes), &w)
                     }
                 };
-                for (i, &n) in e.nodes().iter().enumerate() {
-                    for d in 0..per {
-                        out[n][d] += fe[per * i + d];
-                    }
-                }
+                scatter(&mut out, e, e.dofs_per_node(), &fe);
             }
         }
         Ok(out)
@@ -468,22 +443,14 @@ impl Assembly {
         let mut out = vec![[0.0; 6]; m.nodes.len()];
         for e in &m.elements {
             let ke = element_matrix(m, &self.props, e);
-            let per = if matches!(e, Element::Beam { .. }) {
-                6
-            } else {
-                3
-            };
+            let per = e.dofs_per_node();
             let ue: Vec<f64> = e
                 .nodes()
                 .iter()
                 .flat_map(|&n| u[n][..per].to_vec())
                 .collect();
             let fe = &ke * nalgebra::DVector::from_vec(ue);
-            for (i, &n) in e.nodes().iter().enumerate() {
-                for d in 0..per {
-                    out[n][d] += fe[per * i + d];
-                }
-            }
+            scatter(&mut out, e, per, fe.as_slice());
         }
         out
     }

@@ -1,6 +1,8 @@
 //! Built-in parametric meshes: structured bars and round tubes of hex20 or tet10 elements along global x,
-//! with node groups `root` (x = 0 face) and `tip` (x = length face).
-use crate::model::{Element, Model};
+//! with node groups `root` (x = 0 face) and `tip` (x = length face), and the clamped solid cantilever built
+//! on them ([`cantilever`]).
+use crate::material::Material;
+use crate::model::{Element, Model, Support};
 use crate::solid::SolidKind;
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -191,4 +193,42 @@ pub fn add_solid(
     m.groups.insert(format!("{prefix}root"), root);
     m.groups.insert(format!("{prefix}tip"), tip);
     e0..m.elements.len()
+}
+
+impl Generate {
+    /// A bar `length` (x) × `width` (y) × `height` (z) from x = 0, of `element`s with `divisions` [x, y, z].
+    pub fn bar(
+        length: f64,
+        width: f64,
+        height: f64,
+        element: GenElement,
+        divisions: [usize; 3],
+    ) -> Self {
+        Generate {
+            shape: Shape::Bar {
+                length,
+                width,
+                height,
+                x0: 0.0,
+            },
+            element,
+            divisions,
+        }
+    }
+}
+
+/// A solid cantilever ready to solve: the mesh of `g` in the one material `material` (named `name`), every
+/// DOF of the `root` group fixed and the total force `tip_force` (N) spread equally over the `tip` group.
+pub fn cantilever(g: &Generate, name: &str, material: Material, tip_force: Vector3<f64>) -> Model {
+    let mut m = Model::default();
+    m.materials.push((name.into(), material));
+    add_solid(&mut m, g, 0, "");
+    let root = m.groups["root"].clone();
+    let tip = m.groups["tip"].clone();
+    m.supports.push(Support {
+        nodes: root,
+        dofs: [true; 6],
+    });
+    m.load_spread(&tip, tip_force);
+    m
 }

@@ -33,6 +33,21 @@ impl Element {
             Element::Solid { nodes, .. } => nodes,
         }
     }
+
+    /// Material index into [`Model::materials`].
+    pub fn material(&self) -> usize {
+        match self {
+            Element::Beam { material, .. } | Element::Solid { material, .. } => *material,
+        }
+    }
+
+    /// DOFs per node: 6 (ux uy uz rx ry rz) for a beam, 3 (translations) for a solid.
+    pub fn dofs_per_node(&self) -> usize {
+        match self {
+            Element::Beam { .. } => 6,
+            Element::Solid { .. } => 3,
+        }
+    }
 }
 
 /// Degree-of-freedom names, in node order.
@@ -93,6 +108,11 @@ impl Model {
             })
     }
 
+    /// Coordinates of the nodes `nodes`, in that order.
+    pub fn coords(&self, nodes: &[usize]) -> Vec<Vector3<f64>> {
+        nodes.iter().map(|&i| self.nodes[i]).collect()
+    }
+
     /// Adds a point load spread equally over the nodes of a set (total force `total`, N).
     pub fn load_spread(&mut self, nodes: &[usize], total: Vector3<f64>) {
         let n = nodes.len() as f64;
@@ -151,7 +171,7 @@ impl Model {
             }
             match e {
                 Element::Beam {
-                    nodes,
+                    nodes: [a, b],
                     material,
                     section,
                     up,
@@ -160,7 +180,7 @@ impl Model {
                         *material < self.materials.len() && *section < self.sections.len(),
                         "beam {ei}: material/section index out of range"
                     );
-                    let l = (self.nodes[nodes[1]] - self.nodes[nodes[0]]).norm();
+                    let l = (self.nodes[*b] - self.nodes[*a]).norm();
                     if !(l > 1e-12) {
                         return Err(FeaError::ZeroLengthBeam {
                             element: ei,
@@ -168,7 +188,7 @@ impl Model {
                         });
                     }
                     if let Some(u) = up {
-                        let ax = (self.nodes[nodes[1]] - self.nodes[nodes[0]]) / l;
+                        let ax = (self.nodes[*b] - self.nodes[*a]) / l;
                         if u.cross(&ax).norm() < 1e-6 * u.norm().max(1e-300) {
                             return Err(FeaError::Invalid(format!(
                                 "beam element {ei}: `up` vector is parallel to the beam axis"
@@ -193,8 +213,7 @@ impl Model {
                             nodes.len()
                         )));
                     }
-                    let c: Vec<_> = nodes.iter().map(|&i| self.nodes[i]).collect();
-                    solid::check_geometry(*kind, &c, ei)?;
+                    solid::check_geometry(*kind, &self.coords(nodes), ei)?;
                 }
             }
         }

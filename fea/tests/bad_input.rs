@@ -1,9 +1,9 @@
 //! Bad input gets a clear error (with the numbers / ids / names in the message), never a panic.
 use fea::analysis::{solve, Options};
-use fea::generate::{add_solid, GenElement, Generate, Shape};
+use fea::generate::{cantilever, GenElement, Generate};
 use fea::io::toml_model;
 use fea::material::Material;
-use fea::model::{Element, Model, Support};
+use fea::model::{Element, Model};
 use fea::FeaError;
 use nalgebra::Vector3;
 use std::path::PathBuf;
@@ -16,40 +16,12 @@ fn dir(name: &str) -> PathBuf {
 }
 
 fn bar(el: GenElement) -> Model {
-    let mut m = Model::default();
-    m.materials.push(("al".into(), Material::al6061()));
-    let g = Generate {
-        shape: Shape::Bar {
-            length: 0.5,
-            width: 0.05,
-            height: 0.05,
-            x0: 0.0,
-        },
-        element: el,
-        divisions: [4, 1, 1],
-    };
-    add_solid(&mut m, &g, 0, "");
-    let root = m.group("root").unwrap().to_vec();
-    let tip = m.group("tip").unwrap().to_vec();
-    m.supports.push(Support {
-        nodes: root,
-        dofs: [true; 6],
-    });
-    m.load_spread(&tip, Vector3::new(0.0, 0.0, -100.0));
-    m
+    let g = Generate::bar(0.5, 0.05, 0.05, el, [4, 1, 1]);
+    cantilever(&g, "al", Material::al6061(), Vector3::new(0.0, 0.0, -100.0))
 }
 
-const BASE: &str = r#"
-[materials.al]
-e = 68.9e9
-nu = 0.35
-[[supports]]
-group = "root"
-dofs = "all"
-[[loads]]
-group = "tip"
-force = [0.0, -10.0, 0.0]
-"#;
+/// Materials, supports and loads of a generated bar; the cases add a `[mesh]` table and break one thing.
+const BASE: &str = include_str!("data/bar_base.toml");
 
 fn toml_err(name: &str, text: &str) -> String {
     let d = dir(name);

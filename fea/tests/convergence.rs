@@ -5,9 +5,8 @@
 //! about 1 % at this slenderness (L/h = 10); the tolerance on the limit says so.
 use fea::analysis::{solve, Options};
 use fea::beam::Section;
-use fea::generate::{add_solid, GenElement, Generate, Shape};
+use fea::generate::{cantilever, GenElement, Generate};
 use fea::material::Material;
-use fea::model::{Model, Support};
 use nalgebra::Vector3;
 
 const L: f64 = 1.0;
@@ -23,28 +22,10 @@ fn mat() -> Material {
 }
 
 fn tip_deflection(el: GenElement, div: [usize; 3]) -> f64 {
-    let mut m = Model::default();
-    m.materials.push(("al".into(), mat()));
-    let g = Generate {
-        shape: Shape::Bar {
-            length: L,
-            width: H,
-            height: H,
-            x0: 0.0,
-        },
-        element: el,
-        divisions: div,
-    };
-    add_solid(&mut m, &g, 0, "");
-    let root = m.group("root").unwrap().to_vec();
-    let tip = m.group("tip").unwrap().to_vec();
-    m.supports.push(Support {
-        nodes: root,
-        dofs: [true; 6],
-    });
-    m.load_spread(&tip, Vector3::new(0.0, -P, 0.0));
+    let g = Generate::bar(L, H, H, el, div);
+    let m = cantilever(&g, "al", mat(), Vector3::new(0.0, -P, 0.0));
     let s = solve(&m, &Options::default()).unwrap();
-    -s.mean_translation(&tip).y
+    -s.mean_translation(m.group("tip").unwrap()).y
 }
 
 fn timoshenko() -> f64 {

@@ -3,7 +3,7 @@ use approx::assert_relative_eq;
 use fea::analysis::{solve, Options};
 use fea::assembly::Assembly;
 use fea::beam::{local_frame, Section};
-use fea::generate::{add_solid, GenElement, Generate, Shape};
+use fea::generate::{add_solid, GenElement, Generate};
 use fea::material::Material;
 use fea::model::{Element, Model, PointLoad, Support};
 use fea::solid::{self, SolidKind};
@@ -258,16 +258,7 @@ fn assembled_stiffness_is_symmetric_with_couplings() {
     m.materials.push(("m".into(), mat()));
     m.sections
         .push(("s".into(), Section::RoundTube { d: 0.02, t: 0.002 }));
-    let g = Generate {
-        shape: Shape::Bar {
-            length: 0.1,
-            width: 0.04,
-            height: 0.04,
-            x0: 0.0,
-        },
-        element: GenElement::Hex20,
-        divisions: [2, 2, 2],
-    };
+    let g = Generate::bar(0.1, 0.04, 0.04, GenElement::Hex20, [2, 2, 2]);
     add_solid(&mut m, &g, 0, "");
     let master = m.nodes.len();
     m.nodes.push(Vector3::new(0.1, 0.0, 0.0));
@@ -303,17 +294,7 @@ fn patch_test_exact_hex20_and_tet10() {
     for el in [GenElement::Hex20, GenElement::Tet10] {
         let mut m = Model::default();
         m.materials.push(("m".into(), mat()));
-        let g = Generate {
-            shape: Shape::Bar {
-                length: 1.0,
-                width: 1.0,
-                height: 1.0,
-                x0: 0.0,
-            },
-            element: el,
-            divisions: [2, 2, 2],
-        };
-        add_solid(&mut m, &g, 0, "");
+        add_solid(&mut m, &Generate::bar(1.0, 1.0, 1.0, el, [2, 2, 2]), 0, "");
         // Move the central corner node and re-centre every midside node on its (straight) edge.
         let centre = m
             .nodes

@@ -1,6 +1,7 @@
 """`biped-cosim deflection` and `biped-cosim fea` from the outside: the KUBIR-2 table and figures, and bad input
 that must fail with a clear message and leave no output directory behind."""
 import csv
+import pathlib
 import subprocess
 
 COLUMNS = ["payload_kg", "fem_mm", "servo_mm", "fem_plus_servo_mm", "table5_3_mm", "table5_4_mm", "table5_5_mm"]
@@ -39,17 +40,8 @@ def _fails(cli, tmp_path, text, *needles):
     assert not any(p.name.startswith(".out.tmp") for p in tmp_path.iterdir())
 
 
-BASE = """
-[materials.al]
-e = 68.9e9
-nu = 0.35
-[[supports]]
-group = "root"
-dofs = "all"
-[[loads]]
-group = "tip"
-force = [0.0, -10.0, 0.0]
-"""
+# Materials, supports and loads of a generated bar, shared with fea/tests/bad_input.rs.
+BASE = (pathlib.Path(__file__).resolve().parents[2] / "fea" / "tests" / "data" / "bar_base.toml").read_text()
 GEN = '[mesh]\ngenerate = { shape = "bar", element = "hex20", length = 1.0, width = 0.1, height = 0.1, divisions = [2, 1, 1] }\nmaterial = "al"\n'
 
 
