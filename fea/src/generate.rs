@@ -107,14 +107,15 @@ pub fn add_solid(
                     [2, 2, 2],
                     [0, 2, 2],
                 ];
-                match g.element {
-                    GenElement::Hex20 => {
-                        let mut nodes = Vec::with_capacity(20);
-                        for o in &c {
+                // Corner nodes (half-index offsets), then the midside node of every edge.
+                let mut element_nodes =
+                    |m: &mut Model, corners: &[[usize; 3]], edges: &[[usize; 2]]| -> Vec<usize> {
+                        let mut nodes = Vec::with_capacity(corners.len() + edges.len());
+                        for o in corners {
                             nodes.push(node(m, i0 + o[0], j0 + o[1], k0 + o[2]));
                         }
-                        for [a, b] in crate::solid::HEX20_EDGES {
-                            let (p, q) = (c[a], c[b]);
+                        for &[a, b] in edges {
+                            let (p, q) = (corners[a], corners[b]);
                             nodes.push(node(
                                 m,
                                 i0 + (p[0] + q[0]) / 2,
@@ -122,6 +123,11 @@ pub fn add_solid(
                                 k0 + (p[2] + q[2]) / 2,
                             ));
                         }
+                        nodes
+                    };
+                match g.element {
+                    GenElement::Hex20 => {
+                        let nodes = element_nodes(m, &c, &crate::solid::HEX20_EDGES);
                         m.elements.push(Element::Solid {
                             kind: SolidKind::Hex20,
                             nodes,
@@ -154,19 +160,7 @@ pub fn add_solid(
                             if vol < 0.0 {
                                 corners.swap(1, 2);
                             }
-                            let mut nodes = Vec::with_capacity(10);
-                            for o in &corners {
-                                nodes.push(node(m, i0 + o[0], j0 + o[1], k0 + o[2]));
-                            }
-                            for [a, b] in crate::solid::TET10_EDGES {
-                                let (p, q) = (corners[a], corners[b]);
-                                nodes.push(node(
-                                    m,
-                                    i0 + (p[0] + q[0]) / 2,
-                                    j0 + (p[1] + q[1]) / 2,
-                                    k0 + (p[2] + q[2]) / 2,
-                                ));
-                            }
+                            let nodes = element_nodes(m, &corners, &crate::solid::TET10_EDGES);
                             m.elements.push(Element::Solid {
                                 kind: SolidKind::Tet10,
                                 nodes,
