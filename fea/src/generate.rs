@@ -1,6 +1,8 @@
 //! Built-in parametric meshes: structured bars and round tubes of hex20 or tet10 elements along global x,
-//! with node groups `root` (x = 0 face) and `tip` (x = length face).
-use crate::model::{Element, Model};
+//! with node groups `root` (x = 0 face) and `tip` (x = length face), and the clamped solid cantilever built
+//! on them ([`cantilever`]).
+use crate::material::Material;
+use crate::model::{Element, Model, Support};
 use crate::solid::SolidKind;
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -105,14 +107,15 @@ pub fn add_solid(
                     [2, 2, 2],
                     [0, 2, 2],
                 ];
-                match g.element {
-                    GenElement::Hex20 => {
-                        let mut nodes = Vec::with_capacity(20);
-                        for o in &c {
+                // Corner nodes (half-index offsets), then the midside node of every edge.
+                let mut element_nodes =
+                    |m: &mut Model, corners: &[[usize; 3]], edges: &[[usize; 2]]| -> Vec<usize> {
+                        let mut nodes = Vec::with_capacity(corners.len() + edges.len());
+                        for o in corners {
                             nodes.push(node(m, i0 + o[0], j0 + o[1], k0 + o[2]));
                         }
-                        for [a, b] in crate::solid::HEX20_EDGES {
-                            let (p, q) = (c[a], c[b]);
+                        for &[a, b] in edges {
+                            let (p, q) = (corners[a], corners[b]);
                             nodes.push(node(
                                 m,
                                 i0 + (p[0] + q[0]) / 2,
@@ -120,6 +123,11 @@ pub fn add_solid(
                                 k0 + (p[2] + q[2]) / 2,
                             ));
                         }
+                        nodes
+                    };
+                match g.element {
+                    GenElement::Hex20 => {
+                        let nodes = element_nodes(m, &c, &crate::solid::HEX20_EDGES);
                         m.elements.push(Element::Solid {
                             kind: SolidKind::Hex20,
                             nodes,
@@ -152,19 +160,7 @@ pub fn add_solid(
                             if vol < 0.0 {
                                 corners.swap(1, 2);
                             }
-                            let mut nodes = Vec::with_capacity(10);
-                            for o in &corners {
-                                nodes.push(node(m, i0 + o[0], j0 + o[1], k0 + o[2]));
-                            }
-                            for [a, b] in crate::solid::TET10_EDGES {
-                                let (p, q) = (corners[a], corners[b]);
-                                nodes.push(node(
-                                    m,
-                                    i0 + (p[0] + q[0]) / 2,
-                                    j0 + (p[1] + q[1]) / 2,
-                                    k0 + (p[2] + q[2]) / 2,
-                                ));
-                            }
+                            let nodes = element_nodes(m, &corners, &crate::solid::TET10_EDGES);
                             m.elements.push(Element::Solid {
                                 kind: SolidKind::Tet10,
                                 nodes,
@@ -191,4 +187,42 @@ pub fn add_solid(
     m.groups.insert(format!("{prefix}root"), root);
     m.groups.insert(format!("{prefix}tip"), tip);
     e0..m.elements.len()
+}
+
+impl Generate {
+    /// A bar `length` (x) × `width` (y) × `height` (z) from x = 0, of `element`s with `divisions` [x, y, z].
+    pub fn bar(
+        length: f64,
+        width: f64,
+        height: f64,
+        element: GenElement,
+        divisions: [usize; 3],
+    ) -> Self {
+        Generate {
+            shape: Shape::Bar {
+                length,
+                width,
+                height,
+                x0: 0.0,
+            },
+            element,
+            divisions,
+        }
+    }
+}
+
+/// A solid cantilever ready to solve: the mesh of `g` in the one material `material` (named `name`), every
+/// DOF of the `root` group fixed and the total force `tip_force` (N) spread equally over the `tip` group.
+pub fn cantilever(g: &Generate, name: &str, material: Material, tip_force: Vector3<f64>) -> Model {
+    let mut m = Model::default();
+    m.materials.push((name.into(), material));
+    add_solid(&mut m, g, 0, "");
+    let root = m.groups["root"].clone();
+    let tip = m.groups["tip"].clone();
+    m.supports.push(Support {
+        nodes: root,
+        dofs: [true; 6],
+    });
+    m.load_spread(&tip, tip_force);
+    m
 }
