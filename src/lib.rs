@@ -1,12 +1,13 @@
-//! biped-cosim: the models of seed 000 (biped gait, ZMP trunk motion, joint torques) and seed 001 (KUBIR-2 arm,
-//! ball-screw slider-crank joints, load torque, servo error), in SI units, with no FMI types and no `unsafe`
+//! biped-cosim: the models of Kim & Kim (biped gait, ZMP trunk motion, joint torques) and Lim (2007) (KUBIR-2
+//! arm, ball-screw slider-crank joints, load torque, servo error), cited in full in [`papers`], in SI units,
+//! with no FMI types and no `unsafe`
 //! (the FMI 2 importer that loads FMU binaries is its own crate, `importer/`).
 //!
 //! Module map (see `../shared/design.md`):
 //! - [`kinematics`]: DH links and chains, forward kinematics, Jacobians;
 //! - [`dynamics`]: recursive Newton–Euler, mass matrix, gravity, forward dynamics;
-//! - [`gait`]: seed 000;
-//! - [`arm`]: seed 001;
+//! - [`gait`]: the biped gait of Kim & Kim;
+//! - [`arm`]: the KUBIR-2 arm of Lim (2007);
 //! - [`io`]: TOML configs, CSV, URDF, SVG plots, atomic output;
 //! - [`studies`]: each study and system run as a function returning a serialisable result, and the report.
 #![forbid(unsafe_code)]
@@ -17,4 +18,5 @@ pub mod dynamics;
 pub mod gait;
 pub mod io;
 pub mod kinematics;
+pub mod papers;
 pub mod studies;

@@ -14,7 +14,7 @@ fn checked_in_model_descriptions_match_the_declarations() {
         let info = kind.info();
         for v in FmiVersion::ALL {
             let path = root.join(package::description_path(kind, v));
-            let generated = xml::model_description(&info, v).unwrap();
+            let generated = xml::model_description_at(&info, v, xml::RELEASE_DATE).unwrap();
             match std::fs::read_to_string(&path) {
                 Ok(on_disk) if on_disk == generated => {}
                 Ok(_) => drift.push(format!("{} differs from the declarations", path.display())),
@@ -27,6 +27,59 @@ fn checked_in_model_descriptions_match_the_declarations() {
         "{}\nregenerate with `target/release/biped-cosim fmu --write-descriptions` or UPDATE_DESCRIPTIONS=1",
         drift.join("\n")
     );
+}
+
+#[test]
+fn descriptions_carry_license_copyright_author_and_a_date_outside_the_token() {
+    assert_eq!(xml::iso8601_utc(0), "1970-01-01T00:00:00Z");
+    assert_eq!(xml::iso8601_utc(1_000_000_000), "2001-09-09T01:46:40Z");
+    assert_eq!(xml::iso8601_utc(951_825_599), "2000-02-29T11:59:59Z");
+    for kind in ModelKind::ALL {
+        let info = kind.info();
+        for v in FmiVersion::ALL {
+            let at = |date| xml::model_description_at(&info, v, date).unwrap();
+            let (a, b) = (at(xml::RELEASE_DATE), at("2001-09-09T01:46:40Z"));
+            for attr in [
+                "license=\"MIT OR Apache-2.0\"".to_string(),
+                format!("copyright=\"{}\"", xml::COPYRIGHT),
+                "author=\"biped-cosim contributors\"".to_string(),
+                format!("generationDateAndTime=\"{}\"", xml::RELEASE_DATE),
+            ] {
+                assert!(a.contains(&attr), "{kind:?} {v:?}: no {attr}");
+            }
+            assert_eq!(
+                a.replace(xml::RELEASE_DATE, "2001-09-09T01:46:40Z"),
+                b,
+                "the date changes nothing else, the token in particular"
+            );
+        }
+    }
+}
+
+#[test]
+fn descriptions_and_documentation_cite_the_papers_by_authors_and_title() {
+    let titles = [
+        (ModelKind::BipedGait, "A study on the motion trajectory planning and dynamic simulation of biped walking robot"),
+        (ModelKind::KubirArm, "Two Arms Design and Dynamic Analysis of Biped Walking Robot"),
+    ];
+    for (kind, title) in titles {
+        let info = kind.info();
+        for v in FmiVersion::ALL {
+            let texts = [
+                xml::model_description(&info, v).unwrap(),
+                package::documentation(kind, &info, v),
+            ];
+            for text in texts {
+                assert!(
+                    text.contains(title),
+                    "{kind:?} {v:?} does not cite {title:?}"
+                );
+                for internal in ["seed 0", "spec ", "§"] {
+                    assert!(!text.contains(internal), "{kind:?} {v:?} says {internal:?}");
+                }
+            }
+        }
+    }
 }
 
 #[test]

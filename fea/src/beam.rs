@@ -4,7 +4,7 @@
 //! defaults to global Z (global X for a vertical beam). For a beam along global X this gives local y = Y, z = Z.
 //!
 //! The bending stiffness is the exact (interdependent-interpolation) Timoshenko element (Przemieniecki,
-//! *Theory of Matrix Structural Analysis*, §5.6) with the shear parameter
+//! *Theory of Matrix Structural Analysis*, sec. 5.6) with the shear parameter
 //! $\Phi_y = 12 E I_z / (G A_{sy} L^2)$ for bending in the x–y plane and $\Phi_z = 12 E I_y / (G A_{sz} L^2)$
 //! in the x–z plane. Under end loads it reproduces the Timoshenko cantilever solution
 //! $v = PL^3/(3EI) + PL/(G A_s)$ exactly.

@@ -17,7 +17,7 @@ pub struct Material {
 }
 
 impl Material {
-    /// AL6061 as in seed 001 Table 5.1: E = 68.9 GPa, nu = 0.35 (as printed, A-28), rho = 2710 kg/m³.
+    /// AL6061 as in Lim (2007) Table 5.1: E = 68.9 GPa, nu = 0.35 (as printed, A-28), rho = 2710 kg/m³.
     pub fn al6061() -> Self {
         Material {
             e: 68.9e9,

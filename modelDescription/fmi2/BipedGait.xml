@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BipedGait" guid="{bb5fe93d-bffb-8e47-5568-d00f457ebfef}" description="Biped gait of seed 000 (Kim &amp; Kim) from ten walking parameters: trunk motion that keeps the ZMP on plan, leg and trunk joint motion and torques under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BipedGait" guid="{bbca7bfb-4de0-c64f-3b13-e472e3b0db51}" description="Biped gait of C.-B. Kim and W.-T. Kim, &quot;A study on the motion trajectory planning and dynamic simulation of biped walking robot&quot;, Inha University, from the ten walking parameters of its Table 1: trunk motion that keeps the ZMP on plan (eq. 3.5), leg and trunk joint motion and torques (eqs. 4.3-4.4) under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BipedGait" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -52,43 +52,43 @@
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="S_x" valueReference="1" description="Step length (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_x" valueReference="1" description="Step length (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-2" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="S_theta" valueReference="2" description="Walking rotation angle per two-step cycle (turning; not on a slope) (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_theta" valueReference="2" description="Walking rotation angle per two-step cycle (turning; not on a slope) (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="H_a" valueReference="3" description="Hip lag displacement (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H_a" valueReference="3" description="Hip lag displacement (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="H_b" valueReference="4" description="Hip lateral displacement at mid-step (positive: toward the supporting foot, Table 1) (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H_b" valueReference="4" description="Hip lateral displacement at mid-step (positive: toward the supporting foot, Table 1) (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="-0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="H_theta" valueReference="5" description="Hip rotation angle (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H_theta" valueReference="5" description="Hip rotation angle (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="H_h" valueReference="6" description="Hip (trunk base TB) height (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H_h" valueReference="6" description="Hip (trunk base TB) height (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_d" valueReference="7" description="Departure angle of the foot (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_d" valueReference="7" description="Departure angle of the foot (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.2" max="1.2" start="0.34907"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_p" valueReference="8" description="Contact angle of the foot (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_p" valueReference="8" description="Contact angle of the foot (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.2" max="1.2" start="-0.17453"/>
     </ScalarVariable>
-    <ScalarVariable name="g_theta" valueReference="9" description="Slope angle of the ground (walked uphill) (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g_theta" valueReference="9" description="Slope angle of the ground (walked uphill) (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-0.6" max="0.6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="S_h" valueReference="10" description="Maximum height of the swinging foot (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_h" valueReference="10" description="Maximum height of the swinging foot (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="T_d" valueReference="11" description="Duration of the depart phase (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_d" valueReference="11" description="Duration of the depart phase (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="100" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="T_s" valueReference="12" description="Duration of the swing phase (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_s" valueReference="12" description="Duration of the swing phase (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="100" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="T_p" valueReference="13" description="Duration of the place phase (seed 000 Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_p" valueReference="13" description="Duration of the place phase (Kim &amp; Kim, Table 1); default: Table 4, experiment 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="100" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="n_steps" valueReference="14" description="Number of steps of a walk from standing to standing, left support first (ignored when continuous)" causality="parameter" variability="fixed" initial="exact">
@@ -169,46 +169,46 @@
     <ScalarVariable name="wrench_R.moment.z" valueReference="39" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_L1" valueReference="40" description="Angle of joint L1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_L1" valueReference="40" description="Angle of joint L1 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_L2" valueReference="41" description="Angle of joint L2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_L2" valueReference="41" description="Angle of joint L2 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_L3" valueReference="42" description="Angle of joint L3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_L3" valueReference="42" description="Angle of joint L3 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_L4" valueReference="43" description="Angle of joint L4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_L4" valueReference="43" description="Angle of joint L4 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_L5" valueReference="44" description="Angle of joint L5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_L5" valueReference="44" description="Angle of joint L5 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_L6" valueReference="45" description="Angle of joint L6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_L6" valueReference="45" description="Angle of joint L6 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_R1" valueReference="46" description="Angle of joint R1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_R1" valueReference="46" description="Angle of joint R1 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_R2" valueReference="47" description="Angle of joint R2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_R2" valueReference="47" description="Angle of joint R2 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_R3" valueReference="48" description="Angle of joint R3 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_R3" valueReference="48" description="Angle of joint R3 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_R4" valueReference="49" description="Angle of joint R4 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_R4" valueReference="49" description="Angle of joint R4 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_R5" valueReference="50" description="Angle of joint R5 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_R5" valueReference="50" description="Angle of joint R5 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_R6" valueReference="51" description="Angle of joint R6 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_R6" valueReference="51" description="Angle of joint R6 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_T1" valueReference="52" description="Angle of joint T1 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_T1" valueReference="52" description="Angle of joint T1 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_T2" valueReference="53" description="Angle of joint T2 (seed 000 DH numbering)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_T2" valueReference="53" description="Angle of joint T2 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="qd_L1" valueReference="54" description="Rate of joint L1" causality="output" variability="continuous" initial="calculated">

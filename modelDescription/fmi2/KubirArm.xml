@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{9e196a1d-c5bd-afdc-727a-b01b42cfec0b}" description="One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench." author="biped-cosim developers" version="0.1.0" generationTool="biped-cosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{b7bc1113-ab9f-6ce0-a236-0432c0ca3fa3}" description="One KUBIR-2 arm of G.-W. Lim, &quot;Two Arms Design and Dynamic Analysis of Biped Walking Robot&quot;, M.S. thesis, Korea Maritime University, 2007: position servos through motor, reduction, ball screw and slider-crank (eq. 3.8), rigid-body dynamics on the moving shoulder, load torque (eq. 4.5), servo error (Table 5.5), gripper deflection (Table 5.3), shoulder reaction wrench." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KubirArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -54,19 +54,19 @@
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[1]" valueReference="1" description="Initial angle of joint 1 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0[1]" valueReference="1" description="Initial angle of joint 1 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[2]" valueReference="2" description="Initial angle of joint 2 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0[2]" valueReference="2" description="Initial angle of joint 2 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[3]" valueReference="3" description="Initial angle of joint 3 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0[3]" valueReference="3" description="Initial angle of joint 3 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[4]" valueReference="4" description="Initial angle of joint 4 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0[4]" valueReference="4" description="Initial angle of joint 4 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="q_set[1]" valueReference="6" description="Set-point of joint 1" causality="input" variability="continuous">

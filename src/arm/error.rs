@@ -8,7 +8,7 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum ArmError {
     /// The slider-crank cannot be assembled at this crank angle: the coupler is shorter than the distance from
-    /// the crank pin to the screw line (negative square-root argument of seed 001 eq. (3.8)).
+    /// the crank pin to the screw line (negative square-root argument of Lim (2007) eq. (3.8)).
     #[error(
         "slider-crank {joint}: cannot assemble at crank angle {theta_deg:.3} deg (joint angle {q_deg:.3} deg): \
          square-root argument {s:.6e} m^2 < 0"

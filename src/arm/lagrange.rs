@@ -1,5 +1,5 @@
-//! Euler–Lagrange dynamics of the arm through the link Jacobians (seed 001 §3.3, eqs. (3.6)–(3.7), done
-//! consistently as spec IN-A3 describes; the printed closed forms of Appendix A are not used):
+//! Euler–Lagrange dynamics of the arm through the link Jacobians (Lim (2007) sec. 3.3, eqs. (3.6)–(3.7), done
+//! consistently; the printed closed forms of Appendix A are not used):
 //!
 //! ```text
 //! D(q)   = Σ_i m_i J_vci^T J_vci + J_ωi^T R_i I_i R_i^T J_ωi

@@ -1,4 +1,4 @@
-//! Load torque of the ball-screw joints (seed 001 ch. 4, eqs. (4.1)–(4.5), Table 4.1).
+//! Load torque of the ball-screw joints (Lim (2007) ch. 4, eqs. (4.1)–(4.5), Table 4.1).
 //!
 //! For each pitch joint `k` (shoulder, elbow, wrist) at a state `(q, q̇, q̈)` with payload:
 //! joint torque `τ_k` (gravity only, or full inverse dynamics), axial screw force `F_k = τ_k / (∂d_k/∂q_k)`
@@ -10,7 +10,7 @@
 //! `M_i g` times the horizontal distance from the joint axis to the gripper centre; `L_i1 cos θ_i1` is the
 //! moment arm of the screw force, i.e. `∂d/∂q` here. [`thesis_lumped_torque`] computes that moment.
 //!
-//! The trajectory: the thesis starts from the posture of largest load and drives all joints together (§4). The
+//! The trajectory: the thesis starts from the posture of largest load and drives all joints together (ch. 4). The
 //! default path starts stretched horizontally (the load-test posture) and ends with the load drawn in
 //! (upper arm 50° down, forearm 10° up, hand kept horizontal), on a quintic time law.
 

@@ -2,7 +2,7 @@
 //! Korea Maritime University, 2007 — a 5-DOF arm whose three pitch joints are ball-screw slider-cranks.
 //!
 //! What this module owns:
-//! - [`model`]: the immutable [`ArmModel`] (DH Table 3.1 with chosen lengths, link masses consistent with §4.1,
+//! - [`model`]: the immutable [`ArmModel`] (DH Table 3.1 with chosen lengths, link masses consistent with sec. 4.1,
 //!   payload, ball-screw drives of Table 4.1, servo data), forward kinematics and Jacobians;
 //! - [`lagrange`]: `D(q)`, `C(q, q̇)`, `Φ(q)` by Euler–Lagrange through the link Jacobians (eqs. (3.6)–(3.7));
 //! - [`slider_crank`]: stroke `d(θ)`, `∂d/∂θ`, `∂²d/∂θ²`, the inverse, `q = 90° − α − θ`, force ↔ torque

@@ -61,7 +61,7 @@ pub struct PayloadParams {
     pub point: [f64; 3],
 }
 
-/// One ball-screw slider-crank joint with its drive (seed 001 §3.4 and Table 4.1).
+/// One ball-screw slider-crank joint with its drive (Lim (2007) sec. 3.4 and Table 4.1).
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScrewParams {
@@ -115,7 +115,7 @@ pub struct DirectDriveParams {
 pub struct ServoParams {
     /// Encoder counts per motor revolution (after quadrature); identified from Table 5.5.
     pub encoder_counts_per_rev: f64,
-    /// Posture of the load test of seed 001 ch. 5 (deg), used by the servo identification.
+    /// Posture of the load test of Lim (2007) ch. 5 (deg), used by the servo identification.
     pub test_posture_deg: [f64; 5],
     /// Integration method of the servo-driven simulation ([`crate::arm::sim`]).
     pub integrator: IntegratorKind,

@@ -1,4 +1,4 @@
-//! Dynamics in ball-screw space (seed 001 §3.4.5, eq. (3.28), done consistently as spec IN-A6).
+//! Dynamics in ball-screw space (Lim (2007) sec. 3.4.5, eq. (3.28), done consistently).
 //!
 //! Generalised coordinates `s = (q1, d2, d3, d4, q5)`: the yaw and roll stay revolute, the three pitch joints
 //! are replaced by their screw strokes. With `J_k = ∂d_k/∂q_k`, `K_k = ∂²d_k/∂q_k²`:

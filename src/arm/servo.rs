@@ -1,4 +1,4 @@
-//! Servo error of the screw joints (seed 001 §5.4, Table 5.5): encoder counts → motor angle → reduction →
+//! Servo error of the screw joints (Lim (2007) sec. 5.4, Table 5.5): encoder counts → motor angle → reduction →
 //! screw stroke → joint angle → gripper displacement through the arm's kinematics; the identification of the
 //! encoder resolution and of the servo gains from Table 5.5; the forward model payload → counts → sag.
 //!

@@ -1,4 +1,4 @@
-//! Ball-screw slider-crank joints of the KUBIR-2 arm (seed 001 §3.4, eqs. (3.8)–(3.27)).
+//! Ball-screw slider-crank joints of the KUBIR-2 arm (Lim (2007) sec. 3.4, eqs. (3.8)–(3.27)).
 //!
 //! In a plane fixed to the proximal link, with the joint centre `O` at the origin, the crank pin sits at
 //! `(e1 cos θ, e1 sin θ)` and a coupler of length `e2` joins it to the ball nut, which slides on the screw line
@@ -14,7 +14,7 @@
 //! ```
 //!
 //! The joint angle is `q = 90° − α − θ` (the thesis's fixed angle `α`), so `dθ/dq = −1` (the printed
-//! `θ̇ = q̇`, eq. (3.11), contradicts this; see spec A-21) and
+//! `θ̇ = q̇`, eq. (3.11), contradicts this) and
 //! `∂d/∂q = −R1`, `∂²d/∂q² = R2`, `ḋ = (∂d/∂q) q̇`, `d̈ = (∂d/∂q) q̈ + (∂²d/∂q²) q̇²` (A-19 corrected).
 //!
 //! Force ↔ torque: by default by power balance, `τ = F ∂d/∂q` ([`ForceMapping::PowerBalance`]); the thesis's
@@ -22,7 +22,7 @@
 //! identically `τ = a F` with `a = e3`, is [`ForceMapping::ThesisConstantArm`].
 //!
 //! The symbols `e1, e2, e3` stand for the thesis's `(a1, a2, a3)`, `(b1, b2, b3)` and `(c1, c2, c3)` of the
-//! shoulder, elbow and wrist; they are renamed because they clash with the DH symbols (spec A-18).
+//! shoulder, elbow and wrist; they are renamed because they clash with the DH symbols.
 
 use super::error::{finite, ArmError, ArmResult};
 use std::f64::consts::FRAC_PI_2;
@@ -76,7 +76,7 @@ impl SliderCrank {
         Some(CrankEval { d, r1, r2 })
     }
 
-    /// The printed `R2` of seed 001 (third term `e1 sin θ/√S` instead of `e1 sin²θ/√S`, spec A-20). Kept only to
+    /// The printed `R2` of Lim (2007) (third term `e1 sin θ/√S` instead of `e1 sin²θ/√S`). Kept only to
     /// show the misprint in a test; never used by the model.
     pub fn r2_as_printed(&self, theta: f64) -> f64 {
         let (s_th, c_th) = theta.sin_cos();
@@ -122,7 +122,7 @@ impl SliderCrank {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ForceMapping {
-    /// `τ = F ∂d/∂q` (virtual work / power balance, `τ q̇ = F ḋ`); the default for new work (spec IN-A5).
+    /// `τ = F ∂d/∂q` (virtual work / power balance, `τ q̇ = F ḋ`); the default for new work.
     #[default]
     PowerBalance,
     /// The thesis's eqs. (3.26)–(3.27): `τ = F p sin φ = e3 F`, a constant moment arm. No sign is defined there;

@@ -144,7 +144,7 @@ crate::declare_variables! {
                     w.unit,
                     (w.get)(&start),
                     (Some(w.min), Some(w.max)),
-                    &format!("{} (seed 000 Table 1); default: Table 4, experiment 1", w.description),
+                    &format!("{} (Kim & Kim, Table 1); default: Table 4, experiment 1", w.description),
                 )
             })
         },
@@ -226,7 +226,7 @@ crate::declare_variables! {
                     &format!("q_{}", names[i]),
                     "rad",
                     &[],
-                    &format!("Angle of joint {} (seed 000 DH numbering)", names[i]),
+                    &format!("Angle of joint {} (DH numbering of Kim & Kim, Table 2)", names[i]),
                 )
             })
         },
@@ -491,7 +491,12 @@ fn read_correction(
 
 impl Model for BipedGait {
     const IDENTIFIER: &'static str = "BipedGait";
-    const DESCRIPTION: &'static str = "Biped gait of seed 000 (Kim & Kim) from ten walking parameters: trunk motion that keeps the ZMP on plan, leg and trunk joint motion and torques under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms.";
+    const DESCRIPTION: &'static str = concat!(
+        "Biped gait of ",
+        crate::papers::kim_kim!(),
+        ", from the ten walking parameters of its Table 1: trunk motion that keeps the ZMP on plan (eq. 3.5), leg and trunk joint motion and torques (eqs. 4.3-4.4) under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms."
+    );
+    const REFERENCES: &'static [&'static str] = &[crate::papers::KIM_KIM];
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
         start_time: 0.0,
         stop_time: 3.4,
@@ -536,7 +541,8 @@ impl Model for BipedGait {
     fn equations() -> String {
         let v = Self::vars();
         let [t_d, t_s, t_p] = [10, 11, 12].map(|i| v.walk.name(i));
-        format!("<p>The seed 000 gait model of <code>biped_cosim::gait</code> (Kim &amp; Kim), solved once when
+        format!("<p>The gait model of <code>biped_cosim::gait</code> after Kim &amp; Kim (reference 1; equation and table
+numbers are theirs), solved once when
 initialisation ends and evaluated at every communication point:</p>
 <ul>
 <li>Plan: foot and hip trajectories of eqs. (2.4)&ndash;(2.10) from the ten walking parameters and {t_d}, {t_s}, {t_p};

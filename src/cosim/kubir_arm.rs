@@ -93,7 +93,7 @@ crate::declare_variables! {
                 "rad",
                 Q_START[i],
                 (Some(-PI), Some(PI)),
-                &format!("Initial angle of joint {} (DH θ of seed 001 Table 3.1; default: the ch. 5 load-test posture)", i + 1),
+                &format!("Initial angle of joint {} (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)", i + 1),
             )
         }),
         /// Joint set-points.
@@ -341,7 +341,12 @@ pub struct KubirArm {
 
 impl Model for KubirArm {
     const IDENTIFIER: &'static str = "KubirArm";
-    const DESCRIPTION: &'static str = "One KUBIR-2 arm (seed 001): position servos through motor, reduction, ball screw and slider-crank, rigid-body dynamics on the moving shoulder, load torque, servo error, gripper deflection, shoulder reaction wrench.";
+    const DESCRIPTION: &'static str = concat!(
+        "One KUBIR-2 arm of ",
+        crate::papers::lim_2007!(),
+        ": position servos through motor, reduction, ball screw and slider-crank (eq. 3.8), rigid-body dynamics on the moving shoulder, load torque (eq. 4.5), servo error (Table 5.5), gripper deflection (Table 5.3), shoulder reaction wrench."
+    );
+    const REFERENCES: &'static [&'static str] = &[crate::papers::LIM_2007];
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
         start_time: 0.0,
         stop_time: 2.0,
@@ -405,7 +410,8 @@ impl Model for KubirArm {
     }
 
     fn equations() -> String {
-        format!("<p>The servo-driven arm of <code>biped_cosim::arm::sim</code> (seed 001):</p>
+        format!("<p>The servo-driven arm of <code>biped_cosim::arm::sim</code> after Lim (2007) (reference 1; equation
+and table numbers are the thesis's):</p>
 <ul>
 <li>Standard DH of Table 3.1, A = Rz(&theta;) Tz(d) Tx(a) Rx(&alpha;), lengths and masses from
 <code>resources/{DATA_FILE}</code>.</li>

@@ -86,6 +86,8 @@ pub trait Model: CosimModel + Sized + 'static {
     const DEFAULT_EXPERIMENT: DefaultExperiment;
     /// The data file the constructor reads from `resources/`, if any.
     const RESOURCE: Option<Resource>;
+    /// The papers the model follows (full citations, [`crate::papers`]), listed in `documentation/index.html`.
+    const REFERENCES: &'static [&'static str] = &[];
     /// The variables, as a struct of handles.
     type Vars: VarSet;
 

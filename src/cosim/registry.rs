@@ -26,6 +26,14 @@ macro_rules! registry {
             /// The example models: in the FMI binary, packaged only on request.
             pub const EXAMPLES: [ModelKind; [$(stringify!($e)),*].len()] = [$(ModelKind::$e),*];
         }
+
+        /// [`Model::resources`] of each registered model, by identifier. Kept out of [`ModelKind`]'s vtable so
+        /// that the FMI binary, which never packages, does not link what packaging computes (the fea crate's
+        /// compliance of KubirArm).
+        static PACKAGED_RESOURCES: &[(&str, fn() -> Result<Vec<(String, String)>, CosimError>)] = &[
+            $( (<$st as Model>::IDENTIFIER, <$st as Model>::resources), )*
+            $( (<$et as Model>::IDENTIFIER, <$et as Model>::resources), )*
+        ];
     };
 }
 
@@ -50,7 +58,6 @@ pub struct ModelKind(&'static dyn Registered);
 trait Registered: Sync {
     fn identifier(&self) -> &'static str;
     fn info(&self) -> ModelInfo;
-    fn resources(&self) -> Result<Vec<(String, String)>, CosimError>;
     fn resource(&self) -> Option<super::model::Resource>;
     fn instantiate(
         &self,
@@ -59,6 +66,7 @@ trait Registered: Sync {
     ) -> Result<Box<dyn CosimModel>, CosimError>;
     fn equations(&self) -> String;
     fn example(&self) -> String;
+    fn references(&self) -> &'static [&'static str];
 }
 
 struct Entry<M> {
@@ -71,9 +79,6 @@ impl<M: Model> Registered for Entry<M> {
     }
     fn info(&self) -> ModelInfo {
         M::model_info()
-    }
-    fn resources(&self) -> Result<Vec<(String, String)>, CosimError> {
-        M::resources()
     }
     fn resource(&self) -> Option<super::model::Resource> {
         M::RESOURCE
@@ -90,6 +95,9 @@ impl<M: Model> Registered for Entry<M> {
     }
     fn example(&self) -> String {
         M::example()
+    }
+    fn references(&self) -> &'static [&'static str] {
+        M::REFERENCES
     }
 }
 
@@ -137,7 +145,11 @@ impl ModelKind {
 
     /// Every file of `resources/`: (name, contents).
     pub fn resources(self) -> Result<Vec<(String, String)>, CosimError> {
-        self.0.resources()
+        let (_, resources) = PACKAGED_RESOURCES
+            .iter()
+            .find(|(id, _)| *id == self.identifier())
+            .expect("every registered model is in PACKAGED_RESOURCES");
+        resources()
     }
 
     /// Writes [`ModelKind::resources`] into `dir`.
@@ -173,6 +185,11 @@ impl ModelKind {
     /// The FMPy example of the documentation.
     pub fn example(self) -> String {
         self.0.example()
+    }
+
+    /// The papers the model follows (full citations).
+    pub fn references(self) -> &'static [&'static str] {
+        self.0.references()
     }
 }
 

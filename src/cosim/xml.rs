@@ -1,6 +1,8 @@
 //! modelDescription.xml of FMI 2.0 and FMI 3.0 Co-Simulation, generated from a [`ModelInfo`] with quick-xml +
 //! serde. The GUID (FMI 2) / instantiationToken (FMI 3) is a SHA-256 hash of the description written with an
-//! empty token, so any change of a declaration changes the token and an FMU binary refuses a stale XML.
+//! empty token, so any change of a declaration changes the token and an FMU binary refuses a stale XML. The
+//! generationDateAndTime is left out of that hash: it comes from `SOURCE_DATE_EPOCH` when packaging (see
+//! [`generation_date`]), and the binary, which computes the token at instantiation, cannot know it.
 use super::error::CosimError;
 use super::vars::{Causality, Initial, ModelInfo, VarType, Variable};
 use super::FmiVersion;
@@ -9,6 +11,45 @@ use sha2::{Digest, Sha256};
 
 /// Name and version of the generating tool, as written into every description.
 pub const GENERATION_TOOL: &str = concat!("biped-cosim ", env!("CARGO_PKG_VERSION"));
+/// The `author` of every description.
+pub const AUTHOR: &str = "biped-cosim contributors";
+/// The `copyright` of every description.
+pub const COPYRIGHT: &str = "Copyright (c) 2026 biped-cosim contributors";
+/// The `license` of every description (SPDX); the texts ship in `documentation/licenses/`.
+pub const LICENSE: &str = "MIT OR Apache-2.0";
+/// The generationDateAndTime without `SOURCE_DATE_EPOCH`: the release date of this version, fixed so that
+/// packaging twice gives the same files (and the checked-in `modelDescription/` files carry it).
+pub const RELEASE_DATE: &str = "2026-12-21T00:00:00Z";
+
+/// generationDateAndTime: `SOURCE_DATE_EPOCH` (seconds since 1970, UTC) when it is set to an integer, else
+/// [`RELEASE_DATE`].
+pub fn generation_date() -> String {
+    std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse::<i64>().ok())
+        .map_or_else(|| RELEASE_DATE.to_string(), iso8601_utc)
+}
+
+/// `secs` since 1970-01-01T00:00:00Z as `YYYY-MM-DDThh:mm:ssZ` (proleptic Gregorian calendar).
+pub fn iso8601_utc(secs: i64) -> String {
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    // Civil date from days since the epoch (H. Hinnant's algorithm, eras of 400 years).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem / 60 % 60,
+        rem % 60
+    )
+}
 
 // ---------------------------------------------------------------- common parts
 
@@ -187,8 +228,17 @@ struct Fmi2Description {
     author: &'static str,
     #[serde(rename = "@version")]
     version: &'static str,
+    #[serde(rename = "@copyright")]
+    copyright: &'static str,
+    #[serde(rename = "@license")]
+    license: &'static str,
     #[serde(rename = "@generationTool")]
     generation_tool: &'static str,
+    #[serde(
+        rename = "@generationDateAndTime",
+        skip_serializing_if = "Option::is_none"
+    )]
+    date: Option<String>,
     #[serde(rename = "@variableNamingConvention")]
     naming: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
@@ -343,7 +393,7 @@ fn int_attrs(v: &Variable) -> XInteger {
     }
 }
 
-fn fmi2(info: &ModelInfo, guid: String) -> Fmi2Description {
+fn fmi2(info: &ModelInfo, guid: String, date: Option<String>) -> Fmi2Description {
     // FMI 2 indices are 1-based positions in ModelVariables; value references are dense from 0 in order.
     let index_of = |vr: u32| vr + 1;
     let vars = info
@@ -390,9 +440,12 @@ fn fmi2(info: &ModelInfo, guid: String) -> Fmi2Description {
         model_name: info.model_name,
         guid,
         description: info.description,
-        author: "biped-cosim developers",
+        author: AUTHOR,
         version: info.version,
+        copyright: COPYRIGHT,
+        license: LICENSE,
         generation_tool: GENERATION_TOOL,
+        date,
         naming: "structured",
         n_event_indicators: 0,
         co_simulation: Fmi2CoSimulation {
@@ -436,8 +489,17 @@ struct Fmi3Description {
     author: &'static str,
     #[serde(rename = "@version")]
     version: &'static str,
+    #[serde(rename = "@copyright")]
+    copyright: &'static str,
+    #[serde(rename = "@license")]
+    license: &'static str,
     #[serde(rename = "@generationTool")]
     generation_tool: &'static str,
+    #[serde(
+        rename = "@generationDateAndTime",
+        skip_serializing_if = "Option::is_none"
+    )]
+    date: Option<String>,
     #[serde(rename = "@variableNamingConvention")]
     naming: &'static str,
     #[serde(rename = "CoSimulation")]
@@ -540,7 +602,7 @@ struct Fmi3Unknown {
     dependencies_kind: Option<String>,
 }
 
-fn fmi3(info: &ModelInfo, token: String) -> Fmi3Description {
+fn fmi3(info: &ModelInfo, token: String, date: Option<String>) -> Fmi3Description {
     let vars = info
         .variables
         .iter()
@@ -609,9 +671,12 @@ fn fmi3(info: &ModelInfo, token: String) -> Fmi3Description {
         model_name: info.model_name,
         token,
         description: info.description,
-        author: "biped-cosim developers",
+        author: AUTHOR,
         version: info.version,
+        copyright: COPYRIGHT,
+        license: LICENSE,
         generation_tool: GENERATION_TOOL,
+        date,
         naming: "structured",
         co_simulation: Fmi3CoSimulation {
             model_identifier: info.model_name,
@@ -649,16 +714,22 @@ fn to_xml<T: Serialize>(doc: &T) -> Result<String, CosimError> {
     ))
 }
 
-fn render(info: &ModelInfo, version: FmiVersion, token: String) -> Result<String, CosimError> {
+fn render(
+    info: &ModelInfo,
+    version: FmiVersion,
+    token: String,
+    date: Option<String>,
+) -> Result<String, CosimError> {
     match version {
-        FmiVersion::Fmi2 => to_xml(&fmi2(info, token)),
-        FmiVersion::Fmi3 => to_xml(&fmi3(info, token)),
+        FmiVersion::Fmi2 => to_xml(&fmi2(info, token, date)),
+        FmiVersion::Fmi3 => to_xml(&fmi3(info, token, date)),
     }
 }
 
-/// The GUID / instantiationToken: SHA-256 of the description rendered with an empty token, as `{8-4-4-4-12}`.
+/// The GUID / instantiationToken: SHA-256 of the description rendered with an empty token and without
+/// generationDateAndTime, as `{8-4-4-4-12}`.
 pub fn token(info: &ModelInfo, version: FmiVersion) -> Result<String, CosimError> {
-    let xml = render(info, version, String::new())?;
+    let xml = render(info, version, String::new(), None)?;
     let d = Sha256::digest(xml.as_bytes());
     let h: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
     Ok(format!(
@@ -671,7 +742,17 @@ pub fn token(info: &ModelInfo, version: FmiVersion) -> Result<String, CosimError
     ))
 }
 
-/// The complete modelDescription.xml with its token.
+/// The complete modelDescription.xml with its token, generated at [`generation_date`] (what the FMUs ship).
 pub fn model_description(info: &ModelInfo, version: FmiVersion) -> Result<String, CosimError> {
-    render(info, version, token(info, version)?)
+    model_description_at(info, version, &generation_date())
+}
+
+/// [`model_description`] generated at `date` (ISO 8601); the checked-in `modelDescription/` files use
+/// [`RELEASE_DATE`] whatever the environment.
+pub fn model_description_at(
+    info: &ModelInfo,
+    version: FmiVersion,
+    date: &str,
+) -> Result<String, CosimError> {
+    render(info, version, token(info, version)?, Some(date.to_string()))
 }

@@ -5,7 +5,7 @@
 //! Everything is computed in the world frame: the forward pass propagates angular velocity and acceleration and
 //! the linear acceleration of each frame origin; the backward pass sums inertial wrenches about the world
 //! origin. The same per-body motion also serves the *base-side* recursion ([`ChainDynamics::joint_torques_from_base`])
-//! used for a leg whose foot wrench is known and whose hip wrench is not (seed 000 §4).
+//! used for a leg whose foot wrench is known and whose hip wrench is not (Kim & Kim sec. 4).
 //!
 //! [`tree`] is an independent floating-base implementation in spatial algebra (body coordinates), used to check
 //! this one and to compute whole-robot dynamics.

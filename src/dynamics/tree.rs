@@ -1,5 +1,5 @@
 //! Floating-base rigid-body trees in spatial (Plücker) algebra, world coordinates about the world origin
-//! (Featherstone, *Rigid Body Dynamics Algorithms*, §2 and §5.3; angular part first).
+//! (Featherstone, *Rigid Body Dynamics Algorithms*, ch. 2 and sec. 5.3; angular part first).
 //!
 //! This is deliberately a second, independent formulation of inverse dynamics: [`super::ChainDynamics`] works
 //! with point accelerations of DH chains, this module with spatial velocities, spatial inertias and the

@@ -1,4 +1,4 @@
-//! 6-DOF leg inverse kinematics (seed 000 (2.3), "algebraic [6]"): closed form for the seed's leg, in which
+//! 6-DOF leg inverse kinematics (Kim & Kim, eq. (2.3), "algebraic [6]"): closed form for the paper's leg, in which
 //! joints 4–6 meet at the hip-joint centre (o4 = o5 = o6).
 //!
 //! 1. The hip-joint centre p (in {L0}) fixes q1: (p − o1)·z1 = 0 gives q1 = atan2(p_y, p_x) (the 1 mm offset a1

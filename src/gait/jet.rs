@@ -1,5 +1,5 @@
 //! Second-order jets $(f, \dot f, \ddot f)$ of scalar functions of time: every trajectory of the gait planner is
-//! built from them, so velocities and accelerations are exact (seed 000 IN-1) and can be checked against finite
+//! built from them, so velocities and accelerations are exact and can be checked against finite
 //! differences of the positions.
 
 use std::ops::{Add, Mul, Neg, Sub};
@@ -41,7 +41,7 @@ impl Jet {
         }
     }
 
-    /// The cycloidal profile of seed 000 §0, $K\,\mathcal C(t/T)$ with $\mathcal C(x)=x-\sin(2\pi x)/2\pi$, at
+    /// The cycloidal profile of Kim & Kim, $K\,\mathcal C(t/T)$ with $\mathcal C(x)=x-\sin(2\pi x)/2\pi$, at
     /// local time `t` (s) over duration `T` (s). Constant 0 before and `k` after the interval.
     pub fn cycloid(k: f64, t: f64, period: f64) -> Self {
         if t <= 0.0 {

@@ -1,5 +1,5 @@
 //! Seed 000 (Kim & Kim): biped gait from ten walking parameters, the trunk motion that keeps the ZMP on plan,
-//! and the joint torques — the four stages of the paper's algorithm (§5, spec §14):
+//! and the joint torques — the four stages of the paper's algorithm (sec. 5):
 //!
 //! 1. [`plan`]: base-frame trajectories of both feet and the hip, eqs. (2.4)–(2.10), contact state, desired ZMP;
 //! 2. [`ik`]: leg inverse kinematics with rates and accelerations, (2.1)–(2.3);

@@ -1,10 +1,10 @@
-//! The ten walking parameters of seed 000 (Table 1) and the three phase durations, and the experiments of
+//! The ten walking parameters of Kim & Kim (Table 1) and the three phase durations, and the experiments of
 //! Table 4.
 
 use super::error::{check_positive, check_range, GaitError, Result};
 use serde::{Deserialize, Serialize};
 
-/// Walking parameters (m, rad, s). Canonical symbols of Table 4 (spec G-08).
+/// Walking parameters (m, rad, s). Canonical symbols of Table 4.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WalkingParams {

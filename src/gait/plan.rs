@@ -1,4 +1,4 @@
-//! Gait planning (seed 000 §2.3, eqs. 2.4–2.10): foot and hip base-frame trajectories for a sequence of steps,
+//! Gait planning (Kim & Kim sec. 2.3, eqs. 2.4–2.10): foot and hip base-frame trajectories for a sequence of steps,
 //! contact state and the desired ZMP.
 //!
 //! **Steps.** Each step has a supporting foot that stays fixed and a swing foot that moves from one ground
@@ -9,7 +9,7 @@
 //! from the origin to P_L"; cycles are composed by the left foot's pose at the end of each cycle (IN-3).
 //!
 //! **Hip.** At every step boundary the hip (TB) is at the midpoint of the two foot base origins plus H_a along
-//! the mean heading, at height H_h, with the mean yaw — the closure property of (2.4)/(2.10) (spec §7). Within a
+//! the mean heading, at height H_h, with the mean yaw — the closure property of (2.4)/(2.10). Within a
 //! step it moves by a cycloid (2.6), sways by H_b along **n₃/n₄ = the horizontal unit vector toward the support
 //! foot's side**, normal to its heading, and rolls by S₂H_θ toward the supporting foot at mid-step. n₃ and n₄ are
 //! drawn only in the paper's Fig. 4, which is missing; Table 1 defines H_b as the largest displacement of the hip
@@ -20,7 +20,7 @@
 //! (≥ 8.3 N, friction needed up to 68); on experiments 1 and 3 the two readings differ little (friction needed
 //! 6.5 / 6.6 and 4.0 / 4.9). Neither makes the paper's walks feasible.
 //!
-//! **Desired ZMP** (the paper gives none, §17.17). Each foot has a ZMP point at `forward` ahead of its base
+//! **Desired ZMP** (the paper gives none). Each foot has a ZMP point at `forward` ahead of its base
 //! origin (moved downhill by $H_h\tan g_\theta$ on a slope, within 20 mm of heel and toe) and `inset` toward
 //! the other foot. The ZMP rests on the support foot's point during the swing
 //! phase and moves by a cycloid (C²-continuous) from the old support point to the new one across the place
@@ -30,7 +30,7 @@
 //!
 //! **Contact coefficients** K_L, K_R of (4.2): 1 for the supporting foot; the swing foot's falls from 1 to 0 by a
 //! cycloid over the depart phase and rises back over the place phase (a continuous reading of "1 in contact"
-//! that avoids a jump of the foot loads at lift-off and touch-down, §17.18).
+//! that avoids a jump of the foot loads at lift-off and touch-down).
 
 use super::error::{check_positive, check_range, GaitError, Result};
 use super::jet::Jet;

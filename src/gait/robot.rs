@@ -1,4 +1,4 @@
-//! The biped of seed 000: leg chains (Table 2), mass data (Table 3) and the geometry the paper omits, read
+//! The biped of Kim & Kim: leg chains (Table 2), mass data (Table 3) and the geometry the paper omits, read
 //! from `data/biped.toml`. Builds the two leg chains (foot {L0} → hip-joint centre {L6}), the trunk chain
 //! (TB → {T2}) and the constant transforms between them, and the whole robot as a floating-base
 //! [`Tree`] rooted at the hip link (the URDF export and the independent dynamics check).

@@ -1,4 +1,4 @@
-//! The trunk motion of seed 000 §3: the ZMP equation (3.1) written for the two trunk joints (3.2)–(3.5) and
+//! The trunk motion of Kim & Kim sec. 3: the ZMP equation (3.1) written for the two trunk joints (3.2)–(3.5) and
 //! the boundary-value problem with the periodic condition (3.6), solved without linearisation.
 //!
 //! At each instant the prescribed motion of the legs and the hip gives a known wrench

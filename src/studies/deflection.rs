@@ -375,7 +375,7 @@ impl DeflectionStudy {
             },
         ];
         line_chart(
-            "KUBIR-2 gripper deflection vs payload (seed 001 Fig. 5.3)",
+            "KUBIR-2 gripper deflection vs payload (Lim 2007, Fig. 5.3)",
             "payload (kg)",
             "deflection (mm)",
             &s,

@@ -195,7 +195,7 @@ fn figure(
     let (xlo, xhi) = (m.q_range[i][0].to_degrees(), m.q_range[i][1].to_degrees());
     let rating = [(xlo, rated), (xhi, rated)];
     let title = format!(
-        "{} motor load torque, {payload} kg payload (cf. seed 001 Fig. 4.{})",
+        "{} motor load torque, {payload} kg payload (cf. Lim 2007, Fig. 4.{})",
         JOINTS[k],
         4 + k
     );

@@ -599,7 +599,7 @@ fn svg(study: &PayloadStudy, t: &DisplacementTables) -> String {
     let mut drop = Series::new("co-sim drop", pts(&|r| r.drop_mm), 0);
     drop.width = 2.5;
     Plot::new(
-        "KUBIR-2 gripper drop vs payload (KubirArm FMU, seed 001 Tables 5.3-5.5)",
+        "KUBIR-2 gripper drop vs payload (KubirArm FMU, Lim 2007 Tables 5.3-5.5)",
         "payload (kg)",
         "gripper drop (mm)",
     )

@@ -1,5 +1,5 @@
 //! The servo-error study of Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", M.S. thesis,
-//! Korea Maritime University, 2007, §5, Table 5.5: from the encoder counts the thesis recorded under 1–10 kg at
+//! Korea Maritime University, 2007, ch. 5, Table 5.5: from the encoder counts the thesis recorded under 1–10 kg at
 //! the load-test posture, the identification of the encoder resolution (the counts through the kinematics
 //! reproduce Table 5.5's gripper displacement) and of one servo gain per screw motor; the forward model
 //! (payload → counts → joint droop → gripper sag, 0–12 kg); and the thesis's own bookkeeping, Table 5.4 − 5.5 −
@@ -186,7 +186,7 @@ pub fn run(m: &ArmModel) -> Result<ServoStudy, StudyError> {
     let corr_pts: Vec<(f64, f64)> = rr.iter().map(|r| (r[0], r[3])).collect();
     // The title is part of the published figure and is kept as it has been written.
     let svg = aio::svg_line_plot(
-        "gripper displacement vs payload (seed 001 Tables 5.3-5.5, cf. Fig. 5.3)",
+        "gripper displacement vs payload (Lim 2007, Tables 5.3-5.5, cf. Fig. 5.3)",
         "payload (kg)",
         "displacement (mm)",
         &[
