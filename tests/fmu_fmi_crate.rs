@@ -8,14 +8,17 @@ use biped_cosim::cosim::{biped_gait, kubir_arm, package, ModelKind};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
-use std::path::PathBuf;
 
 mod fmu_common;
 use fmu_common::cdylib;
 
-fn packaged() -> PathBuf {
-    let out = std::env::temp_dir().join(format!("biped-cosim-fmi-crate-{}", std::process::id()));
-    package::package_all(&cdylib(), &out).unwrap();
+/// The packaged FMUs in a temporary directory, removed when the returned handle drops.
+fn packaged() -> tempfile::TempDir {
+    let out = tempfile::Builder::new()
+        .prefix("biped-cosim-fmi-crate-")
+        .tempdir()
+        .unwrap();
+    package::package_all(&cdylib(), out.path()).unwrap();
     out
 }
 
@@ -23,7 +26,10 @@ fn packaged() -> PathBuf {
 fn fmi_crate_loads_and_steps_the_packaged_fmi2_fmus() {
     let out = packaged();
     for kind in ModelKind::ALL {
-        let path = out.join("fmi2").join(format!("{}.fmu", kind.identifier()));
+        let path = out
+            .path()
+            .join("fmi2")
+            .join(format!("{}.fmu", kind.identifier()));
         let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
         assert_eq!(import.model_description().fmi_version, "2.0");
         assert_eq!(import.model_description().model_name, kind.identifier());

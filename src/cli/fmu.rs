@@ -72,14 +72,17 @@ pub fn run(a: Args) -> CliResult {
             )?,
             None => reference::Signals::default(),
         };
+        // The packaged resources in a temporary directory, removed when the run ends.
         let tmp;
         let res = match &a.resources {
             Some(r) => r.clone(),
             None => {
-                tmp = std::env::temp_dir()
-                    .join(format!("biped-cosim-reference-{}", std::process::id()));
-                kind.write_resources(&tmp)?;
-                tmp.clone()
+                tmp = tempfile::Builder::new()
+                    .prefix("biped-cosim-reference-")
+                    .tempdir()
+                    .map_err(|e| format!("temporary directory: {e}"))?;
+                kind.write_resources(tmp.path())?;
+                tmp.path().to_path_buf()
             }
         };
         let traj = reference::run(kind, &res, &a.starts, &signals, a.stop_time, a.interval)?;

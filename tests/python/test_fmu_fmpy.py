@@ -70,7 +70,7 @@ def test_simulate_fmu_with_inputs_equals_the_library_computation(cli, fmus, tmp_
             f.write(",".join(repr(float(x)) for x in row) + "\n")
     ref_csv = tmp_path / "reference.csv"
     # The library run reads the robot data shipped inside this very FMU.
-    resources = pathlib.Path(extract(str(fmus[(version, model)]))) / "resources"
+    resources = pathlib.Path(extract(str(fmus[(version, model)]), unzipdir=str(tmp_path / "unzipped"))) / "resources"
     args = [str(cli), "fmu", "--reference", model, "--stop-time", "1.0", "--interval", "1e-3",
             "--input-csv", str(csv_in), "--csv", str(ref_csv), "--resources", str(resources)]
     for k, v in STARTS[model].items():
