@@ -74,12 +74,11 @@ fn fmi_crate_loads_and_steps_the_packaged_fmi2_fmus() {
         inst.terminate().unwrap();
     }
     // A step of 10⁹ s returns (it used to hang KubirArm: 10¹² internal steps): refused with an error status.
-    let path = out.join("fmi2").join("KubirArm.fmu");
+    let path = out.path().join("fmi2").join("KubirArm.fmu");
     let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
     let mut inst = import.instantiate_cs("long", false, true).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     assert!(inst.do_step(0.0, 1e9, true).is_err());
-    std::fs::remove_dir_all(&out).unwrap();
 }
