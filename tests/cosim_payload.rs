@@ -375,6 +375,20 @@ fn cli(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// `biped-cosim cosim payload --fmu FMU --payloads LIST --out OUT`.
+fn payload_cli(fmu: &str, payloads: &str, out: &std::path::Path) -> std::process::Output {
+    cli(&[
+        "cosim",
+        "payload",
+        "--fmu",
+        fmu,
+        "--payloads",
+        payloads,
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
 #[test]
 fn cli_writes_the_table_and_leaves_the_output_untouched_on_error() {
     let (_guard, path) = packaged();
@@ -383,16 +397,7 @@ fn cli_writes_the_table_and_leaves_the_output_untouched_on_error() {
 
     // Bad payload: the FMU's message reaches the user; nothing is created.
     let out = dir.path().join("bad");
-    let o = cli(&[
-        "cosim",
-        "payload",
-        "--fmu",
-        fmu,
-        "--payloads",
-        "1,-2",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = payload_cli(fmu, "1,-2", &out);
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("payload.mass") && err.contains("-2"), "{err}");
@@ -420,16 +425,7 @@ fn cli_writes_the_table_and_leaves_the_output_untouched_on_error() {
 
     // A good run of two payloads writes the table with units in the header and the plot.
     let good = dir.path().join("good");
-    let o = cli(&[
-        "cosim",
-        "payload",
-        "--fmu",
-        fmu,
-        "--payloads",
-        "2,5",
-        "--out",
-        good.to_str().unwrap(),
-    ]);
+    let o = payload_cli(fmu, "2,5", &good);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(good.join("payload.csv")).unwrap();
     let mut lines = csv.lines();

@@ -194,8 +194,14 @@ impl ScrewJoint {
     /// screw travel.
     pub fn stroke(&self, q: f64) -> ArmResult<JointStroke> {
         finite(self.name, q)?;
+        self.check_range(q, 1e-12)?;
+        self.stroke_in_screw(q)
+    }
+
+    /// `Ok` if `q` lies inside the joint range, widened by `tol` (rad) on both sides.
+    fn check_range(&self, q: f64, tol: f64) -> ArmResult<()> {
         let [lo, hi] = self.q_range;
-        if q < lo - 1e-12 || q > hi + 1e-12 {
+        if q < lo - tol || q > hi + tol {
             return Err(ArmError::JointOutOfRange {
                 joint: self.dof,
                 name: self.name,
@@ -204,7 +210,7 @@ impl ScrewJoint {
                 max_deg: hi.to_degrees(),
             });
         }
-        self.stroke_in_screw(q)
+        Ok(())
     }
 
     /// As [`Self::stroke`] but without the joint-range check (used to validate the range itself).
@@ -248,16 +254,7 @@ impl ScrewJoint {
                 arg,
             })?;
         let q = self.q_of_theta(theta);
-        let [lo, hi] = self.q_range;
-        if q < lo - 1e-9 || q > hi + 1e-9 {
-            return Err(ArmError::JointOutOfRange {
-                joint: self.dof,
-                name: self.name,
-                q_deg: q.to_degrees(),
-                min_deg: lo.to_degrees(),
-                max_deg: hi.to_degrees(),
-            });
-        }
+        self.check_range(q, 1e-9)?;
         Ok(q)
     }
 

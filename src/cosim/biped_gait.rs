@@ -766,15 +766,7 @@ impl BipedGait {
 }
 
 impl CosimModel for BipedGait {
-    fn info(&self) -> &Arc<ModelInfo> {
-        &self.info
-    }
-    fn values(&self) -> &Values {
-        &self.values
-    }
-    fn values_mut(&mut self) -> &mut Values {
-        &mut self.values
-    }
+    crate::model_storage!();
     fn initialize(&mut self, t0: f64) -> Result<(), CosimError> {
         self.t0 = t0;
         self.first_violation = None;

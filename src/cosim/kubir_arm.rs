@@ -495,15 +495,7 @@ impl KubirArm {
 }
 
 impl CosimModel for KubirArm {
-    fn info(&self) -> &Arc<ModelInfo> {
-        &self.info
-    }
-    fn values(&self) -> &Values {
-        &self.values
-    }
-    fn values_mut(&mut self) -> &mut Values {
-        &mut self.values
-    }
+    crate::model_storage!();
     fn initialize(&mut self, t0: f64) -> Result<(), CosimError> {
         let q0 = Vector5::from(self.vars.q0.get(&self.values));
         let mut sim = ArmSim::new(self.model.clone(), q0)?;

@@ -37,6 +37,24 @@ pub enum StepOutcome {
     Completed,
 }
 
+/// The three accessors of [`CosimModel`] that every model writes the same way, for a model that keeps its
+/// declarations in a field `info: Arc<ModelInfo>` and its values in a field `values: Values`. Used inside the
+/// model's `impl CosimModel`.
+#[macro_export]
+macro_rules! model_storage {
+    () => {
+        fn info(&self) -> &::std::sync::Arc<$crate::cosim::vars::ModelInfo> {
+            &self.info
+        }
+        fn values(&self) -> &$crate::cosim::vars::Values {
+            &self.values
+        }
+        fn values_mut(&mut self) -> &mut $crate::cosim::vars::Values {
+            &mut self.values
+        }
+    };
+}
+
 /// A co-simulation model behind an FMU. Implemented by the adapters; driven by the FMI layer.
 ///
 /// Time bookkeeping (continuity of the communication point, h > 0) is done by [`Session`], not by the model.

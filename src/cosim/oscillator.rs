@@ -130,15 +130,7 @@ impl Model for Oscillator {
 }
 
 impl CosimModel for Oscillator {
-    fn info(&self) -> &Arc<ModelInfo> {
-        &self.info
-    }
-    fn values(&self) -> &Values {
-        &self.values
-    }
-    fn values_mut(&mut self) -> &mut Values {
-        &mut self.values
-    }
+    crate::model_storage!();
     fn initialize(&mut self, _t0: f64) -> Result<(), CosimError> {
         let (v, x) = (self.vars, &self.values);
         self.state = Some([v.x0.get(x), v.v0.get(x)]);

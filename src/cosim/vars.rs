@@ -701,17 +701,7 @@ impl Declare {
         range: (Option<f64>, Option<f64>),
         desc: &str,
     ) -> Real {
-        let mut v = Self::base(
-            name,
-            VarType::Real,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(unit),
-            desc,
-        );
-        v.initial = Some(Initial::Exact);
-        v.start = Some(start);
-        (v.min, v.max) = range;
+        let v = Self::fixed(name, VarType::Real, Some(unit), start, range, desc);
         self.real(v)
     }
 
@@ -723,32 +713,37 @@ impl Declare {
         range: (Option<f64>, Option<f64>),
         desc: &str,
     ) -> Int {
+        let v = Self::fixed(name, VarType::Integer, None, start as f64, range, desc);
+        self.int(v)
+    }
+
+    /// A fixed parameter of type `ty` with its exact start value and range.
+    fn fixed(
+        name: &str,
+        ty: VarType,
+        unit: Option<&'static str>,
+        start: f64,
+        range: (Option<f64>, Option<f64>),
+        desc: &str,
+    ) -> Variable {
         let mut v = Self::base(
             name,
-            VarType::Integer,
+            ty,
             Causality::Parameter,
             Variability::Fixed,
-            None,
+            unit,
             desc,
         );
         v.initial = Some(Initial::Exact);
-        v.start = Some(start as f64);
+        v.start = Some(start);
         (v.min, v.max) = range;
-        self.int(v)
+        v
     }
 
     /// A fixed boolean parameter.
     pub fn param_bool(&mut self, name: &str, start: bool, desc: &str) -> Bool {
-        let mut v = Self::base(
-            name,
-            VarType::Boolean,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            desc,
-        );
-        v.initial = Some(Initial::Exact);
-        v.start = Some(if start { 1.0 } else { 0.0 });
+        let start = if start { 1.0 } else { 0.0 };
+        let v = Self::fixed(name, VarType::Boolean, None, start, (None, None), desc);
         self.boolean(v)
     }
 

@@ -253,42 +253,42 @@ fn xyz(x: Jet, y: Jet, z: Jet) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     )
 }
 
-/// Frame state from position jets and (yaw, pitch) foot angles: $R = R_z(\alpha_z)R_y(\alpha_y)$ with (2.5).
-fn foot_state(x: Jet, y: Jet, z: Jet, yaw: Jet, pitch: Jet) -> FrameState {
+/// Frame state of a yaw about z followed by a tilt about the body axis `axis` (x or y), with (2.5):
+/// $\omega = \dot\psi\,z + \dot\theta\,u$ and $\dot\omega = \ddot\psi\,z + \ddot\theta\,u + \dot\theta\dot\psi\,(z \times u)$,
+/// where $u = R_z(\psi)\,$axis; written out per component so the numbers are those of the two forms it replaces.
+fn yaw_tilt_state(x: Jet, y: Jet, z: Jet, yaw: Jet, tilt: Jet, axis: Vector3<f64>) -> FrameState {
     let (p, v, a) = xyz(x, y, z);
     let (s, c) = yaw.v.sin_cos();
     let r = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw.v)
-        * Rotation3::from_axis_angle(&Vector3::y_axis(), pitch.v);
+        * Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(axis), tilt.v);
+    // u = Rz(yaw) axis and z × u, for axis = x: (c, s), (−s, c); for axis = y: (−s, c), (−c, −s)
+    let (u, zu) = if axis.x != 0.0 {
+        ((c, s), (-s, c))
+    } else {
+        ((-s, c), (-c, -s))
+    };
+    let rate = tilt.d * yaw.d;
     FrameState {
         pose: Pose::from_parts(Translation3::from(p), r),
         v,
         a,
-        w: Vector3::new(-pitch.d * s, pitch.d * c, yaw.d),
+        w: Vector3::new(tilt.d * u.0, tilt.d * u.1, yaw.d),
         dw: Vector3::new(
-            -pitch.dd * s - pitch.d * yaw.d * c,
-            pitch.dd * c - pitch.d * yaw.d * s,
+            tilt.dd * u.0 + rate * zu.0,
+            tilt.dd * u.1 + rate * zu.1,
             yaw.dd,
         ),
     }
 }
 
+/// Frame state from position jets and (yaw, pitch) foot angles: $R = R_z(\alpha_z)R_y(\alpha_y)$ with (2.5).
+fn foot_state(x: Jet, y: Jet, z: Jet, yaw: Jet, pitch: Jet) -> FrameState {
+    yaw_tilt_state(x, y, z, yaw, pitch, Vector3::y())
+}
+
 /// Frame state of the hip: $R = R_z(\beta_z)R_x(\beta_x)$ with (2.5).
 fn hip_state(x: Jet, y: Jet, z: Jet, yaw: Jet, roll: Jet) -> FrameState {
-    let (p, v, a) = xyz(x, y, z);
-    let (s, c) = yaw.v.sin_cos();
-    let r = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw.v)
-        * Rotation3::from_axis_angle(&Vector3::x_axis(), roll.v);
-    FrameState {
-        pose: Pose::from_parts(Translation3::from(p), r),
-        v,
-        a,
-        w: Vector3::new(roll.d * c, roll.d * s, yaw.d),
-        dw: Vector3::new(
-            roll.dd * c - roll.d * yaw.d * s,
-            roll.dd * s + roll.d * yaw.d * c,
-            yaw.dd,
-        ),
-    }
+    yaw_tilt_state(x, y, z, yaw, roll, Vector3::x())
 }
 
 fn flat(p: &FootPlace) -> FrameState {
