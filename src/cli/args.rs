@@ -40,7 +40,8 @@ pub struct ScenarioArgs {
     #[arg(long, default_value_t = 1)]
     pub experiment: u32,
     /// A walk of a gait configuration file instead (a `sequence` of the FMU's step pattern, e.g.
-    /// data/walks/carry.toml): its walking parameters, steps and standing time.
+    /// data/walks/carry.toml; format: docs/formats.md, "Gait configuration"): its walking parameters, steps and
+    /// standing time.
     #[arg(long, conflicts_with_all = ["n_steps", "t_stand"])]
     pub config: Option<std::path::PathBuf>,
     /// Total payload held by the two arms (kg), split equally between them.

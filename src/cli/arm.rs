@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Arm data (TOML); default: the built-in `data/kubir2.toml`.
+    /// Arm data (TOML; format: docs/formats.md, "Arm data"); default: the built-in `data/kubir2.toml`.
     #[arg(long, global = true)]
     pub data: Option<PathBuf>,
     #[command(subcommand)]
@@ -23,7 +23,7 @@ pub enum Study {
     /// Inverse dynamics, mass matrix and gravity vector of each state of a CSV file
     /// (columns q1..q5, qd1..qd5, qdd1..qdd5; rad, rad/s, rad/s²).
     Dynamics {
-        /// Input states (CSV).
+        /// Input states (CSV; format: docs/formats.md, "Arm states CSV").
         #[arg(long)]
         states: PathBuf,
         /// Output (CSV): tau1..tau5 (N m), m11..m55 (kg m², row-major), g1..g5 (N m).

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct FeaArgs {
-    /// Model file (TOML).
+    /// Model file (TOML; format: docs/formats.md, "fea model").
     pub model: PathBuf,
     /// Output directory.
     #[arg(long)]

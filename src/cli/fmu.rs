@@ -37,7 +37,8 @@ pub struct Args {
     /// Start value NAME=VALUE of a parameter or input for --reference (repeatable).
     #[arg(long = "start", value_parser = parse_start)]
     pub starts: Vec<(String, f64)>,
-    /// Input signals for --reference: CSV with a time column, then one column per input, linear in between.
+    /// Input signals for --reference: CSV with a time column, then one column per input, linear in between
+    /// (format: docs/formats.md, "Reference-input CSV").
     #[arg(long)]
     pub input_csv: Option<PathBuf>,
     /// Robot-data directory for --reference (default: the data the FMUs ship in resources/).

@@ -10,7 +10,7 @@ pub struct Args {
     /// Experiment number of Kim & Kim, Table 4 (1, 2 or 3): one periodic two-step cycle.
     #[arg(long, conflicts_with = "config", required_unless_present = "config")]
     pub experiment: Option<u32>,
-    /// Gait configuration file (TOML; see the README).
+    /// Gait configuration file (TOML; format: docs/formats.md, "Gait configuration").
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Number of two-step cycles for --experiment.
