@@ -95,13 +95,14 @@ fn run_load_torque(m: &ArmModel, out: &Path) -> CliResult {
     write_outputs(out, &study.files)?;
     for j in &study.joints {
         eprintln!(
-            "{:8}: rated {:6.1} N mm; max ratio static range {:.3}, lift static {:.3}, lift dynamic {:.3}, thesis lumped {:.3}; margin {:.1} %",
+            "{:8}: rated {:6.1} N mm; max ratio static range {:.3}, lift static {:.3}, lift dynamic {:.3}; thesis lumped range {:.3}, lift {:.3}; margin {:.1} %",
             j.joint,
             j.rated_nmm,
             j.max_ratio_static_range,
             j.max_ratio_static_lift,
             j.max_ratio_dynamic_lift,
-            j.max_ratio_lumped_range.max(j.max_ratio_lumped_lift),
+            j.max_ratio_lumped_range,
+            j.max_ratio_lumped_lift,
             100.0 * j.margin
         );
     }

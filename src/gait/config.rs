@@ -1,36 +1,8 @@
 //! Gait configuration files (`biped-cosim gait --config FILE.toml`): walking parameters, the walk (cyclic or
 //! a sequence of steps with start and stop), the ZMP design, sampling and an optional robot data file.
 //!
-//! ```toml
-//! dt = 0.001                  # sample spacing (s)
-//! # robot = "my_biped.toml"   # optional; default: the built-in data/biped.toml; relative to this file
-//! # distribution = "friction-aware"   # optional; default "paper": the feet share the load by (4.2)
-//! [walk]                      # the ten walking parameters and the phase durations (Table 4 names)
-//! s_x = 0.4
-//! s_theta = 0.0
-//! h_a = 0.0
-//! h_b = -0.03
-//! h_theta = 0.0
-//! h_h = 1.0
-//! alpha_d = 0.34907
-//! alpha_p = -0.17453
-//! g_theta = 0.0
-//! s_h = 0.05
-//! t_d = 0.2
-//! t_s = 0.2
-//! t_p = 0.2
-//! [mode]
-//! kind = "cyclic"             # periodic two-step cycles, trunk periodic (3.6)
-//! cycles = 2
-//! # or, from standing to standing (replace the two lines above):
-//! # kind = "sequence"
-//! # first_support = "left"
-//! # stand = 0.6               # standing time before and after (s)
-//! # steps = [[0.2, -0.27, 0.0], [0.4, 0.27, 0.0], [0.2, -0.27, 0.0]]   # forward, lateral, turn of each landing
-//! [zmp]                       # optional
-//! forward = 0.025
-//! inset = 0.04
-//! ```
+//! The format is documented in `docs/formats.md` ("Gait configuration"), with the examples
+//! `data/examples/gait_cyclic.toml` and `data/examples/gait_sequence.toml` that `tests/readme.rs` runs.
 
 use super::error::{GaitError, Result};
 use super::params::WalkingParams;

@@ -386,8 +386,8 @@ fn load_torque(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
              motor's rated torque\"."
         ),
         String::new(),
-        "| joint | rated (N·mm, Table 4.1) | static, over the joint range | static, lift | dynamic, lift | thesis lumped form, range | margin |".into(),
-        "|---|---|---|---|---|---|---|".into(),
+        "| joint | rated (N·mm, Table 4.1) | static, over the joint range | static, lift | dynamic, lift | thesis lumped form, over the joint range | thesis lumped form, lift | margin |".into(),
+        "|---|---|---|---|---|---|---|---|".into(),
     ]);
     for r in 0..lt.rows.len() {
         let j = lt.get(r, "joint_index")?;
@@ -398,12 +398,13 @@ fn load_torque(out: &Path, md: &mut Vec<String>) -> Result<(), StudyError> {
             other => other,
         };
         md.push(format!(
-            "| {name} | {} | {} | {} | {} | {} | {:.1} % |",
+            "| {name} | {} | {} | {} | {} | {} | {} | {:.1} % |",
             lt.get(r, "rated_Nmm")?,
             fmt_field(&lt, r, "max_ratio_static_range", 3, false)?,
             fmt_field(&lt, r, "max_ratio_static_lift", 3, false)?,
             fmt_field(&lt, r, "max_ratio_dynamic_lift", 3, false)?,
             fmt_field(&lt, r, "max_ratio_lumped_range", 3, false)?,
+            fmt_field(&lt, r, "max_ratio_lumped_lift", 3, false)?,
             100.0 * lt.num(r, "margin")?.unwrap_or(f64::NAN)
         ));
     }
