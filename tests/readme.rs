@@ -38,22 +38,22 @@ fn blocks() -> Vec<Block> {
         let text = read(doc);
         let mut open: Option<(usize, String, String)> = None;
         for (i, l) in text.lines().enumerate() {
-            match (&mut open, l.strip_prefix("```")) {
-                (None, Some(info)) => open = Some((i + 1, info.trim().to_string(), String::new())),
-                (Some(_), Some("")) => {
-                    let (line, lang, text) = open.take().unwrap();
-                    out.push(Block {
-                        doc,
-                        line,
-                        lang,
-                        text,
-                    });
+            let fence = l.strip_prefix("```");
+            if open.is_none() {
+                if let Some(info) = fence {
+                    open = Some((i + 1, info.trim().to_string(), String::new()));
                 }
-                (Some((_, _, body)), _) => {
-                    body.push_str(l);
-                    body.push('\n');
-                }
-                (None, None) => {}
+            } else if fence == Some("") {
+                let (line, lang, text) = open.take().unwrap();
+                out.push(Block {
+                    doc,
+                    line,
+                    lang,
+                    text,
+                });
+            } else if let Some((_, _, body)) = open.as_mut() {
+                body.push_str(l);
+                body.push('\n');
             }
         }
         assert!(open.is_none(), "{doc}: unclosed code block");
@@ -123,7 +123,10 @@ fn run_example(path: &Path) {
             .unwrap();
             let info = biped_cosim::cosim::ModelKind::KubirArm.info();
             for n in &s.names {
-                assert!(info.vr_of(n).is_some(), "{name}: `{n}` is no KubirArm variable");
+                assert!(
+                    info.vr_of(n).is_some(),
+                    "{name}: `{n}` is no KubirArm variable"
+                );
             }
         }
         other => panic!("data/examples/{other}: no check for this example"),
@@ -133,7 +136,10 @@ fn run_example(path: &Path) {
 #[test]
 fn toml_and_csv_blocks_are_shipped_examples_that_run() {
     let mut quoted = Vec::new();
-    for b in blocks().iter().filter(|b| b.lang == "toml" || b.lang == "csv") {
+    for b in blocks()
+        .iter()
+        .filter(|b| b.lang == "toml" || b.lang == "csv")
+    {
         let p = quoted_file(b);
         run_example(&p);
         quoted.push(p);
@@ -167,7 +173,10 @@ fn solid_material_groups_of_the_gmsh_example_take_effect() {
     .unwrap();
     let with_insert = solve_fea(&root().join("data/examples/fea_model.toml"));
     let all_al = solve_fea(&dir.path().join("m.toml"));
-    assert!(all_al < with_insert, "all-Al {all_al} m, with insert {with_insert} m");
+    assert!(
+        all_al < with_insert,
+        "all-Al {all_al} m, with insert {with_insert} m"
+    );
 }
 
 #[test]
@@ -230,7 +239,12 @@ fn shell_blocks_run_or_are_marked_as_long_runs() {
                 b.doc,
                 b.line
             );
-            let out = Command::new("sh").arg("-c").arg(&cmd).current_dir(d).output().unwrap();
+            let out = Command::new("sh")
+                .arg("-c")
+                .arg(&cmd)
+                .current_dir(d)
+                .output()
+                .unwrap();
             assert!(
                 out.status.success(),
                 "{}:{}: `{cmd}` failed ({}):\n{}",
@@ -288,7 +302,10 @@ fn readme_load_torque_figures_are_the_computed_ones() {
     let ours = f(&|j| 1.0 - j.margin);
     let lumped_lift = f(&|j| j.max_ratio_lumped_lift);
     let lumped_range = f(&|j| j.max_ratio_lumped_range);
-    let readme = read("README.md").split_whitespace().collect::<Vec<_>>().join(" ");
+    let readme = read("README.md")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     for (what, fig) in [
         ("ours", &ours),
         ("lumped, lift", &lumped_lift),
