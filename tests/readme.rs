@@ -164,7 +164,7 @@ fn solid_material_groups_of_the_gmsh_example_take_effect() {
         "[[solids]]                  # ... unless a physical volume group says otherwise (Gmsh meshes only)\ngroup = \"insert\"\nmaterial = \"steel\"\n",
         "",
     );
-    assert!(!text.contains("[[solids]]"));
+    assert!(!text.contains("group = \"insert\""));
     std::fs::write(dir.path().join("m.toml"), text).unwrap();
     std::fs::copy(
         root().join("data/examples/bar_insert.msh"),
