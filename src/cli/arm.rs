@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Arm data (TOML); default: the built-in `data/kubir2.toml`.
+    /// Arm data (TOML; format: docs/formats.md, "Arm data"); default: the built-in `data/kubir2.toml`.
     #[arg(long, global = true)]
     pub data: Option<PathBuf>,
     #[command(subcommand)]
@@ -23,7 +23,7 @@ pub enum Study {
     /// Inverse dynamics, mass matrix and gravity vector of each state of a CSV file
     /// (columns q1..q5, qd1..qd5, qdd1..qdd5; rad, rad/s, rad/s²).
     Dynamics {
-        /// Input states (CSV).
+        /// Input states (CSV; format: docs/formats.md, "Arm states CSV").
         #[arg(long)]
         states: PathBuf,
         /// Output (CSV): tau1..tau5 (N m), m11..m55 (kg m², row-major), g1..g5 (N m).
@@ -95,13 +95,14 @@ fn run_load_torque(m: &ArmModel, out: &Path) -> CliResult {
     write_outputs(out, &study.files)?;
     for j in &study.joints {
         eprintln!(
-            "{:8}: rated {:6.1} N mm; max ratio static range {:.3}, lift static {:.3}, lift dynamic {:.3}, thesis lumped {:.3}; margin {:.1} %",
+            "{:8}: rated {:6.1} N mm; max ratio static range {:.3}, lift static {:.3}, lift dynamic {:.3}; thesis lumped range {:.3}, lift {:.3}; margin {:.1} %",
             j.joint,
             j.rated_nmm,
             j.max_ratio_static_range,
             j.max_ratio_static_lift,
             j.max_ratio_dynamic_lift,
-            j.max_ratio_lumped_range.max(j.max_ratio_lumped_lift),
+            j.max_ratio_lumped_range,
+            j.max_ratio_lumped_lift,
             100.0 * j.margin
         );
     }

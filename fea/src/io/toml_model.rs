@@ -1,4 +1,4 @@
-//! The TOML model format (documented in the README, section "Structural check (fea)").
+//! The TOML model format (documented in `docs/formats.md`, section "fea model", with the example `data/examples/fea_model.toml`).
 use crate::analysis::Options;
 use crate::beam::Section;
 use crate::error::{FeaError, Result};
