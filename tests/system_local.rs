@@ -3,7 +3,7 @@
 //! The agreement with the external masters (Ecos, libcosim) is checked by `tests/python/test_system_replan.py`.
 use biped_cosim::cosim::ssp::Scenario;
 use biped_cosim::cosim::system::{simulate, Scheme};
-use biped_cosim::studies::replan::{replan, zmp_errors, STALL_RUNS};
+use biped_cosim::studies::replan::{replan, zmp_error_max as worst, zmp_errors, STALL_RUNS};
 
 fn experiment(n: u32) -> Scenario {
     Scenario {
@@ -11,10 +11,6 @@ fn experiment(n: u32) -> Scenario {
         payload: 10.0,
         ..Scenario::default()
     }
-}
-
-fn worst(e: &[(f64, f64, f64)]) -> f64 {
-    e.iter().fold(0.0f64, |m, r| m.max(r.1.hypot(r.2)))
 }
 
 /// Re-planning brings the actual ZMP of experiment 1 from about 0.2 m off plan to within 10 mm (measured:

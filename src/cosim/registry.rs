@@ -143,13 +143,24 @@ impl ModelKind {
         }
     }
 
-    /// Every file of `resources/`: (name, contents).
+    /// Every file of `resources/`: (name, contents). They depend only on the built-in data, so each model's are
+    /// computed once per process (KubirArm's compliance is an FE solve of ≈ 0.1 s, which packaging, the SSP and
+    /// every in-process system run of a re-planning would otherwise repeat); a failure is not kept.
     pub fn resources(self) -> Result<Vec<(String, String)>, CosimError> {
+        type Files = Vec<(String, String)>;
+        static CACHE: std::sync::Mutex<Vec<(&str, Files)>> = std::sync::Mutex::new(Vec::new());
+        let id = self.identifier();
+        let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, r)) = cache.iter().find(|(k, _)| *k == id) {
+            return Ok(r.clone());
+        }
         let (_, resources) = PACKAGED_RESOURCES
             .iter()
-            .find(|(id, _)| *id == self.identifier())
+            .find(|(k, _)| *k == id)
             .expect("every registered model is in PACKAGED_RESOURCES");
-        resources()
+        let r = resources()?;
+        cache.push((id, r.clone()));
+        Ok(r)
     }
 
     /// Writes [`ModelKind::resources`] into `dir`.

@@ -58,8 +58,8 @@ fn vr_of(kind: ModelKind, info: &super::vars::ModelInfo, name: &str) -> Result<u
     })
 }
 
-/// Runs `spec` from 0 to its stop time with its communication step, coupled by `scheme`, and records the Real variables `record`
-/// (`(component, variable)`) after every step. The models read their data from a temporary `resources/`
+/// Runs `spec` from 0 to its stop time with its communication step, coupled by `scheme`, and records the Real
+/// variables `record` (`(component, variable)`) after every step. The models read their data from a temporary `resources/`
 /// folder holding what their FMUs ship (and, for BipedGait, the SSP's extra resources, e.g. a ZMP
 /// correction), removed again when the run ends.
 pub fn simulate(

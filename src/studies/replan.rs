@@ -5,7 +5,7 @@
 //! the legs, the trunk, and each arm with its payload as a rigid body at the shoulder. The real arms are
 //! servo-compliant: the payload lags and swings, so the wrenches at the shoulders differ from the rigid body's
 //! and the actual ZMP leaves the plan. [`replan`] runs the whole system in this process
-//! ([`crate::cosim::system::simulate`], the fixed-step Jacobi scheme of Ecos and libcosim), measures the actual
+//! ([`crate::cosim::system::simulate`], coupled as the master that will run the SSP couples it), measures the actual
 //! ZMP's error `e(t)` from the desired one and moves the trunk's ZMP target by a correction `c(t)`
 //! ([`ZmpCorrection`], shipped with the SSP as BipedGait's `resources/zmp_correction.csv`), until
 //! `max_t |e(t)|` is below the tolerance.
@@ -75,7 +75,8 @@ pub fn zmp_errors(scenario: &Scenario, scheme: Scheme) -> Result<Vec<(f64, f64, 
         .collect())
 }
 
-fn worst(e: &[(f64, f64, f64)]) -> f64 {
+/// The largest distance (m) of the errors `(time, dx, dy)`.
+pub fn zmp_error_max(e: &[(f64, f64, f64)]) -> f64 {
     e.iter().fold(0.0f64, |m, r| m.max(r.1.hypot(r.2)))
 }
 
@@ -129,7 +130,7 @@ pub fn replan(
             -if k % 2 == 0 { r.0 } else { r.1 }
         })
     };
-    let mut errors = vec![worst(&e0)];
+    let mut errors = vec![zmp_error_max(&e0)];
     progress(1, errors[0]);
     let (mut best_x, mut best, mut best_run) = (x.clone(), errors[0], 0);
     let best_was_given = sc.zmp_correction.clone();
@@ -156,7 +157,7 @@ pub fn replan(
         x = next;
         sc.zmp_correction = Some(correction(&t, &x));
         let e = zmp_errors(&sc, scheme)?;
-        let w = worst(&e);
+        let w = zmp_error_max(&e);
         errors.push(w);
         progress(errors.len(), w);
         if w < best {

@@ -387,9 +387,7 @@ fn run_scenario(
     let wall = t0.elapsed().as_secs_f64();
     let table = csv::read(csv)?;
     if let Some(r) = &mut plan {
-        let worst = zmp_errors(&table)?
-            .iter()
-            .fold(0.0f64, |m, e| m.max(e.1.hypot(e.2)));
+        let worst = replan::zmp_error_max(&zmp_errors(&table)?);
         eprintln!(
             "cosim system: {what}, {} run of the re-planned SSP: actual ZMP up to {:.3} mm from plan",
             req.master,
