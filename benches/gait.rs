@@ -1,4 +1,5 @@
-//! Criterion benchmarks of the seed 000 gait: one full two-step cycle at 1 ms sampling (plan, IK, trunk BVP,
+//! Criterion benchmarks of the gait of Kim & Kim, "A study on the motion trajectory planning and dynamic
+//! simulation of biped walking robot": one full two-step cycle at 1 ms sampling (plan, IK, trunk BVP,
 //! torques); the plan and leg IK alone on the same half-sample grid (the part of stages 1–2 that the trunk
 //! solve does not touch); one evaluation of the trunk equation (3.5) with and without its state derivative
 //! (the right side of the RK4 flow and of its variational equation); and the RNEA and mass matrix of one 6-DOF

@@ -7,15 +7,20 @@
 //! origin. The same per-body motion also serves the *base-side* recursion ([`ChainDynamics::joint_torques_from_base`])
 //! used for a leg whose foot wrench is known and whose hip wrench is not (Kim & Kim sec. 4).
 //!
+//! [`derivatives`] differentiates the pass: the wrench the links need from the base, affine in $\ddot q$, with
+//! its exact derivatives in $q$ and $\dot q$ (the trunk equation of Kim & Kim (3.5) and its Jacobian use it).
+//!
 //! [`tree`] is an independent floating-base implementation in spatial algebra (body coordinates), used to check
 //! this one and to compute whole-robot dynamics.
 
 mod chain;
+pub mod derivatives;
 pub mod tree;
 
 pub use chain::{
     body_inertial_wrench, chain_body_motion, BaseMotion, BodyMotion, ChainDynamics, ChainMotion,
 };
+pub use derivatives::{LinkWrench, Motion, PreparedChain, SpatialInertia};
 
 use crate::kinematics::Pose;
 use nalgebra::{Matrix3, Point3, Vector3};

@@ -5,23 +5,24 @@
 //! $W_k = \sum_{\text{legs, hip}}\big(m(\ddot r - g),\ r\times m(\ddot r-g) + \dot{(I\omega)}\big)$; the trunk adds
 //! $W_T(q_T,\dot q_T,\ddot q_T)$, affine in $\ddot q_T$. The ZMP condition — zero horizontal moment of
 //! $W_k+W_T$ about the desired ZMP $p(t)$ — is the pair of equations $K_1(q_T)\ddot q_T + K_2(q_T,\dot q_T) = \phi$
-//! of (3.5). The trunk is a two-joint chain on the moving frame {T0}, so $K_1$ and the right side are formed
-//! directly (one forward pass in the axes of {T0}, with the columns of $K_1$ the moments of the joint-axis
-//! accelerations), keeping every nonlinear term; [`trunk_motion`] and the chain's Newton–Euler code are the
-//! independent route the tests compare it with.
+//! of (3.5). The trunk is a two-joint chain on the moving frame {T0}; $K_1$ and $K_2$ come from the shared
+//! Newton–Euler pass of [`crate::dynamics`] ([`crate::dynamics::PreparedChain::link_wrench`], the links' wrench with the joint
+//! accelerations left open), keeping every nonlinear term; [`trunk_motion`] and the chain's classical
+//! Newton–Euler code are the independent route the tests compare it with.
 //!
 //! The ODE is integrated by classical RK4 on the sampling grid; the boundary-value problem is solved by multiple
 //! shooting (one shooting segment per walking segment, split to at most 0.1 s, since the trunk equation is
 //! unstable forward in time) with a damped Newton method. The Jacobian of each segment's flow is the exact
 //! derivative of the discrete RK4 map: the variational equation $\dot\Phi = A\Phi$ is stepped with the same
 //! stages as the state, with $A = \partial f/\partial x$ at every stage state. $A$'s lower rows
-//! $\partial\ddot q_T/\partial x = -K_1^{-1}\,\partial(\text{residual})/\partial x$ come analytically: a change
-//! of $q_j$ turns every body distal to joint j about its axis, a change of $\dot q_j$ changes the angular
-//! velocities and the velocity-product terms.
+//! $\partial\ddot q_T/\partial x = -K_1^{-1}\,\partial(\text{residual})/\partial x$ come from the exact
+//! derivatives of that pass ([`crate::dynamics::LinkWrench::state_derivatives`], kept beside it in `dynamics::derivatives` as
+//! Pinocchio keeps its RNEA derivatives).
 
 use super::error::{GaitError, Result};
 use crate::dynamics::{
-    body_inertial_wrench, chain_body_motion, ChainDynamics, ChainMotion, Wrench,
+    body_inertial_wrench, chain_body_motion, Body, ChainDynamics, ChainMotion, Motion,
+    PreparedChain, Wrench,
 };
 use crate::gait::plan::FrameState;
 use crate::kinematics::Pose;
@@ -77,96 +78,39 @@ pub fn trunk_motion(
     trunk.motion_from(&t0.pose, q, qd, qdd, &t0.base_motion())
 }
 
-/// One DH joint of the trunk with its twist's sine and cosine.
-#[derive(Clone, Copy, Debug)]
-struct Joint {
-    a: f64,
-    d: f64,
-    sa: f64,
-    ca: f64,
-    offset: f64,
-}
-
-impl Joint {
-    /// Rotation of ${}^{i-1}A_i$ and the origin of frame i in frame i−1.
-    #[inline]
-    fn transform(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let (s, c) = (q + self.offset).sin_cos();
-        (
-            Matrix3::new(
-                c,
-                -s * self.ca,
-                s * self.sa,
-                s,
-                c * self.ca,
-                -c * self.sa,
-                0.0,
-                self.sa,
-                self.ca,
-            ),
-            Vector3::new(self.a * c, self.a * s, self.d),
-        )
-    }
-}
-
-/// The trunk chain in the form the trunk equation uses (constant).
-#[derive(Clone, Copy, Debug)]
+/// The trunk chain the trunk equation integrates (constant over a solve).
+#[derive(Clone, Debug)]
 struct TrunkModel {
     /// {T0} in TB.
     base: Pose,
-    joints: [Joint; 2],
-    /// Mass (kg), centre of mass in its link frame (m), inertia about it in the link axes (kg·m²) of links 1, 2.
-    mass: [f64; 2],
-    com: [Vector3<f64>; 2],
-    inertia: [Matrix3<f64>; 2],
-    /// Whether link 1 carries mass or inertia (on the biped it does not).
-    link1_massive: bool,
     /// The chain's base body (on {T0}); it moves with the hip.
-    base_body: crate::dynamics::Body,
+    base_body: Body,
+    /// The two links, prepared for the Newton–Euler pass.
+    links: PreparedChain<2>,
 }
 
 impl TrunkModel {
     fn new(trunk: &ChainDynamics<2>) -> Self {
-        let joint = |k: usize| {
-            let j = trunk.chain.joints[k];
-            let (sa, ca) = j.alpha.sin_cos();
-            Joint {
-                a: j.a,
-                d: j.d,
-                sa,
-                ca,
-                offset: j.theta_offset,
-            }
-        };
-        let b = &trunk.bodies;
         Self {
             base: trunk.chain.base,
-            joints: [joint(0), joint(1)],
-            mass: [b[0].mass, b[1].mass],
-            com: [b[0].com, b[1].com],
-            inertia: [b[0].inertia, b[1].inertia],
-            link1_massive: b[0].mass != 0.0 || b[0].inertia != Matrix3::zeros(),
             base_body: trunk.base_body,
+            links: trunk.prepare(),
         }
     }
 }
 
-/// The trunk-independent part of the trunk equation at one instant. Vectors are world vectors written in the
-/// axes of {T0}; points are relative to the origin of {T0}.
+/// The trunk-independent part of the trunk equation at one instant.
 #[derive(Clone, Copy, Debug)]
 struct TrunkFrame {
     /// Time (s), for error messages.
     t: f64,
-    /// Angular velocity (rad/s) and acceleration (rad/s²) of {T0}.
-    w0: Vector3<f64>,
-    dw0: Vector3<f64>,
-    /// Acceleration of the origin of {T0} minus gravity (m/s²).
-    a0g: Vector3<f64>,
-    /// Origin of {T0} relative to the desired ZMP (m).
-    delta: Vector3<f64>,
-    /// World x and y axes (the horizontal moment components are `ux·M`, `uy·M`).
-    ux: Vector3<f64>,
-    uy: Vector3<f64>,
+    /// World pose of {T0}.
+    pose: Pose,
+    /// Spatial velocity and acceleration of {T0}, gravity included ([`Motion::acceleration_of`]).
+    v0: Motion,
+    a0: Motion,
+    /// Desired ZMP on the ground (m).
+    zmp: (f64, f64),
     /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
     rk: Vector2<f64>,
 }
@@ -174,127 +118,47 @@ struct TrunkFrame {
 impl TrunkFrame {
     fn new(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> Self {
         let t0 = ctx.hip.then(&m.base);
-        let rt = t0.pose.rotation.matrix().transpose();
         let mut known = ctx.known;
-        if m.base_body.mass != 0.0 || m.base_body.inertia != Matrix3::zeros() {
-            let bm = chain_body_motion(&m.base_body, &t0.pose, &t0.base_motion());
-            known += body_inertial_wrench(&m.base_body, &bm, g);
+        let base_body = &m.base_body;
+        if base_body.mass != 0.0 || base_body.inertia != Matrix3::zeros() {
+            let bm = chain_body_motion(base_body, &t0.pose, &t0.base_motion());
+            known += body_inertial_wrench(base_body, &bm, g);
         }
-        let zmp = Vector3::new(ctx.zmp.0, ctx.zmp.1, 0.0);
         Self {
             t: ctx.t,
-            w0: rt * t0.w,
-            dw0: rt * t0.dw,
-            a0g: rt * (t0.a - g),
-            delta: rt * (t0.pose.translation.vector - zmp),
-            ux: rt.column(0).into_owned(),
-            uy: rt.column(1).into_owned(),
+            pose: t0.pose,
+            v0: Motion::velocity_of(&t0),
+            a0: Motion::acceleration_of(&t0, g),
+            zmp: ctx.zmp,
             rk: zmp_residual(&known, ctx.zmp),
         }
-    }
-
-    /// Horizontal components of a moment written in the axes of {T0}.
-    #[inline]
-    fn horizontal(&self, m: &Vector3<f64>) -> Vector2<f64> {
-        Vector2::new(self.ux.dot(m), self.uy.dot(m))
-    }
-}
-
-/// One trunk body at the solution of (3.5), vectors in the axes of {T0}.
-struct BodyState {
-    /// Centre of mass relative to {T0} (m).
-    c: Vector3<f64>,
-    /// Mass times (acceleration of the centre of mass − g) (N).
-    f: Vector3<f64>,
-    mass: f64,
-    /// Inertia in the axes of {T0} (kg·m²).
-    i: Matrix3<f64>,
-    w: Vector3<f64>,
-    iw: Vector3<f64>,
-    ial: Vector3<f64>,
-    al: Vector3<f64>,
-}
-
-impl BodyState {
-    /// Change of the body's moment about the ZMP, $(\Delta+c)\times m\,a_c + I\alpha + \omega\times I\omega$,
-    /// per unit change of one state component: `dc`, `dac` of its centre of mass and of that point's
-    /// acceleration, `s` the rotation of its axes (`None`: they do not turn), `dal`, `dw` of its angular
-    /// acceleration and velocity.
-    #[inline]
-    #[allow(clippy::too_many_arguments)]
-    fn moment_change(
-        &self,
-        delta: &Vector3<f64>,
-        dc: &Vector3<f64>,
-        dac: &Vector3<f64>,
-        s: Option<&Vector3<f64>>,
-        dal: &Vector3<f64>,
-        dw: &Vector3<f64>,
-    ) -> Vector3<f64> {
-        // I(t) = Q J Qᵀ turns with the body: dI v = s × (I v) − I (s × v)
-        let mut dn = self.i * dal + dw.cross(&self.iw) + self.w.cross(&(self.i * dw));
-        if let Some(s) = s {
-            dn += s.cross(&self.ial) - self.i * s.cross(&self.al)
-                + self
-                    .w
-                    .cross(&(s.cross(&self.iw) - self.i * s.cross(&self.w)));
-        }
-        dc.cross(&self.f) + (delta + self.c).cross(&(self.mass * dac)) + dn
     }
 }
 
 /// Trunk accelerations from (3.5) at state `x` and, when `jac` is given, their derivative
 /// $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4).
+///
+/// The trunk links' Newton–Euler wrench is affine in $\ddot q_T$ ([`crate::dynamics::LinkWrench`]): its horizontal moment about
+/// the desired ZMP is $K_1\ddot q_T + K_2$, so (3.5) is the 2×2 solve $\ddot q_T = -K_1^{-1}(K_2 + r_k)$; its
+/// derivative follows from the pass's exact state derivatives, $-K_1^{-1}\,\partial(\text{residual})/\partial x$
+/// at the solution.
 fn accel(
     m: &TrunkModel,
     f: &TrunkFrame,
     x: &TrunkState,
     jac: Option<&mut Matrix2x4<f64>>,
 ) -> Result<Vector2<f64>> {
-    let e3 = Vector3::z();
-    let (qd1, qd2) = (x[2], x[3]);
-    // geometry in the axes of {T0}, points from its origin
-    let (r1, p1) = m.joints[0].transform(x[0]);
-    let (m2, o2) = m.joints[1].transform(x[1]);
-    let r2m = r1 * m2;
-    let z1 = r1.column(2).into_owned();
-    let p2 = p1 + r1 * o2;
-    let c1 = p1 + r1 * m.com[0];
-    let c2 = p2 + r2m * m.com[1];
-    let rr = c2 - p1;
-    let i1 = if m.link1_massive {
-        r1 * m.inertia[0] * r1.transpose()
-    } else {
-        Matrix3::zeros()
-    };
-    let i2 = r2m * m.inertia[1] * r2m.transpose();
-    // velocities and the accelerations at q̈ = 0
-    let w1 = f.w0 + qd1 * e3;
-    let w2 = w1 + qd2 * z1;
-    let w0z = f.w0.cross(&e3);
-    let w1z1 = w1.cross(&z1);
-    let mut al1 = f.dw0 + qd1 * w0z;
-    let mut al2 = al1 + qd2 * w1z1;
-    let mut ao1 = f.a0g + al1.cross(&p1) + w1.cross(&w1.cross(&p1));
-    let mut ac2 = ao1 + al2.cross(&rr) + w2.cross(&w2.cross(&rr));
-    let iw2 = i2 * w2;
-    let arm2 = f.delta + c2;
-    // moment about the ZMP at q̈ = 0, and the columns of K1 (joint-axis accelerations)
-    let e3c2 = e3.cross(&c2);
-    let z1r = z1.cross(&rr);
-    let mut mom = arm2.cross(&(m.mass[1] * ac2)) + i2 * al2 + w2.cross(&iw2);
-    let mut col1 = arm2.cross(&(m.mass[1] * e3c2)) + i2 * e3;
-    let col2 = arm2.cross(&(m.mass[1] * z1r)) + i2 * z1;
-    let arm1 = f.delta + c1;
-    let e3c1 = e3.cross(&c1);
-    let mut ac1 = Vector3::zeros();
-    if m.link1_massive {
-        ac1 = f.a0g + al1.cross(&c1) + w1.cross(&w1.cross(&c1));
-        mom += arm1.cross(&(m.mass[0] * ac1)) + i1 * al1 + w1.cross(&(i1 * w1));
-        col1 += arm1.cross(&(m.mass[0] * e3c1)) + i1 * e3;
-    }
-    let r0 = f.rk + f.horizontal(&mom);
-    let k1 = Matrix2::from_columns(&[f.horizontal(&col1), f.horizontal(&col2)]);
+    let lw = m.links.link_wrench(
+        &f.pose,
+        &Vector2::new(x[0], x[1]),
+        &Vector2::new(x[2], x[3]),
+        &f.v0,
+        &f.a0,
+    );
+    let horizontal = |w: &Wrench| zmp_residual(w, f.zmp);
+    let r0 = f.rk + horizontal(&lw.bias());
+    let cols = lw.qdd_columns();
+    let k1 = Matrix2::from_columns(&[horizontal(&cols[0]), horizontal(&cols[1])]);
     let det = k1.determinant();
     let scale = k1.norm_squared();
     if det.is_nan() || det.abs() <= 1e-10 * scale || !det.is_finite() {
@@ -305,72 +169,12 @@ fn accel(
     let Some(jac) = jac else {
         return Ok(qdd);
     };
-    // the full accelerations at the solution
-    let e3p1 = e3.cross(&p1);
-    al1 += qdd.x * e3;
-    al2 += qdd.x * e3 + qdd.y * z1;
-    ao1 += qdd.x * e3p1;
-    ac2 += qdd.x * e3c2 + qdd.y * z1r;
-    let b2 = BodyState {
-        c: c2,
-        f: m.mass[1] * ac2,
-        mass: m.mass[1],
-        i: i2,
-        w: w2,
-        iw: iw2,
-        ial: i2 * al2,
-        al: al2,
-    };
-    let zero = Vector3::zeros();
-    let w2rr = w2.cross(&rr);
-    // q1: links 1 and 2 turn about z0 through the origin of {T0}
-    let dz1 = e3.cross(&z1);
-    let dw2 = qd2 * dz1;
-    let dal2 = qdd.y * dz1 + qd2 * w1.cross(&dz1);
-    let dao1 = al1.cross(&e3p1) + w1.cross(&w1.cross(&e3p1));
-    let drr = e3.cross(&rr);
-    let dac2 = dao1
-        + dal2.cross(&rr)
-        + al2.cross(&drr)
-        + dw2.cross(&w2rr)
-        + w2.cross(&dw2.cross(&rr))
-        + w2.cross(&w2.cross(&drr));
-    let mut dm_q1 = b2.moment_change(&f.delta, &e3c2, &dac2, Some(&e3), &dal2, &dw2);
-    // q2: link 2 turns about z1 through the origin of {T1}
-    let dac2 = al2.cross(&z1r) + w2.cross(&w2.cross(&z1r));
-    let dm_q2 = b2.moment_change(&f.delta, &z1r, &dac2, Some(&z1), &zero, &zero);
-    // q̇1: ω1 and ω2 gain z0, the velocity products change
-    let dal1 = w0z;
-    let dal2 = w0z + qd2 * dz1;
-    let dao1 = dal1.cross(&p1) + e3.cross(&w1.cross(&p1)) + w1.cross(&e3p1);
-    let dac2 = dao1 + dal2.cross(&rr) + e3.cross(&w2rr) + w2.cross(&drr);
-    let mut dm_qd1 = b2.moment_change(&f.delta, &zero, &dac2, None, &dal2, &e3);
-    // q̇2: ω2 gains z1
-    let dal2 = w1z1;
-    let dac2 = dal2.cross(&rr) + z1.cross(&w2rr) + w2.cross(&z1r);
-    let dm_qd2 = b2.moment_change(&f.delta, &zero, &dac2, None, &dal2, &z1);
-    if m.link1_massive {
-        ac1 += qdd.x * e3c1;
-        let b1 = BodyState {
-            c: c1,
-            f: m.mass[0] * ac1,
-            mass: m.mass[0],
-            i: i1,
-            w: w1,
-            iw: i1 * w1,
-            ial: i1 * al1,
-            al: al1,
-        };
-        let dac1 = al1.cross(&e3c1) + w1.cross(&w1.cross(&e3c1));
-        dm_q1 += b1.moment_change(&f.delta, &e3c1, &dac1, Some(&e3), &zero, &zero);
-        let dac1 = dal1.cross(&c1) + e3.cross(&w1.cross(&c1)) + w1.cross(&e3c1);
-        dm_qd1 += b1.moment_change(&f.delta, &zero, &dac1, None, &dal1, &e3);
-    }
+    let (d_q, d_qd) = lw.state_derivatives(&qdd);
     let d = Matrix2x4::from_columns(&[
-        f.horizontal(&dm_q1),
-        f.horizontal(&dm_q2),
-        f.horizontal(&dm_qd1),
-        f.horizontal(&dm_qd2),
+        horizontal(&d_q[0]),
+        horizontal(&d_q[1]),
+        horizontal(&d_qd[0]),
+        horizontal(&d_qd[1]),
     ]);
     *jac = -(k1inv * d);
     Ok(qdd)
@@ -687,12 +491,13 @@ pub fn solve_bvp(
     };
     let dim = 4 * blocks;
     let model = TrunkModel::new(trunk);
+    let frames = ctx[..=2 * n]
+        .iter()
+        .map(|c| TrunkFrame::new(&model, c, g))
+        .collect();
     let shooting = Shooting {
         model,
-        frames: ctx[..=2 * n]
-            .iter()
-            .map(|c| TrunkFrame::new(&model, c, g))
-            .collect(),
+        frames,
         h,
         starts: seg_starts,
         ends,
