@@ -16,6 +16,7 @@ pub mod gait;
 pub mod report;
 pub mod ssp;
 pub mod urdf;
+pub mod view;
 
 /// Error type of the CLI: every library error converts into it.
 pub type CliError = Box<dyn std::error::Error + Send + Sync + 'static>;
@@ -53,6 +54,8 @@ pub enum Command {
     Ssp(ssp::Args),
     /// Write OUT/report.md from the results of scripts/reproduce.sh in OUT.
     Report(report::Args),
+    /// Write OUT/walk.html: the walk in a browser (robot from its URDF, ZMP, support polygon).
+    View(view::Args),
 }
 
 pub fn run(cli: Cli) -> CliResult {
@@ -66,6 +69,7 @@ pub fn run(cli: Cli) -> CliResult {
         Command::Cosim(a) => cosim::run(a),
         Command::Ssp(a) => ssp::run(a),
         Command::Report(a) => report::run(a),
+        Command::View(a) => view::run(a),
     }
 }
 

@@ -1,12 +1,13 @@
 //! File formats, each written once: TOML configs (with the models), [`csv`] (reader and writer), [`urdf`]
-//! (the one URDF writer), [`plot`] (SVG figures) and [`atomic`] output (nothing half-written is ever left
-//! behind). Numerics never see these.
+//! (the one URDF writer), [`plot`] (SVG figures), [`view`] (the walk viewer page, HTML with its JavaScript
+//! inlined) and [`atomic`] output (nothing half-written is ever left behind). Numerics never see these.
 
 pub mod atomic;
 pub mod csv;
 pub mod error;
 pub mod plot;
 pub mod urdf;
+pub mod view;
 
 /// The SVG plots under their former path (`io::svg`).
 pub use plot::svg;

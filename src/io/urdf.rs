@@ -1,6 +1,7 @@
-//! URDF, the one writer: a robot is a list of [`Element`]s (links with their inertia, fixed and revolute
-//! joints) rendered by [`Robot::to_urdf`]. Two robots are built here: any [`Tree`] (the biped, one leg) by
-//! [`to_urdf`], and the KUBIR-2 arm by [`arm_urdf`]. Joint angles of the URDF equal the models' generalised
+//! URDF, the one writer: a robot is a list of [`Element`]s (links with their inertia and optional visual
+//! shapes, fixed and revolute joints) rendered by [`Robot::to_urdf`]. Two robots are built here: any [`Tree`]
+//! (the biped, one leg) by [`to_urdf`] / [`tree_robot`], and the KUBIR-2 arm by [`arm_urdf`] / [`arm_robot`];
+//! `biped-cosim urdf` writes them without visuals, the walk viewer (`crate::studies::view`) adds its shapes. Joint angles of the URDF equal the models' generalised
 //! coordinates; inertias are written about the centre of mass in the link frame (inertial `rpy` = 0).
 
 use crate::arm::model::{ArmModel, N};
@@ -31,6 +32,24 @@ pub enum JointKind {
     },
 }
 
+/// The geometry of a visual shape (m): a box (edge lengths along x y z), a cylinder along z, a sphere.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    Box([f64; 3]),
+    Cylinder { radius: f64, length: f64 },
+    Sphere(f64),
+}
+
+/// A shape drawn for a link (`<visual>`): no mass, no effect on the dynamics.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Visual {
+    /// Pose of the shape in the link frame.
+    pub origin: Pose,
+    pub shape: Shape,
+    /// Colour, red green blue alpha in 0..1.
+    pub rgba: [f64; 4],
+}
+
 /// One element of a URDF robot, written in order.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Element {
@@ -39,6 +58,7 @@ pub enum Element {
         name: String,
         comment: Option<String>,
         inertial: Option<Inertial>,
+        visuals: Vec<Visual>,
     },
     /// A joint placing `child` at `origin` in `parent`'s frame.
     Joint {
@@ -67,7 +87,35 @@ fn origin(p: &Pose) -> String {
     )
 }
 
+fn visual(v: &Visual) -> String {
+    let geometry = match v.shape {
+        Shape::Box([x, y, z]) => format!("<box size=\"{x} {y} {z}\"/>"),
+        Shape::Cylinder { radius, length } => {
+            format!("<cylinder radius=\"{radius}\" length=\"{length}\"/>")
+        }
+        Shape::Sphere(r) => format!("<sphere radius=\"{r}\"/>"),
+    };
+    let [r, g, b, a] = v.rgba;
+    format!(
+        "    <visual>\n      {}\n      <geometry>{geometry}</geometry>\n      <material name=\"rgba_{r}_{g}_{b}_{a}\"><color rgba=\"{r} {g} {b} {a}\"/></material>\n    </visual>\n",
+        origin(&v.origin)
+    )
+}
+
 impl Robot {
+    /// Adds `v` to the visuals of link `link`; false if the robot has no such link.
+    pub fn add_visual(&mut self, link: &str, v: Visual) -> bool {
+        for e in &mut self.elements {
+            if let Element::Link { name, visuals, .. } = e {
+                if name == link {
+                    visuals.push(v);
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
     /// URDF text.
     pub fn to_urdf(&self) -> String {
         let mut s = String::from("<?xml version=\"1.0\"?>\n");
@@ -81,25 +129,33 @@ impl Robot {
                     name,
                     comment,
                     inertial: None,
-                } => {
+                    visuals,
+                } if visuals.is_empty() => {
                     let _ = writeln!(s, "  <link name=\"{name}\"/>");
                     debug_assert!(comment.is_none(), "massless links carry no comment");
                 }
                 Element::Link {
                     name,
                     comment,
-                    inertial: Some(m),
+                    inertial,
+                    visuals,
                 } => {
                     let _ = writeln!(s, "  <link name=\"{name}\">");
                     if let Some(c) = comment {
                         let _ = writeln!(s, "    <!-- {c} -->");
                     }
-                    let i = &m.inertia;
-                    let _ = writeln!(
-                        s,
-                        "    <inertial>\n      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>\n      <mass value=\"{}\"/>\n      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>\n  </link>",
-                        m.com.x, m.com.y, m.com.z, m.mass, i[(0, 0)], i[(0, 1)], i[(0, 2)], i[(1, 1)], i[(1, 2)], i[(2, 2)]
-                    );
+                    if let Some(m) = inertial {
+                        let i = &m.inertia;
+                        let _ = writeln!(
+                            s,
+                            "    <inertial>\n      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>\n      <mass value=\"{}\"/>\n      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>",
+                            m.com.x, m.com.y, m.com.z, m.mass, i[(0, 0)], i[(0, 1)], i[(0, 2)], i[(1, 1)], i[(1, 2)], i[(2, 2)]
+                        );
+                    }
+                    for v in visuals {
+                        s.push_str(&visual(v));
+                    }
+                    s.push_str("  </link>\n");
                 }
                 Element::Joint {
                     name,
@@ -140,10 +196,15 @@ impl Robot {
     }
 }
 
-/// URDF text of `tree`, named `robot`: all links, then all joints. Revolute joints get symmetric limits of
+/// URDF text of `tree`, named `robot` ([`tree_robot`]).
+pub fn to_urdf(tree: &Tree, robot: &str, joint_limit: f64, effort: f64, velocity: f64) -> String {
+    tree_robot(tree, robot, joint_limit, effort, velocity).to_urdf()
+}
+
+/// The URDF robot of `tree`, named `robot`: all links, then all joints. Revolute joints get symmetric limits of
 /// `joint_limit` rad and the given effort and velocity limits (URDF requires them; they do not enter the
 /// dynamics). Link frames equal the tree's body frames.
-pub fn to_urdf(tree: &Tree, robot: &str, joint_limit: f64, effort: f64, velocity: f64) -> String {
+pub fn tree_robot(tree: &Tree, robot: &str, joint_limit: f64, effort: f64, velocity: f64) -> Robot {
     let mut elements: Vec<Element> = tree
         .bodies
         .iter()
@@ -155,6 +216,7 @@ pub fn to_urdf(tree: &Tree, robot: &str, joint_limit: f64, effort: f64, velocity
                 com: b.body.com,
                 inertia: b.body.inertia,
             }),
+            visuals: Vec::new(),
         })
         .collect();
     for b in tree.bodies.iter().skip(1) {
@@ -181,17 +243,21 @@ pub fn to_urdf(tree: &Tree, robot: &str, joint_limit: f64, effort: f64, velocity
         comment: None,
         elements,
     }
-    .to_urdf()
 }
 
-/// URDF of the KUBIR-2 arm (Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", Table 4.1) with
-/// `payload` (kg) lumped into link 5 at the gripper centre.
+/// URDF text of the KUBIR-2 arm with `payload` (kg) at the gripper centre ([`arm_robot`]).
+pub fn arm_urdf(model: &ArmModel, payload: f64) -> String {
+    arm_robot(model, payload).to_urdf()
+}
+
+/// The URDF robot of the KUBIR-2 arm (Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot",
+/// Table 4.1) with `payload` (kg) lumped into link 5 at the gripper centre.
 ///
 /// World = frame 0 of the model (gravity along −z). Joint `qi` turns about `z_{i−1}`; the URDF frame of
 /// `link{i}` is `frame_{i−1} · Rz(q_i)`, so the joint angles equal the model's `q` and the next joint sits at the
 /// constant DH transform `Rz(θ0) Tz(d) Tx(a) Rx(α)`. Inertias are expressed in these frames. A massless
 /// `gripper_centre` link marks the load point.
-pub fn arm_urdf(model: &ArmModel, payload: f64) -> String {
+pub fn arm_robot(model: &ArmModel, payload: f64) -> Robot {
     let links = model.links_with_payload(payload);
     let names = [
         "shoulder_yaw",
@@ -204,6 +270,7 @@ pub fn arm_urdf(model: &ArmModel, payload: f64) -> String {
         name: "world".into(),
         comment: None,
         inertial: None,
+        visuals: Vec::new(),
     }];
     let mut parent = "world".to_string();
     let mut origin = model.chain.base;
@@ -235,6 +302,7 @@ pub fn arm_urdf(model: &ArmModel, payload: f64) -> String {
                 com: (x * nalgebra::Point3::from(b.com)).coords,
                 inertia: rm * b.inertia * rm.transpose(),
             }),
+            visuals: Vec::new(),
         });
         parent = child;
         origin = x;
@@ -251,6 +319,7 @@ pub fn arm_urdf(model: &ArmModel, payload: f64) -> String {
         name: "gripper_centre".into(),
         comment: None,
         inertial: None,
+        visuals: Vec::new(),
     });
     Robot {
         name: "kubir2_arm".into(),
@@ -259,5 +328,4 @@ pub fn arm_urdf(model: &ArmModel, payload: f64) -> String {
         )),
         elements,
     }
-    .to_urdf()
 }

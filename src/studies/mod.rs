@@ -13,7 +13,8 @@
 //! - [`payload`]: Lim ch. 5, Tables 5.3–5.5 as a co-simulation through the packaged KubirArm FMU;
 //! - [`system`]: BipedGait with two KubirArm arms carrying a payload, as SSP, in an existing master;
 //! - [`replan`]: the trunk re-planned against the arms, by whole system runs in this process;
-//! - [`report`]: `report.md` from the results the other studies wrote.
+//! - [`report`]: `report.md` from the results the other studies wrote;
+//! - [`view`]: the walk as the browser page `walk.html` shows it (robots, trajectories, ZMP, support polygon).
 
 pub mod deflection;
 pub mod error;
@@ -24,6 +25,7 @@ pub mod replan;
 pub mod report;
 pub mod servo;
 pub mod system;
+pub mod view;
 
 pub use error::StudyError;
 

@@ -186,7 +186,7 @@ export function start(data, el) {
   );
   ground.position.z = -0.001;
   world.add(ground);
-  const grid = new GridHelper(40, 200, 0xb8c0ca, 0xc9d0d8);
+  const grid = new GridHelper(40, 200, 0x8f9aa6, 0xaab3bd);
   grid.rotation.x = Math.PI / 2;
   world.add(grid);
 
@@ -196,8 +196,10 @@ export function start(data, el) {
   const actual = new LineDashedMaterial({ color: 0xd0342c, dashSize: 0.02, gapSize: 0.012 });
   if (data.zmp_planned) world.add(polyLine(data.zmp_planned, 0.003, planned, false));
   if (data.zmp_actual) world.add(polyLine(data.zmp_actual, 0.004, actual, false));
+  // the ZMP and the support polygon are drawn over the soles (they lie under a foot in contact)
   const marker = (color, r) => {
-    const m = new Mesh(new SphereGeometry(r, 16, 10), new MeshBasicMaterial({ color }));
+    const m = new Mesh(new SphereGeometry(r, 16, 10), new MeshBasicMaterial({ color, depthTest: false }));
+    m.renderOrder = 3;
     world.add(m);
     return m;
   };
@@ -205,8 +207,9 @@ export function start(data, el) {
   const za = data.zmp_actual && marker(0xd0342c, 0.011);
   const support = new Group();
   world.add(support);
-  const supportFill = new MeshBasicMaterial({ color: 0x2e9e4f, transparent: true, opacity: 0.35, side: DoubleSide, depthWrite: false });
-  const supportEdge = new LineBasicMaterial({ color: 0x1d7a3a });
+  support.renderOrder = 2;
+  const supportFill = new MeshBasicMaterial({ color: 0x2e9e4f, transparent: true, opacity: 0.4, side: DoubleSide, depthWrite: false, depthTest: false });
+  const supportEdge = new LineBasicMaterial({ color: 0x1d7a3a, depthTest: false });
 
   const robots = data.robots.map((r) => ({ spec: r, urdf: buildUrdf(r.urdf) }));
   const byName = {};
@@ -236,8 +239,12 @@ export function start(data, el) {
   camera.up.set(0, 0, 1);
   const controls = new OrbitControls(camera, renderer.domElement);
   const base0 = robots[0].spec.base[0];
-  controls.target.set(base0[0], base0[1], 0.55);
-  camera.position.set(base0[0] + 1.6, base0[1] - 2.6, 1.35);
+  // #view=side|front|top, else three-quarter from ahead on the right
+  const views = { side: [0, -4.2, 0.9], front: [4.2, 0, 0.9], top: [0, -0.01, 5.5] };
+  const viewHash = /(?:^#|&)view=(\w+)/.exec(window.location.hash);
+  const eye = views[viewHash && viewHash[1]] || [2.4, -3.4, 1.7];
+  controls.target.set(base0[0], base0[1], 0.8);
+  camera.position.set(base0[0] + eye[0], base0[1] + eye[1], eye[2]);
   controls.update();
   let followed = new Vector3(base0[0], base0[1], 0);
 
@@ -279,9 +286,14 @@ export function start(data, el) {
         const shape = new Shape(poly.map(([x, y]) => ({ x, y })));
         const fill = new Mesh(new ShapeGeometry(shape), supportFill);
         fill.position.z = 0.002;
+        fill.renderOrder = 2;
         support.add(fill);
       }
-      if (poly.length >= 2) support.add(polyLine(poly, 0.0025, supportEdge, poly.length >= 3));
+      if (poly.length >= 2) {
+        const edge = polyLine(poly, 0.0025, supportEdge, poly.length >= 3);
+        edge.renderOrder = 2;
+        support.add(edge);
+      }
     }
     scene.updateMatrixWorld(true);
     if (payload) {
