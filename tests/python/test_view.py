@@ -58,6 +58,15 @@ def view(cli, tmp_path, *args):
     return page
 
 
+def legs(img, t):
+    """Both legs are in the 3-D part of the picture (below the title, above the controls): the left leg's blue
+    and the right leg's orange cover at least 0.15 % of it each (measured 0.3-0.7 %; the thin ZMP lines alone stay
+    below 0.1 %)."""
+    r, b = img[100:-60, :, 0], img[100:-60, :, 2]
+    left, right = ((b - r) > 60).mean(), ((r - b) > 60).mean()
+    assert left > 0.0015 and right > 0.0015, f"t = {t}: no biped in the picture (left {left:.4f}, right {right:.4f})"
+
+
 def check_page(page, t):
     text = page.read_text()
     assert not re.search(r"""(src|href)\s*=\s*["']?https?:""", text), "the page loads something from the network"
@@ -79,8 +88,7 @@ def test_two_moments_of_experiment_1_render_differently(cli, tmp_path):
     assert a.shape == (H, W, 3) and b.shape == a.shape
     for img, t in ((a, 0.3), (b, 0.9)):
         assert img.std() > 12.0, f"t = {t}: blank picture (pixel std {img.std():.1f})"
-        # the robot (dark and coloured pixels) is in the picture, not only the background and the ground
-        assert (img.min(axis=2) < 110).mean() > 0.004, f"t = {t}: no robot in the picture"
+        legs(img, t)
     diff = np.abs(a - b).max(axis=2)
     centre = diff[H // 6: H - H // 5, W // 5: W - W // 5]  # below the title, above the controls
     assert (diff > 30).mean() > 0.003, f"the two moments look the same ({(diff > 30).mean():.4f} of the pixels)"
@@ -104,5 +112,7 @@ def test_system_view_shows_the_arms_and_payload(cli, tmp_path):
     check_page(page, 1.0)
     a = screenshot(page, 1.0, tmp_path / "s1.png")
     b = screenshot(page, 1.6, tmp_path / "s2.png")
-    assert a.std() > 12.0 and b.std() > 12.0
+    for img, t in ((a, 1.0), (b, 1.6)):
+        assert img.std() > 12.0, f"t = {t}: blank picture"
+        legs(img, t)
     assert (np.abs(a - b).max(axis=2) > 30).mean() > 0.003

@@ -243,10 +243,11 @@ export function start(data, el) {
   const views = { side: [0, -4.2, 0.9], front: [4.2, 0, 0.9], top: [0, -0.01, 5.5] };
   const viewHash = /(?:^#|&)view=(\w+)/.exec(window.location.hash);
   const eye = views[viewHash && viewHash[1]] || [2.4, -3.4, 1.7];
-  controls.target.set(base0[0], base0[1], 0.8);
-  camera.position.set(base0[0] + eye[0], base0[1] + eye[1], eye[2]);
+  world.updateMatrixWorld(true);
+  const followed = world.localToWorld(new Vector3(base0[0], base0[1], 0));
+  controls.target.set(followed.x, followed.y, followed.z + 0.8);
+  camera.position.set(followed.x + eye[0], followed.y + eye[1], followed.z + eye[2]);
   controls.update();
-  let followed = new Vector3(base0[0], base0[1], 0);
 
   const tmp = new Vector3();
   const tmp2 = new Vector3();
@@ -309,14 +310,16 @@ export function start(data, el) {
       qa.setFromUnitVectors(new Vector3(0, 1, 0), tmp2.clone().sub(tmp).normalize());
       payload.quaternion.copy(qa);
     }
-    // the camera follows the hip over the ground
-    const root = robots[0].urdf.root.position;
+    // the camera follows the hip along the ground (up the slope too)
+    const root = robots[0].urdf.root;
+    tmp2.set(root.position.x, root.position.y, 0);
+    world.localToWorld(tmp2);
     if (el.follow.checked) {
-      tmp.set(root.x - followed.x, root.y - followed.y, 0);
+      tmp.copy(tmp2).sub(followed);
       camera.position.add(tmp);
       controls.target.add(tmp);
     }
-    followed.set(root.x, root.y, 0);
+    followed.copy(tmp2);
     el.time.textContent = `t = ${t.toFixed(3)} s`;
     el.slider.value = String(t);
   }
