@@ -359,7 +359,7 @@ pub fn from_gait(study: &GaitStudy, fps: u32) -> WalkView {
     WalkView {
         title: format!("biped-cosim: {}", study.summary.case),
         subtitle: format!(
-            "Kim & Kim, Table 4 parameters S_x = {} m, S_θ = {} rad, slope {} rad; {:.2} s, the ZMP of the computed motion (eq. 4.1) dashed",
+            "walking parameters (Kim & Kim, Table 1) S_x = {} m, S_θ = {} rad, slope g_θ = {} rad; {:.2} s; the ZMP of the computed motion (eq. 4.1) dashed",
             p.s_x, p.s_theta, p.g_theta, study.summary.duration_s
         ),
         slope_rad: p.g_theta,
