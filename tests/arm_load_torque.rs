@@ -1,4 +1,4 @@
-//! Load torque (seed 001 ch. 4): power balance of the screw force, eq. (4.5) round trip, the thesis's lumped
+//! Load torque (Lim 2007, ch. 4): power balance of the screw force, eq. (4.5) round trip, the thesis's lumped
 //! moment against the rigid-body gravity torque, and the thesis's conclusion (motor torque below the Table 4.1
 //! rating) for the chosen data along the lifting path and over each joint range.
 

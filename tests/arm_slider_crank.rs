@@ -1,4 +1,4 @@
-//! Slider-crank ball-screw joints (seed 001 eqs. (3.8)–(3.27)): derivatives against finite differences, the
+//! Slider-crank ball-screw joints (Lim 2007, eqs. (3.8)–(3.27)): derivatives against finite differences, the
 //! inverse, the printed misprint of R2 (spec A-20), the thesis tangent length, and the range errors.
 
 use biped_cosim::arm::slider_crank::{

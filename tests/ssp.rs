@@ -1,6 +1,6 @@
 //! The walking system as SSP 1.0 (`biped_cosim::cosim::ssp`, `biped-cosim ssp`): the structure of
 //! SystemStructure.ssd and of the .ssv files read back with an independent XML reader (quick-xml events, not the
-//! serde types that wrote them) and checked against the FMUs' declarations and seed 000 Table 4; the .ssp zip
+//! serde types that wrote them) and checked against the FMUs' declarations and Kim & Kim Table 4; the .ssp zip
 //! written by the CLI; bad scenarios. Validation against the SSP 1.0 XSDs and the runs in the masters are in
 //! tests/python/test_ssp_masters.py.
 use biped_cosim::cosim::ssp::{self, Scenario};

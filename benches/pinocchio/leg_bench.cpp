@@ -1,4 +1,4 @@
-// Pinocchio C++ timing of RNEA and CRBA on one seed 000 leg (the URDF of `biped-cosim urdf leg`, fixed at the
+// Pinocchio C++ timing of RNEA and CRBA on one leg of the Kim & Kim biped (the URDF of `biped-cosim urdf leg`, fixed at the
 // foot), at the state of `benches/gait.rs` (leg_rnea, leg_mass_matrix). Median of 15 batches of 200,000 calls.
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/serialization.hpp>

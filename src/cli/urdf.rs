@@ -20,7 +20,7 @@ pub fn run(a: Args) -> CliResult {
         // root link = hip (TB), joints L1..L6, R1..R6, T1, T2 with the model's angles, world = inertial frame
         "biped" => to_urdf(
             &BipedRobot::default_robot().tree(),
-            "seed000_biped",
+            "kim_kim_biped",
             limit,
             effort,
             velocity,
@@ -29,7 +29,7 @@ pub fn run(a: Args) -> CliResult {
         // the RNEA / mass-matrix benchmarks against Pinocchio
         "leg" => to_urdf(
             &Tree::from_chain(&BipedRobot::default_robot().left.dynamics, "L"),
-            "seed000_leg",
+            "kim_kim_leg",
             limit,
             effort,
             velocity,

@@ -1,4 +1,4 @@
-"""KUBIR-2 arm (seed 001): the Rust model against Pinocchio on the exported URDF.
+"""KUBIR-2 arm (Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", 2007): the Rust model against Pinocchio on the exported URDF.
 
 `biped-cosim urdf arm` prints the URDF; `biped-cosim arm dynamics` evaluates 100 random states inside the joint
 ranges; Pinocchio (RNEA, CRBA, generalized gravity) on the URDF must agree to 1e-9 (N m, kg m^2).

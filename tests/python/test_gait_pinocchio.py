@@ -1,4 +1,4 @@
-"""Joint torques of the seed 000 gait against Pinocchio's floating-base RNEA on the exported URDF.
+"""Joint torques of the Kim & Kim gait against Pinocchio's floating-base RNEA on the exported URDF.
 
 For every 25th sample of experiment 3 (turning) and 2 (slope), Pinocchio gets the hip (root) pose, velocity and
 acceleration, the 14 joint angles, rates and accelerations and the two foot wrenches as external forces, all
