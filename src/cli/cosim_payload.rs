@@ -14,12 +14,13 @@ pub struct Args {
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
-    /// The FMI 2 KubirArm FMU to run (default: package one from the FMI library next to this executable into
+    /// The FMI 2 KubirArm FMU to run (default: package one from the FMI library of this build, see --lib, into
     /// DIR/fmu/KubirArm.fmu).
     #[arg(long)]
     pub fmu: Option<PathBuf>,
-    /// The FMI shared library to package when --fmu is not given (default: libbiped_cosim_fmu.so next to this
-    /// executable).
+    /// The FMI shared library to package when --fmu is not given (default: the glibc 2.28 build
+    /// ../x86_64-unknown-linux-gnu/release/libbiped_cosim_fmu.so when it is current, else libbiped_cosim_fmu.so
+    /// next to this executable; README, "Portability").
     #[arg(long)]
     pub lib: Option<PathBuf>,
     /// Payloads (kg), comma-separated; the FMU checks them.

@@ -26,7 +26,9 @@ pub struct Args {
     /// Python interpreter with the master installed (default: $BIPED_COSIM_PYTHON, then the repository's .venv).
     #[arg(long)]
     pub python: Option<PathBuf>,
-    /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
+    /// The FMI shared library to package (default: the glibc 2.28 build
+    /// ../x86_64-unknown-linux-gnu/release/libbiped_cosim_fmu.so when it is current, else libbiped_cosim_fmu.so
+    /// next to this executable; README, "Portability").
     #[arg(long)]
     pub lib: Option<PathBuf>,
     /// Re-plan the trunk against the arms first, in up to N whole-system runs in this process coupled as the

@@ -16,7 +16,9 @@ pub struct Args {
     /// models.
     #[arg(long = "model", value_parser = parse_model)]
     pub models: Vec<ModelKind>,
-    /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
+    /// The FMI shared library to package (default: the glibc 2.28 build
+    /// ../x86_64-unknown-linux-gnu/release/libbiped_cosim_fmu.so when it is current, else libbiped_cosim_fmu.so
+    /// next to this executable; README, "Portability").
     #[arg(long)]
     pub lib: Option<PathBuf>,
     /// Regenerate modelDescription/fmi2/*.xml and modelDescription/fmi3/*.xml under --root.

@@ -16,7 +16,9 @@ pub struct Args {
     /// Which variants: 2 (FMI 2 only), 3 (FMI 3 only) or both.
     #[arg(long, default_value = "both", value_parser = ["2", "3", "both"])]
     pub fmi: String,
-    /// The FMI shared library to package (default: libbiped_cosim_fmu.so next to this executable).
+    /// The FMI shared library to package (default: the glibc 2.28 build
+    /// ../x86_64-unknown-linux-gnu/release/libbiped_cosim_fmu.so when it is current, else libbiped_cosim_fmu.so
+    /// next to this executable; README, "Portability").
     #[arg(long)]
     pub lib: Option<PathBuf>,
     /// Re-plan the trunk against the arms before writing, in up to N whole-system runs in this process (see

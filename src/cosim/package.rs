@@ -14,6 +14,38 @@ use std::path::{Path, PathBuf};
 /// File name of the FMI cdylib built by `cargo build --release --workspace`.
 pub const CDYLIB_NAME: &str = "libbiped_cosim_fmu.so";
 
+/// Rust target triple of the portable FMI library: `scripts/build_fmu.sh` builds it with
+/// `cargo zigbuild --target x86_64-unknown-linux-gnu.2.28` into `target/x86_64-unknown-linux-gnu/<profile>/`.
+pub const PORTABLE_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+
+/// The oldest glibc the shipped binaries load on (major, minor): the portable build links against glibc 2.28
+/// (RHEL 8, Debian 10, Ubuntu 20.04 and later), and `tests/fmu_glibc.rs` fails on any packaged binary that
+/// needs a newer `GLIBC_` symbol version.
+pub const GLIBC_BASELINE: (u32, u32) = (2, 28);
+
+/// The FMI library to package by default, given the cargo profile directory of the running executable
+/// (`target/release`, where `cargo build` puts the CLI and the host build of the library): the portable build
+/// `target/x86_64-unknown-linux-gnu/<profile>/libbiped_cosim_fmu.so` when it exists and is at least as new as
+/// the host build, else the host build `target/<profile>/libbiped_cosim_fmu.so` (which may not exist; callers
+/// check). A host build linked after the portable one is the newer code (sources changed, `cargo build` run
+/// without `scripts/build_fmu.sh`), so it wins over a stale portable build; its binaries then need the build
+/// machine's glibc, and the glibc check of the test command fails and says so.
+pub fn default_cdylib(profile_dir: &Path) -> PathBuf {
+    let host = profile_dir.join(CDYLIB_NAME);
+    let portable = match (profile_dir.parent(), profile_dir.file_name()) {
+        (Some(target), Some(profile)) => {
+            target.join(PORTABLE_TRIPLE).join(profile).join(CDYLIB_NAME)
+        }
+        _ => return host,
+    };
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    match (modified(&portable), modified(&host)) {
+        (Some(p), Some(h)) if p >= h => portable,
+        (Some(_), None) => portable,
+        _ => host,
+    }
+}
+
 /// The license texts in `documentation/licenses/` of every FMU, beside `license.txt` ([`license_summary`]).
 pub const LICENSE_TEXTS: [(&str, &str); 2] = [
     ("LICENSE-MIT.txt", include_str!("../../LICENSE-MIT")),

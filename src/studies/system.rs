@@ -39,14 +39,16 @@ pub const TRUNK_JOINTS: [&str; 2] = ["T1", "T2"];
 /// The master's result tables, as named in the output directory.
 pub const MASTER_OUTPUTS: [&str; 2] = ["outputs_payload.csv", "outputs_no_payload.csv"];
 
-/// The FMI cdylib to package: `explicit`, or [`package::CDYLIB_NAME`] next to the running executable.
+/// The FMI cdylib to package: `explicit`, or the library of this build, [`package::default_cdylib`] of the
+/// running executable's directory (the glibc 2.28 build when it is current, else the host build beside the
+/// executable).
 pub fn fmi_library(explicit: Option<&Path>) -> Result<PathBuf, StudyError> {
     let lib = match explicit {
         Some(l) => l.to_path_buf(),
         None => std::env::current_exe()
             .map_err(|e| StudyError::NoExecutableDir { source: Some(e) })?
             .parent()
-            .map(|d| d.join(package::CDYLIB_NAME))
+            .map(package::default_cdylib)
             .ok_or(StudyError::NoExecutableDir { source: None })?,
     };
     if !lib.is_file() {
