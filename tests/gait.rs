@@ -282,8 +282,13 @@ fn bad_input_gets_a_clear_error() {
 #[test]
 fn cli_writes_nothing_on_bad_input() {
     let bin = env!("CARGO_BIN_EXE_biped-cosim");
-    let dir = std::env::temp_dir().join(format!("biped_gait_bad_{}", std::process::id()));
-    let cfg = dir.with_extension("toml");
+    // A temporary directory removed when the test ends, passed or not.
+    let tmp = tempfile::Builder::new()
+        .prefix("biped-gait-bad-")
+        .tempdir()
+        .unwrap();
+    let dir = tmp.path().join("out");
+    let cfg = tmp.path().join("walk.toml");
     std::fs::write(&cfg, "dt = 0.001\n[walk]\ns_x = 1.5\ns_theta = 0.0\nh_a = 0.0\nh_b = -0.03\nh_theta = 0.0\nh_h = 1.0\nalpha_d = 0.34907\nalpha_p = -0.17453\ng_theta = 0.0\ns_h = 0.05\nt_d = 0.2\nt_s = 0.2\nt_p = 0.2\n[mode]\nkind = \"cyclic\"\ncycles = 1\n").unwrap();
     for args in [
         vec!["gait", "--experiment", "9"],
@@ -311,7 +316,6 @@ fn cli_writes_nothing_on_bad_input() {
         .unwrap();
     assert!(String::from_utf8_lossy(&out.stderr).contains("malformed configuration"));
     assert!(!dir.exists());
-    let _ = std::fs::remove_file(&cfg);
 }
 
 #[test]

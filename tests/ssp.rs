@@ -428,8 +428,12 @@ fn read_zip(path: &std::path::Path) -> BTreeMap<String, Vec<u8>> {
 
 #[test]
 fn cli_writes_both_variants_with_their_fmus() {
-    let out = std::env::temp_dir().join(format!("biped-cosim-ssp-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    // A temporary directory removed when the test ends, passed or not.
+    let tmp = tempfile::Builder::new()
+        .prefix("biped-cosim-ssp-")
+        .tempdir()
+        .unwrap();
+    let out = tmp.path().join("out");
     let o = std::process::Command::new(cli())
         .args(["ssp", "--experiment", "3", "--out"])
         .arg(&out)
@@ -469,16 +473,17 @@ fn cli_writes_both_variants_with_their_fmus() {
             let md = parse(std::str::from_utf8(&inner["modelDescription.xml"]).unwrap());
             assert_eq!(md.attr("fmiVersion"), fmi);
             assert_eq!(md.attr("modelName"), model);
-            std::fs::remove_file(&fmu_path).unwrap();
         }
     }
-    std::fs::remove_dir_all(&out).unwrap();
 }
 
 #[test]
 fn cli_bad_input_writes_nothing() {
-    let out = std::env::temp_dir().join(format!("biped-cosim-ssp-bad-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    let tmp = tempfile::Builder::new()
+        .prefix("biped-cosim-ssp-bad-")
+        .tempdir()
+        .unwrap();
+    let out = tmp.path().join("out");
     for args in [
         vec!["--payload", "-3"],
         vec!["--experiment", "0"],

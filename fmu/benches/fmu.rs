@@ -13,7 +13,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::ffi::CString;
 
 fn bench(c: &mut Criterion) {
-    let loc = uri(&resources());
+    let res = resources();
+    let loc = uri(&res);
     // The logger is never called (no errors, logging off).
     let log = Log::default();
     let cbs = fmi2_callbacks(&log);

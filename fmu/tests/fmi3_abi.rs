@@ -45,7 +45,8 @@ impl Fmu {
     }
     fn new(kind: ModelKind, event_mode: bool) -> Fmu {
         // FMI 3 passes a native path with a trailing separator.
-        let path = CString::new(format!("{}/", resources().display())).unwrap();
+        let res = resources();
+        let path = CString::new(format!("{}/", res.display())).unwrap();
         let (f, log) = Fmu::try_new(kind, &token(kind, FmiVersion::Fmi3), &path, event_mode);
         f.unwrap_or_else(|| panic!("instantiate failed: {}", dump(&log)))
     }
@@ -170,7 +171,8 @@ fn event_mode_is_honoured_when_the_importer_uses_it() {
 
 #[test]
 fn misuse_wrong_token_counts_types_and_nan() {
-    let path = CString::new(format!("{}/", resources().display())).unwrap();
+    let res = resources();
+    let path = CString::new(format!("{}/", res.display())).unwrap();
     let (f, log) = Fmu::try_new(
         ModelKind::KubirArm,
         &token(ModelKind::KubirArm, FmiVersion::Fmi2),

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import fmpy
 from fmpy.validation import validate_fmu
-from fmpy import read_model_description, extract
+from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
@@ -61,7 +61,7 @@ STARTS = {"BipedGait": {"S_x": 0.3, "H_b": -0.02}, "KubirArm": {"q0[2]": 0.05, "
 
 @pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("model", MODELS)
-def test_simulate_fmu_with_inputs_equals_the_library_computation(cli, fmus, tmp_path, version, model):
+def test_simulate_fmu_with_inputs_equals_the_library_computation(cli, fmus, tmp_path, unzip, version, model):
     sig, cols = inputs(model)
     csv_in = tmp_path / "inputs.csv"
     with open(csv_in, "w") as f:
@@ -70,7 +70,7 @@ def test_simulate_fmu_with_inputs_equals_the_library_computation(cli, fmus, tmp_
             f.write(",".join(repr(float(x)) for x in row) + "\n")
     ref_csv = tmp_path / "reference.csv"
     # The library run reads the robot data shipped inside this very FMU.
-    resources = pathlib.Path(extract(str(fmus[(version, model)]), unzipdir=str(tmp_path / "unzipped"))) / "resources"
+    resources = pathlib.Path(unzip(fmus[(version, model)])) / "resources"
     args = [str(cli), "fmu", "--reference", model, "--stop-time", "1.0", "--interval", "1e-3",
             "--input-csv", str(csv_in), "--csv", str(ref_csv), "--resources", str(resources)]
     for k, v in STARTS[model].items():
@@ -89,10 +89,10 @@ def test_simulate_fmu_with_inputs_equals_the_library_computation(cli, fmus, tmp_
         np.testing.assert_array_equal(res[name], ref[name], err_msg=name)
 
 
-def slave(fmus, version, model, guid=None):
+def slave(fmus, version, model, unzip, guid=None):
     path = str(fmus[(version, model)])
     md = read_model_description(path)
-    unzipdir = extract(path)
+    unzipdir = unzip(path)
     cls = FMU2Slave if version == "fmi2" else FMU3Slave
     token = guid or (md.guid if version == "fmi2" else md.instantiationToken)
     fmu = cls(guid=token, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="inst")
@@ -116,15 +116,15 @@ def status_of(call):
 
 
 @pytest.mark.parametrize("version", VERSIONS)
-def test_misuse_through_the_low_level_api_gets_the_prescribed_statuses(fmus, version):
+def test_misuse_through_the_low_level_api_gets_the_prescribed_statuses(fmus, unzip, version):
     ERROR = 3
     # Wrong GUID / token: instantiation fails (NULL), the host gets an exception, no crash.
-    fmu, vrs, _ = slave(fmus, version, "KubirArm", guid="{00000000-0000-0000-0000-000000000000}")
+    fmu, vrs, _ = slave(fmus, version, "KubirArm", unzip, guid="{00000000-0000-0000-0000-000000000000}")
     with pytest.raises(Exception):
         fmu.instantiate()
     fmu.freeLibrary()
 
-    fmu, vrs, unzipdir = slave(fmus, version, "KubirArm")
+    fmu, vrs, unzipdir = slave(fmus, version, "KubirArm", unzip)
     fmu.instantiate()
     # doStep before initialisation.
     assert status_of(lambda: fmu.doStep(0.0, 1e-3)) == ERROR
@@ -156,7 +156,7 @@ def test_misuse_through_the_low_level_api_gets_the_prescribed_statuses(fmus, ver
     fmu.freeLibrary()
 
     # Missing resources: instantiate fails with a clear message, no crash.
-    fmu2, _, unzip2 = slave(fmus, version, "KubirArm")
+    fmu2, _, unzip2 = slave(fmus, version, "KubirArm", unzip)
     (pathlib.Path(unzip2) / "resources" / "kubir2.toml").unlink()
     with pytest.raises(Exception):
         fmu2.instantiate()

@@ -10,6 +10,7 @@ hex), as are the outputs read right after the state is set.
 import json
 import math
 import pathlib
+import shutil
 import subprocess
 import sys
 
@@ -56,14 +57,16 @@ def schedule(inputs, k):
 
 
 class Run:
-    """One instance of a packaged FMU through FMPy's low-level classes."""
+    """One instance of a packaged FMU through FMPy's low-level classes, extracted into `unzipdir` (removed by
+    close())."""
 
-    def __init__(self, path, version, name):
+    def __init__(self, path, version, name, unzipdir):
         md = read_model_description(path)
+        self.unzipdir = extract(path, unzipdir=str(unzipdir))
         self.version = version
         cls = FMU2Slave if version == "fmi2" else FMU3Slave
         token = md.guid if version == "fmi2" else md.instantiationToken
-        self.fmu = cls(guid=token, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+        self.fmu = cls(guid=token, unzipDirectory=self.unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
                        instanceName=name)
         self.inputs = [v for v in md.modelVariables if v.causality == "input"]
         self.outputs = [v.valueReference for v in md.modelVariables
@@ -121,11 +124,12 @@ class Run:
         self.fmu.terminate()
         self.fmu.freeInstance()
         self.fmu.freeLibrary()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 def continue_from(path, version, state_file):
     """The other process: a fresh instance, the deserialised state, the same inputs."""
-    run = Run(path, version, "other")
+    run = Run(path, version, "other", pathlib.Path(state_file).parent / "other")
     run.set_state_bytes(pathlib.Path(state_file).read_bytes())
     rows = [run.read()] + [run.step(k) for k in range(BEFORE, BEFORE + AFTER)]
     run.close()
@@ -143,7 +147,7 @@ def fmus(cli, tmp_path_factory):
 @pytest.mark.parametrize("model", MODELS)
 def test_a_serialised_state_continues_bit_for_bit_in_another_process(fmus, tmp_path, version, model):
     path = str(fmus / version / f"{model}.fmu")
-    run = Run(path, version, "here")
+    run = Run(path, version, "here", tmp_path / "here")
     run.initialize()
     for k in range(BEFORE):
         run.step(k)

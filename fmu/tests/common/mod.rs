@@ -3,7 +3,7 @@
 use biped_cosim::cosim::{xml, FmiVersion, ModelKind};
 use biped_cosim_fmu::fmi2::fmi2CallbackFunctions;
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// FMI status codes as the C functions return them.
@@ -12,18 +12,38 @@ pub const DISCARD: i32 = 2;
 pub const ERROR: i32 = 3;
 pub const FATAL: i32 = 4;
 
-/// A fresh directory with both robot TOMLs, as the FMU's resources/ would be.
-pub fn resources() -> PathBuf {
-    static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let n = COUNT.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-    let dir = std::env::temp_dir()
-        .join(format!("biped-cosim-fmu-test-{}-{n}", std::process::id()))
-        .join("resources");
-    std::fs::create_dir_all(&dir).unwrap();
-    for k in ModelKind::ALL {
-        k.write_resources(&dir).unwrap();
+/// A fresh `resources/` directory with both robot TOMLs, as an FMU's would be, inside a temporary directory of
+/// its own (siblings such as `res.parent().join("bad")` go there too); both are removed when the guard drops, so
+/// keep it alive until the instance is created (the FMU reads its resources at instantiation).
+pub struct Resources {
+    _dir: tempfile::TempDir,
+    path: PathBuf,
+}
+
+impl std::ops::Deref for Resources {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.path
     }
-    dir
+}
+
+impl AsRef<Path> for Resources {
+    fn as_ref(&self) -> &Path {
+        &self.path
+    }
+}
+
+pub fn resources() -> Resources {
+    let dir = tempfile::Builder::new()
+        .prefix("biped-cosim-fmu-test-")
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join("resources");
+    std::fs::create_dir_all(&path).unwrap();
+    for k in ModelKind::ALL {
+        k.write_resources(&path).unwrap();
+    }
+    Resources { _dir: dir, path }
 }
 
 /// `file:///…/resources` URI of a directory (percent-encodes spaces only; test paths have no other specials).
