@@ -1,5 +1,7 @@
 //! The FMUs as shipped: each binary inside is at most 3 MiB (the release profile strips the FMI library,
-//! Cargo.toml) and each FMU carries its license texts.
+//! Cargo.toml) and each FMU carries its license texts. The binaries are those the CLI packages
+//! (`package::default_cdylib`): the glibc 2.28 build of `scripts/build_fmu.sh` when it is current, 2,292,704
+//! bytes when measured (issue 14; the host build 2,279,144).
 use biped_cosim::cosim::package;
 use std::io::Read;
 
