@@ -5,6 +5,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out}
 cargo build --release --workspace
+# the peers (the masters ecospy, libcosimpy) and cargo-zigbuild live in .venv; idempotent
+./scripts/setup.sh
+# the FMI library the FMUs ship, linked against glibc 2.28 (README, "Portability"); without it they carry the
+# host build, which needs this machine's glibc, and say so here
+./scripts/build_fmu.sh || echo "reproduce: WARNING: the glibc 2.28 build of the FMI library failed (above): the FMUs carry the host build"
 BIN=target/release/biped-cosim
 mkdir -p "$OUT"
 : > "$OUT/usage.txt"
@@ -28,7 +33,6 @@ run "$BIN" fmu --out "$OUT/fmus"
 run "$BIN" cosim payload --out "$OUT/cosim_payload"
 # --- end cosim payload ---
 # --- begin: walking system as SSP in existing masters (issue 6 item 2) ---
-./scripts/setup.sh  # the masters (ecospy, libcosimpy) live in .venv; idempotent
 # the SSP of experiment 1 with 10 kg, its trunk re-planned against the arms (the correction ships inside)
 run "$BIN" ssp --replan 12 --out "$OUT/ssp"
 run "$BIN" cosim system --config data/walks/carry.toml --replan 2 --master ecospy --out "$OUT/cosim_system/carry"
