@@ -1,5 +1,5 @@
 //! File formats of the arm: the TOML arm data, and the arm's views of CSV tables (states in, results out, the
-//! tables of Lim 2007). Reading and writing CSV, URDF and plots is done once, in [`crate::io`]; the functions
+//! tables of Lim 2007). Reading and writing CSV and URDF is done once, in [`crate::io`] (which draws the figures too); the functions
 //! here convert to and from the arm's types. Numerics never see these.
 
 use super::error::{ArmError, ArmResult};
@@ -73,6 +73,10 @@ impl From<IoError> for ArmError {
             IoError::MissingColumn { file, name, have } => ArmError::BadHeader {
                 file,
                 reason: format!("missing column `{name}` (have: {have})"),
+            },
+            IoError::Plot { figure, reason } => ArmError::Io {
+                path: figure,
+                source: std::io::Error::other(reason),
             },
         }
     }
@@ -208,43 +212,6 @@ pub fn dynamics_columns() -> Vec<String> {
 /// URDF of the arm with `payload` (kg) lumped into link 5 at the gripper centre ([`crate::io::urdf::arm_urdf`]).
 pub fn urdf(model: &ArmModel, payload: f64) -> String {
     crate::io::urdf::arm_urdf(model, payload)
-}
-
-/// One curve of a study plot.
-pub struct Series<'a> {
-    /// Legend label.
-    pub label: &'a str,
-    /// Points (x, y).
-    pub points: &'a [(f64, f64)],
-    /// CSS colour.
-    pub color: &'a str,
-    /// Dashed line.
-    pub dashed: bool,
-}
-
-impl<'a> Series<'a> {
-    /// The curve `label` through `points` in CSS colour `color`, dashed or not.
-    pub fn line(label: &'a str, points: &'a [(f64, f64)], color: &'a str, dashed: bool) -> Self {
-        Series {
-            label,
-            points,
-            color,
-            dashed,
-        }
-    }
-}
-
-/// The study figure of `series` ([`crate::io::plot::Plot::to_study_svg`]).
-pub fn svg_line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> String {
-    let mut p = crate::io::plot::Plot::new(title, xlabel, ylabel);
-    for s in series {
-        let mut line = crate::io::plot::Series::new(s.label, s.points.to_vec(), 0);
-        line.color = s.color.to_string();
-        line.dashed = s.dashed;
-        line.width = 2.0;
-        p = p.with(line);
-    }
-    p.to_study_svg()
 }
 
 /// Rows of Table 5.5 from its CSV (columns `load_kg, wrist_pulse, elbow_pulse, shoulder_pulse,

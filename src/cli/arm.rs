@@ -35,13 +35,13 @@ pub enum Study {
     },
     /// Motor load torque of the shoulder, elbow and wrist (Lim 2007, ch. 4) against the rated torque.
     LoadTorque {
-        /// Output directory (CSV tables and SVG plots).
+        /// Output directory (CSV tables, figures as SVG and PNG).
         #[arg(long)]
         out: PathBuf,
     },
     /// Servo error of Table 5.5: identification of encoder resolution and servo stiffness, forward model.
     Servo {
-        /// Output directory (CSV tables and SVG plots).
+        /// Output directory (CSV tables, figures as SVG and PNG).
         #[arg(long)]
         out: PathBuf,
     },

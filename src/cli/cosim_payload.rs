@@ -2,7 +2,7 @@
 //! Biped Walking Robot", M.S. thesis, Korea Maritime University, 2007, ch. 5 (Tables 5.3–5.5), run through the
 //! packaged KubirArm FMU loaded from disk by the FMI 2 importer ([`biped_cosim::studies::payload`]).
 //!
-//! Writes `DIR/payload.csv`, `DIR/payload.svg`, `DIR/summary.txt` and (unless `--fmu` is given) the FMU it ran,
+//! Writes `DIR/payload.csv`, `DIR/payload.svg`, `DIR/payload.png`, `DIR/summary.txt` and (unless `--fmu` is given) the FMU it ran,
 //! `DIR/fmu/KubirArm.fmu`; nothing is written before every case has settled.
 use super::CliResult;
 use biped_cosim::io::write_outputs;
@@ -70,7 +70,7 @@ pub fn run(a: Args) -> CliResult {
     }
     print!("{}", run.summary);
     println!(
-        "wrote {}/payload.csv, payload.svg, summary.txt",
+        "wrote {}/payload.csv, payload.svg, payload.png, summary.txt",
         a.out.display()
     );
     Ok(())

@@ -4,8 +4,8 @@
 //!
 //! The master's driver runs with the Python of `--python`, of `$BIPED_COSIM_PYTHON`, or the repository's
 //! `.venv`. Everything is written to a staging directory beside DIR and moved into DIR only when both runs
-//! succeeded: `system.csv`, `outputs_payload.csv`, `outputs_no_payload.csv`, `zmp_margin.svg`,
-//! `leg_torques.svg`, `trunk_torques.svg`, `arm_torque_ratio.svg`, `summary.json` and the `.ssp` that ran.
+//! succeeded: `system.csv`, `outputs_payload.csv`, `outputs_no_payload.csv`, `zmp_margin`,
+//! `leg_torques`, `trunk_torques`, `arm_torque_ratio` (each `.svg` and `.png`), `summary.json` and the `.ssp` that ran.
 use super::{CliResult, ScenarioArgs};
 use biped_cosim::cosim::FmiVersion;
 use biped_cosim::io::Staging;

@@ -40,7 +40,7 @@ pub fn run(a: Args) -> CliResult {
     }
     let servo = deflection::servo_from_table5_5(&aio::builtin_model()?)?;
     let study = deflection::study(&geo, &servo)?;
-    publish_staged(&a.out, &study.files())?;
+    publish_staged(&a.out, &study.files()?)?;
     print!("{}", study.summary());
     Ok(())
 }

@@ -1,4 +1,5 @@
-//! Errors of the file-format layer: reading or writing a file, and CSV text that is not the expected table.
+//! Errors of the file-format layer: reading or writing a file, CSV text that is not the expected table, a figure
+//! that cannot be drawn.
 use std::path::PathBuf;
 
 /// A file that cannot be read or written, or CSV text that does not parse; every message names the file and
@@ -39,6 +40,9 @@ pub enum IoError {
         name: String,
         have: String,
     },
+    /// A figure that the plotting crate could not draw or encode.
+    #[error("figure `{figure}`: {reason}")]
+    Plot { figure: String, reason: String },
 }
 
 impl IoError {

@@ -1,5 +1,5 @@
 //! File formats, each written once: TOML configs (with the models), [`csv`] (reader and writer), [`urdf`]
-//! (the one URDF writer), [`plot`] (SVG figures) and [`atomic`] output (nothing half-written is ever left
+//! (the one URDF writer), [`plot`] (the figures, SVG and PNG) and [`atomic`] output (nothing half-written is ever left
 //! behind). Numerics never see these.
 
 pub mod atomic;
@@ -7,9 +7,6 @@ pub mod csv;
 pub mod error;
 pub mod plot;
 pub mod urdf;
-
-/// The SVG plots under their former path (`io::svg`).
-pub use plot::svg;
 
 pub use atomic::{publish_staged, write_atomic, write_outputs, Staging};
 pub use error::IoError;

@@ -12,12 +12,13 @@
 //! Table 5.3 (its least-squares slope through the origin); [`calibrate_link_wall`] re-runs that step.
 //!
 //! [`study`] returns a [`DeflectionStudy`]: its figures ([`DeflectionFigures`]) and, by
-//! [`DeflectionStudy::files`], `deflection.csv`, `fig5_3.svg`, `kubir2_10kg.vtu` and `summary.txt`.
+//! [`DeflectionStudy::files`], `deflection.csv`, `fig5_3.svg` / `.png`, `kubir2_10kg.vtu` and `summary.txt`.
 
 use super::{Files, StudyError};
 use crate::arm::io::{self as aio, DisplacementTables, SERVO_CORRECTION};
 use crate::arm::structure::{slope_mm_per_kg, unit_loads, Geometry, Part};
 use crate::arm::{servo, ArmModel};
+use crate::io::plot::{Chart, Figure, Legend, Rgb, Series};
 use fea::analysis::{solve_cases, Options, Solution};
 use fea::beam::Section;
 use fea::model::Model;
@@ -301,17 +302,18 @@ impl DeflectionStudy {
         }
     }
 
-    /// The files: `deflection.csv`, `fig5_3.svg`, `kubir2_10kg.vtu`, `summary.txt`.
-    pub fn files(&self) -> Files {
-        vec![
-            ("deflection.csv".into(), self.csv().into_bytes()),
-            ("fig5_3.svg".into(), self.svg().into_bytes()),
+    /// The files: `deflection.csv`, `fig5_3.svg`, `fig5_3.png`, `kubir2_10kg.vtu`, `summary.txt`.
+    pub fn files(&self) -> Result<Files, StudyError> {
+        let mut files: Files = vec![("deflection.csv".into(), self.csv().into_bytes())];
+        files.extend(self.figure().files("fig5_3")?);
+        files.extend([
             (
                 "kubir2_10kg.vtu".into(),
                 fea::io::vtu::vtu(&self.model, Some(&self.solution_10kg)).into_bytes(),
             ),
             ("summary.txt".into(), self.summary().into_bytes()),
-        ]
+        ]);
+        Ok(files)
     }
 
     /// deflection.csv.
@@ -335,51 +337,47 @@ impl DeflectionStudy {
         o
     }
 
-    /// Fig. 5.3: FEM, measured, measured − servo (the `fea` crate's line chart, as it has been drawn; the
+    /// Fig. 5.3: FEM, measured, measured − servo, FEM + servo against the payload, a dot at every payload (the
     /// title is part of the published figure and is kept as written).
-    pub fn svg(&self) -> String {
-        use fea::io::svg::{line_chart, Series};
+    pub fn figure(&self) -> Figure {
         let t = &self.tables;
         let kg = |i: usize| (i + 1) as f64;
         let curve = |f: &dyn Fn(usize) -> f64| (0..PAYLOADS).map(|i| (kg(i), f(i))).collect();
-        let s = [
-            Series {
-                label: "FEM (this model)",
-                color: "#1f77b4",
-                points: curve(&|i| self.fem_mm[i]),
-                dashed: false,
-            },
-            Series {
-                label: "FEM, Table 5.3",
-                color: "#17becf",
-                points: curve(&|i| t.fem_mm[i]),
-                dashed: true,
-            },
-            Series {
-                label: "measured, Table 5.4",
-                color: "#d62728",
-                points: curve(&|i| t.measured_mm[i]),
-                dashed: false,
-            },
-            Series {
-                label: "measured − servo (5.4 − servo)",
-                color: "#2ca02c",
-                points: curve(&|i| t.measured_mm[i] - self.servo.mm[i]),
-                dashed: false,
-            },
-            Series {
-                label: "FEM + servo",
-                color: "#9467bd",
-                points: curve(&|i| self.fem_mm[i] + self.servo.mm[i]),
-                dashed: true,
-            },
-        ];
-        line_chart(
+        let line = |label: &str, f: &dyn Fn(usize) -> f64, c: Rgb| {
+            Series::rgb(label, curve(f), c).markers()
+        };
+        Chart::new(
             "KUBIR-2 gripper deflection vs payload (Lim 2007, Fig. 5.3)",
-            "payload (kg)",
-            "deflection (mm)",
-            &s,
+            "payload [kg]",
+            "gripper deflection [mm]",
         )
+        .from_zero()
+        .legend(Legend::UpperLeft)
+        .with(line(
+            "FEM (this model)",
+            &|i| self.fem_mm[i],
+            (0x1f, 0x77, 0xb4),
+        ))
+        .with(line("FEM, Table 5.3", &|i| t.fem_mm[i], (0x17, 0xbe, 0xcf)).dashed())
+        .with(line(
+            "measured, Table 5.4",
+            &|i| t.measured_mm[i],
+            (0xd6, 0x27, 0x28),
+        ))
+        .with(line(
+            "measured − servo (5.4 − servo)",
+            &|i| t.measured_mm[i] - self.servo.mm[i],
+            (0x2c, 0xa0, 0x2c),
+        ))
+        .with(
+            line(
+                "FEM + servo",
+                &|i| self.fem_mm[i] + self.servo.mm[i],
+                (0x94, 0x67, 0xbd),
+            )
+            .dashed(),
+        )
+        .figure(700, 460)
     }
 
     /// Human-readable summary with residuals.

@@ -5,7 +5,7 @@
 //!
 //! [`prepare`] reads the input into a [`GaitCase`], [`run`] simulates it into a [`GaitStudy`]: its figures
 //! ([`GaitSummary`], written as `summary.json`) and its files ([`GaitStudy::files`]: `gait.csv`, the summary
-//! and the SVG plots of Figs. 6–8).
+//! and the figures of Figs. 6–8 as SVG and PNG).
 
 use super::StudyError;
 use crate::gait::config::GaitConfig;
@@ -18,7 +18,7 @@ use crate::gait::{
     ZmpDesign,
 };
 use crate::io::csv::{Cell, Table};
-use crate::io::plot::{Plot, Series};
+use crate::io::plot::{Chart, Figure, Legend, Series, Stick, WalkScene};
 use crate::io::IoError;
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
@@ -178,8 +178,8 @@ pub fn run(case: GaitCase) -> Result<GaitStudy, StudyError> {
 }
 
 impl GaitStudy {
-    /// The output files (name, bytes): `gait.csv`, `summary.json`, `stick_figure.svg`, `zmp.svg`,
-    /// `torque_trunk.svg`, `torque_left_leg.svg`, `torque_right_leg.svg`.
+    /// The output files (name, bytes): `gait.csv`, `summary.json` and the figures `stick_figure`, `zmp`,
+    /// `torque_trunk`, `torque_left_leg`, `torque_right_leg`, `torque_legs`, each as `.svg` and `.png`.
     pub fn files(&self) -> Result<Vec<(String, Vec<u8>)>, StudyError> {
         let json = crate::io::json_sorted_pretty(&self.summary)
             .map_err(|e| StudyError::json("the gait summary", e))?;
@@ -190,11 +190,7 @@ impl GaitStudy {
             ),
             ("summary.json".to_string(), json.into_bytes()),
         ];
-        files.extend(
-            plots(&self.result, &self.robot, &self.summary.case)
-                .into_iter()
-                .map(|(n, s)| (n, s.into_bytes())),
-        );
+        files.extend(plots(&self.result, &self.robot, &self.summary.case)?);
         Ok(files)
     }
 }
@@ -409,104 +405,188 @@ fn contact_cells(c: &FootContact) -> [Cell; 5] {
     .map(Cell::Num)
 }
 
-/// SVG plots: stick figure (side and top views), ZMP over the footprints, trunk and leg torques.
-fn plots(result: &GaitResult, robot: &BipedRobot, label: &str) -> Vec<(String, String)> {
+/// What the leg joints `L1…L6` (and `R1…R6`) of the shipped robot are, with the axes of `data/biped.toml`
+/// (checked by `tests/gait.rs`, `hip_joint_axes_are_yaw_pitch_roll`): Kim & Kim's chain runs from the foot to
+/// the hip, so joint 1 is at the ankle.
+pub const LEG_JOINT_NAMES: [&str; 6] = [
+    "ankle roll",
+    "ankle pitch",
+    "knee",
+    "hip yaw",
+    "hip pitch",
+    "hip roll",
+];
+
+/// What the trunk joints `T1`, `T2` are (`src/gait/robot.rs`: T1 pitch, T2 roll, above the hip).
+pub const TRUNK_JOINT_NAMES: [&str; 2] = ["waist pitch", "waist roll"];
+
+/// The legend of joint `j` of the CSV order `L1…L6, R1…R6, T1, T2`: its name and its code, e.g.
+/// `hip yaw (L4)`.
+pub fn joint_label(j: usize) -> String {
+    let code = &BipedRobot::joint_names()[j];
+    match j {
+        0..=11 => format!("{} ({code})", LEG_JOINT_NAMES[j % 6]),
+        _ => format!("{} ({code})", TRUNK_JOINT_NAMES[j - 12]),
+    }
+}
+
+/// The walk as Figs. 6–8 of Kim & Kim draw it ([`WalkScene`]): the configuration every 0.1 s, the footprints,
+/// the ground and the ZMP paths, in a frame with z up against gravity (on the slope of experiment 2 the model's
+/// frame, which lies in the slope, is turned back by the slope angle, so the ground is drawn tilted).
+pub fn walk_scene(result: &GaitResult, robot: &BipedRobot, label: &str) -> WalkScene {
     let s = &result.samples;
     let tree = robot.tree();
-    // stick figure: side view (x-z) every 0.1 s
-    let mut side = Plot::new(
-        &format!("{label}: configuration every 0.1 s (side view)"),
-        "x [m]",
-        "z [m]",
+    let (c, sn) = (
+        result.plan.params.g_theta.cos(),
+        result.plan.params.g_theta.sin(),
     );
-    side.equal_aspect = true;
+    let up = |p: Point3<f64>| [p.x * c - p.z * sn, p.y, p.x * sn + p.z * c];
+    let g = &robot.geometry;
+    let sole = |f: &crate::gait::plan::FrameState| -> Vec<[f64; 3]> {
+        [
+            (-g.heel, -0.5 * g.sole_width),
+            (g.toe, -0.5 * g.sole_width),
+            (g.toe, 0.5 * g.sole_width),
+            (-g.heel, 0.5 * g.sole_width),
+            (-g.heel, -0.5 * g.sole_width),
+        ]
+        .iter()
+        .map(|&(x, y)| up(f.pose * Point3::new(x, y, 0.0)))
+        .collect()
+    };
     let every = ((0.1 / result.dt).round() as usize).max(1);
-    for (k, smp) in s.iter().enumerate().step_by(every) {
+    let mut sticks = Vec::new();
+    for smp in s.iter().step_by(every) {
         let poses = tree.forward_kinematics(&smp.hip.pose, &BipedRobot::tree_q(&smp.q));
         let pt = |name: &str| {
             let i = tree.body_index(name).expect("link of the biped tree");
-            let o = poses[i] * Point3::origin();
-            (o.x, o.z)
+            up(poses[i] * Point3::origin())
         };
         let trunk_top = {
             let i = tree.body_index("trunk2").expect("trunk link");
-            let o = poses[i] * Point3::new(robot.trunk.chain.joints[1].a, 0.0, 0.0);
-            (o.x, o.z)
+            up(poses[i] * Point3::new(robot.trunk.chain.joints[1].a, 0.0, 0.0))
         };
-        let c = k / every;
-        for p in ["L", "R"] {
-            let pts = vec![
+        let mut lines = Vec::new();
+        for (p, f) in [("L", &smp.left_foot), ("R", &smp.right_foot)] {
+            lines.push(sole(f));
+            lines.push(vec![
+                up(f.pose * Point3::origin()),
                 pt(&format!("{p}foot")),
                 pt(&format!("{p}link2")),
                 pt(&format!("{p}link4")),
                 pt("hip"),
-            ];
-            side = side.with(Series {
-                width: 1.0,
-                ..Series::new("", pts, c)
-            });
+            ]);
         }
-        side = side.with(Series {
-            width: 2.0,
-            ..Series::new("", vec![pt("hip"), pt("trunk1"), trunk_top], c)
-        });
+        lines.push(vec![pt("hip"), pt("trunk1"), trunk_top]);
+        sticks.push(Stick { t: smp.t, lines });
     }
-    // ZMP over footprints (top view)
-    let mut top = Plot::new(
-        &format!("{label}: planned and computed ZMP over the footprints"),
-        "x [m]",
-        "y [m]",
-    );
-    top.equal_aspect = true;
-    let mut last: Option<(f64, f64, f64)> = None;
-    for smp in s.iter() {
-        for (f, k) in [(&smp.left_foot, 2), (&smp.right_foot, 3)] {
+    // footprints: every new place a foot stands flat on
+    let mut footprints: Vec<Vec<[f64; 3]>> = Vec::new();
+    let mut placed: Vec<(f64, f64)> = Vec::new();
+    for smp in s {
+        for f in [&smp.left_foot, &smp.right_foot] {
             let p = f.pose.translation.vector;
-            let key = (p.x, p.y, k as f64);
-            if p.z.abs() < 1e-9 && last.is_none_or(|l| (l.0 - key.0).hypot(l.1 - key.1) > 1e-3) {
-                top = top.with(Series {
-                    width: 1.0,
-                    ..Series::new("", result.plan.sole_outline(f), k)
-                });
-                last = Some(key);
+            if p.z.abs() < 1e-9 && !placed.iter().any(|q| (q.0 - p.x).hypot(q.1 - p.y) < 1e-3) {
+                placed.push((p.x, p.y));
+                footprints.push(sole(f));
             }
         }
     }
-    top = top.with(Series::new(
-        "planned ZMP",
-        s.iter().map(|x| x.zmp_plan).collect(),
-        0,
-    ));
-    top = top.with(Series::new("ZMP of the motion", s.iter().map(|x| x.zmp).collect(), 1).dashed());
-    let names = BipedRobot::joint_names();
-    let torque_plot = |title: &str, joints: std::ops::Range<usize>| {
-        let mut p = Plot::new(title, "time [s]", "torque [N·m]");
-        for (c, j) in joints.enumerate() {
-            p = p.with(Series::new(
-                &names[j],
-                s.iter().map(|x| (x.t, x.tau[j])).collect(),
-                c,
-            ));
+    // the ground under the walk (model frame z = 0), 0.15 m beyond the foot origins
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for smp in s {
+        for f in [&smp.left_foot, &smp.right_foot] {
+            let p = f.pose.translation.vector;
+            (x0, x1, y0, y1) = (x0.min(p.x), x1.max(p.x), y0.min(p.y), y1.max(p.y));
         }
-        p.to_svg(900.0, 420.0)
-    };
-    vec![
-        ("stick_figure.svg".into(), side.to_svg(1000.0, 450.0)),
-        ("zmp.svg".into(), top.to_svg(1000.0, 450.0)),
-        (
-            "torque_trunk.svg".into(),
-            torque_plot(&format!("{label}: trunk joint torques (Fig. 8b)"), 12..14),
-        ),
-        (
-            "torque_left_leg.svg".into(),
-            torque_plot(&format!("{label}: left leg joint torques (Fig. 8c)"), 0..6),
-        ),
-        (
-            "torque_right_leg.svg".into(),
-            torque_plot(
-                &format!("{label}: right leg joint torques (Fig. 8d)"),
-                6..12,
-            ),
-        ),
+    }
+    let m = 0.15;
+    let ground = [
+        (x0 - m, y0 - m),
+        (x1 + m, y0 - m),
+        (x1 + m, y1 + m),
+        (x0 - m, y1 + m),
+        (x0 - m, y0 - m),
     ]
+    .iter()
+    .map(|&(x, y)| up(Point3::new(x, y, 0.0)))
+    .collect();
+    let on_ground = |z: &(f64, f64)| up(Point3::new(z.0, z.1, 0.0));
+    WalkScene {
+        title: format!("{label} (cf. Kim & Kim, Figs. 6–8)"),
+        spacing: every as f64 * result.dt,
+        sticks,
+        footprints,
+        ground,
+        zmp_planned: s.iter().map(|x| on_ground(&x.zmp_plan)).collect(),
+        zmp: s.iter().map(|x| on_ground(&x.zmp)).collect(),
+        time_range: (
+            s.first().map_or(0.0, |x| x.t),
+            s.last().map_or(1.0, |x| x.t),
+        ),
+    }
+}
+
+/// The figures, each as SVG and PNG: the walk in three views (`stick_figure`), the ZMP over the footprints
+/// (`zmp`), the trunk torques (`torque_trunk`, Fig. 8b), each leg's torques (`torque_left_leg`,
+/// `torque_right_leg`, Figs. 8c–8d) and both legs joint by joint (`torque_legs`, one panel per joint).
+fn plots(
+    result: &GaitResult,
+    robot: &BipedRobot,
+    label: &str,
+) -> Result<Vec<(String, Vec<u8>)>, StudyError> {
+    let s = &result.samples;
+    let scene = walk_scene(result, robot, label);
+    let mut zmp = scene.zmp_chart();
+    zmp.title = format!("{label}: planned and computed ZMP over the footprints");
+    let tau = |j: usize| -> Vec<(f64, f64)> { s.iter().map(|x| (x.t, x.tau[j])).collect() };
+    let torque_chart = |title: &str, joints: std::ops::Range<usize>| {
+        let mut p = Chart::new(title, "time [s]", "joint torque [N·m]");
+        for (c, j) in joints.enumerate() {
+            p = p.with(Series::new(&joint_label(j), tau(j), c));
+        }
+        p.figure(900, 460)
+    };
+    let legs = Figure::grid(
+        &format!("{label}: leg joint torques, one panel per joint"),
+        (0..6)
+            .map(|j| {
+                Chart::new(LEG_JOINT_NAMES[j], "time [s]", "joint torque [N·m]")
+                    .legend(if j == 0 {
+                        Legend::UpperRight
+                    } else {
+                        Legend::None
+                    })
+                    .with(Series::new(&format!("left leg (L{})", j + 1), tau(j), 0))
+                    .with(Series::new(&format!("right leg (R{})", j + 1), tau(j + 6), 1).dashed())
+            })
+            .collect(),
+        3,
+        1200,
+        680,
+    );
+    let mut files = scene.figure(1200, 900).files("stick_figure")?;
+    files.extend(zmp.figure(1000, 460).files("zmp")?);
+    files.extend(
+        torque_chart(&format!("{label}: trunk joint torques (Fig. 8b)"), 12..14)
+            .files("torque_trunk")?,
+    );
+    files.extend(
+        torque_chart(&format!("{label}: left leg joint torques (Fig. 8c)"), 0..6)
+            .files("torque_left_leg")?,
+    );
+    files.extend(
+        torque_chart(
+            &format!("{label}: right leg joint torques (Fig. 8d)"),
+            6..12,
+        )
+        .files("torque_right_leg")?,
+    );
+    files.extend(legs.files("torque_legs")?);
+    Ok(files)
 }

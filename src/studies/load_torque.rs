@@ -6,16 +6,27 @@
 //!
 //! [`run`] returns a [`LoadTorqueStudy`]: the largest load ratios per joint ([`JointLoad`]) and its files
 //! (`load_torque_lift.csv`, `load_torque_sweep_{joint}.csv`, `load_torque_summary.csv` and the plots
-//! `fig4_{4,5,6}_{joint}.svg` of Figs. 4.4–4.6).
+//! `fig4_{4,5,6}_{joint}.svg` and `.png` of Figs. 4.4–4.6).
 
 use super::{names, Files, StudyError};
-use crate::arm::io::{self as aio, Series};
+use crate::arm::io as aio;
 use crate::arm::load_torque::{
     default_lift, max_ratios, range_sweep, trajectory_loads, LoadSample,
 };
 use crate::arm::model::SCREW_DOFS;
 use crate::arm::ArmModel;
+use crate::io::plot::{Chart, Figure, Legend, Rgb, Series};
 use serde::Serialize;
+
+/// The arm's joints in the order of the model's q (Lim 2007, §2.2 and Table 3.1: q1 shoulder yaw, q2 shoulder
+/// pitch, q3 elbow pitch, q4 wrist pitch, q5 wrist roll), as the figures name them.
+pub const ARM_JOINTS: [&str; 5] = [
+    "shoulder yaw",
+    "shoulder pitch",
+    "elbow pitch",
+    "wrist pitch",
+    "wrist roll",
+];
 
 /// The screw joints, in the order of the model's screws.
 pub const JOINTS: [&str; 3] = ["shoulder", "elbow", "wrist"];
@@ -129,10 +140,11 @@ pub fn run(m: &ArmModel) -> Result<LoadTorqueStudy, StudyError> {
             max_ratio_lumped_lift: rt[2][k],
             margin: 1.0 - worst,
         });
-        files.push((
-            format!("fig4_{}_{}.svg", 4 + k, JOINTS[k]),
-            figure(m, payload, k, sw, &traj, rated).into_bytes(),
-        ));
+        files.extend(figure(m, payload, k, sw, &traj, rated).files(&format!(
+            "fig4_{}_{}",
+            4 + k,
+            JOINTS[k]
+        ))?);
     }
     let srows: Vec<Vec<f64>> = joints
         .iter()
@@ -180,7 +192,7 @@ fn figure(
     sweep: &[LoadSample],
     traj: &[LoadSample],
     rated: f64,
-) -> String {
+) -> Figure {
     let i = SCREW_DOFS[k];
     let pts = |samples: &[LoadSample], f: &dyn Fn(&LoadSample) -> f64| -> Vec<(f64, f64)> {
         samples
@@ -199,36 +211,40 @@ fn figure(
         JOINTS[k],
         4 + k
     );
-    aio::svg_line_plot(
+    let line = |label: &str, pts: &[(f64, f64)], c: Rgb| Series::rgb(label, pts.to_vec(), c);
+    Chart::new(
         &title,
-        &format!("q{} (deg)", i + 1),
-        "motor torque (N mm)",
-        &[
-            Series::line(
-                "static, joint range (others at test posture)",
-                &sweep_pts,
-                "#1f77b4",
-                false,
-            ),
-            Series::line(
-                "thesis lumped load (4.1)-(4.3), joint range",
-                &lumped_pts,
-                "#9467bd",
-                true,
-            ),
-            Series::line("static, lifting path", &ts, "#2ca02c", false),
-            Series::line(
-                "dynamic, lifting path (1.5 s quintic)",
-                &td,
-                "#ff7f0e",
-                false,
-            ),
-            Series::line(
-                "rated continuous torque (Table 4.1)",
-                &rating,
-                "#d62728",
-                true,
-            ),
-        ],
+        &format!("q{} ({}) [deg]", i + 1, ARM_JOINTS[i]),
+        "motor torque [N·mm]",
     )
+    .y_from_zero()
+    .legend(Legend::UpperLeft)
+    .with(line(
+        "static, joint range (others at test posture)",
+        &sweep_pts,
+        (0x1f, 0x77, 0xb4),
+    ))
+    .with(
+        line(
+            "thesis lumped load (4.1)-(4.3), joint range",
+            &lumped_pts,
+            (0x94, 0x67, 0xbd),
+        )
+        .dashed(),
+    )
+    .with(line("static, lifting path", &ts, (0x2c, 0xa0, 0x2c)))
+    .with(line(
+        "dynamic, lifting path (1.5 s quintic)",
+        &td,
+        (0xff, 0x7f, 0x0e),
+    ))
+    .with(
+        line(
+            "rated continuous torque (Table 4.1)",
+            &rating,
+            (0xd6, 0x27, 0x28),
+        )
+        .dashed(),
+    )
+    .figure(760, 480)
 }

@@ -19,7 +19,7 @@
 //! droop → gripper through the forward kinematics) plus `C_zz m g` from the same compliance file.
 //!
 //! [`run`] does the whole study (packaging the FMU if none is given) and returns a [`PayloadRun`]: the
-//! co-simulated table, the library's, Tables 5.3–5.5 (from `data/`) and its files `payload.csv`, `payload.svg`,
+//! co-simulated table, the library's, Tables 5.3–5.5 (from `data/`) and its files `payload.csv`, `payload.svg` (and `.png`),
 //! `summary.txt` and, when it packaged the FMU, `fmu/KubirArm.fmu`.
 use super::system::fmi_library;
 use super::{Files, StudyError};
@@ -27,7 +27,7 @@ use crate::arm::io::{self as arm_io, DisplacementTables};
 use crate::arm::{servo, ArmModel, Vector5};
 use crate::cosim::{package, FmiVersion, ModelKind};
 use crate::io::csv::{Cell, Table};
-use crate::io::plot::{Plot, Series};
+use crate::io::plot::{Chart, Figure, Legend, Series};
 use crate::io::IoError;
 use fmi_importer::{Fmu, HostError, Instance};
 use nalgebra::Matrix3;
@@ -519,14 +519,12 @@ pub fn run(input: &PayloadInput, log: &mut dyn FnMut(String)) -> Result<PayloadR
         None => input.out.join("fmu").join("KubirArm.fmu"),
     };
     let summary = summary(&study, &library, &tables, &fmu_shown, s);
-    let mut files: Files = vec![
-        (
-            "payload.csv".into(),
-            csv(&study, &library, &tables).into_bytes(),
-        ),
-        ("payload.svg".into(), svg(&study, &tables).into_bytes()),
-        ("summary.txt".into(), summary.clone().into_bytes()),
-    ];
+    let mut files: Files = vec![(
+        "payload.csv".into(),
+        csv(&study, &library, &tables).into_bytes(),
+    )];
+    files.extend(figure(&study, &tables).files("payload")?);
+    files.push(("summary.txt".into(), summary.clone().into_bytes()));
     if input.fmu.is_none() {
         let bytes = std::fs::read(&fmu_path).map_err(|e| IoError::file(&fmu_path, e))?;
         files.push(("fmu/KubirArm.fmu".into(), bytes));
@@ -584,8 +582,9 @@ fn csv(study: &PayloadStudy, lib: &[LibraryCase], t: &DisplacementTables) -> Str
     tab.to_csv()
 }
 
-/// `payload.svg` (the title is part of the published figure and is kept as it has been written).
-fn svg(study: &PayloadStudy, t: &DisplacementTables) -> String {
+/// `payload.svg` and `payload.png` (the title is part of the published figure and is kept as it has been
+/// written).
+fn figure(study: &PayloadStudy, t: &DisplacementTables) -> Figure {
     let pts = |f: &dyn Fn(&PayloadRow) -> f64| -> Vec<(f64, f64)> {
         let mut p = vec![(0.0, 0.0)];
         p.extend(study.rows.iter().map(|r| (r.payload_kg, f(r))));
@@ -596,14 +595,13 @@ fn svg(study: &PayloadStudy, t: &DisplacementTables) -> String {
         p.extend_from_slice(t);
         p
     };
-    let mut drop = Series::new("co-sim drop", pts(&|r| r.drop_mm), 0);
-    drop.width = 2.5;
-    Plot::new(
+    Chart::new(
         "KUBIR-2 gripper drop vs payload (KubirArm FMU, Lim 2007 Tables 5.3-5.5)",
-        "payload (kg)",
-        "gripper drop (mm)",
+        "payload [kg]",
+        "gripper drop [mm]",
     )
-    .with(drop)
+    .legend(Legend::UpperLeft)
+    .with(Series::new("co-sim drop", pts(&|r| r.drop_mm), 0).width(3))
     .with(Series::new("co-sim servo sag", pts(&|r| r.servo_sag_mm), 2))
     .with(Series::new(
         "co-sim structural",
@@ -613,7 +611,7 @@ fn svg(study: &PayloadStudy, t: &DisplacementTables) -> String {
     .with(Series::new("Table 5.4 (measured)", with0(&t.measured), 6).dashed())
     .with(Series::new("Table 5.3 (FEM)", with0(&t.fem), 3).dashed())
     .with(Series::new("Table 5.5 (servo)", with0(&t.servo), 2).dashed())
-    .to_svg(800.0, 520.0)
+    .figure(800, 520)
 }
 
 /// `summary.txt`.

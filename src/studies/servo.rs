@@ -7,15 +7,16 @@
 //!
 //! [`run`] returns a [`ServoStudy`]: the identified figures ([`ServoFit`]) and its files
 //! (`servo_table5_5_fit.csv`, `servo_fit.csv`, `table5_4_minus_5_5_minus_5_3.csv`, `servo_sag_vs_payload.csv`,
-//! `servo_displacement.svg`, cf. Fig. 5.3). Tables 5.3–5.5 are read from `data/`
+//! `servo_displacement.svg` and `.png`, cf. Fig. 5.3). Tables 5.3–5.5 are read from `data/`
 //! ([`crate::arm::io::FEM_DEFLECTION`], [`crate::arm::io::MEASURED_DEFLECTION`],
 //! [`crate::arm::io::SERVO_CORRECTION`]).
 
 use super::load_torque::JOINTS;
 use super::{names, Files, StudyError};
-use crate::arm::io::{self as aio, Series, FEM_DEFLECTION, MEASURED_DEFLECTION, SERVO_CORRECTION};
+use crate::arm::io::{self as aio, FEM_DEFLECTION, MEASURED_DEFLECTION, SERVO_CORRECTION};
 use crate::arm::servo::{fit_encoder_resolution, fit_servo_gain, payload_sag};
 use crate::arm::ArmModel;
+use crate::io::plot::{Chart, Legend, Rgb, Series};
 use serde::Serialize;
 
 /// The servo gain identified for one screw motor.
@@ -185,30 +186,35 @@ pub fn run(m: &ArmModel) -> Result<ServoStudy, StudyError> {
     let fem_pts: Vec<(f64, f64)> = l3.iter().zip(&fem).map(|(a, b)| (*a, *b)).collect();
     let corr_pts: Vec<(f64, f64)> = rr.iter().map(|r| (r[0], r[3])).collect();
     // The title is part of the published figure and is kept as it has been written.
-    let svg = aio::svg_line_plot(
+    let line = |label: &str, pts: &[(f64, f64)], c: Rgb| Series::rgb(label, pts.to_vec(), c);
+    let chart = Chart::new(
         "gripper displacement vs payload (Lim 2007, Tables 5.3-5.5, cf. Fig. 5.3)",
-        "payload (kg)",
-        "displacement (mm)",
-        &[
-            Series::line("Table 5.4 measured", &meas_pts, "#d62728", false),
-            Series::line("Table 5.3 FEM", &fem_pts, "#1f77b4", false),
-            Series::line("Table 5.4 - Table 5.5", &corr_pts, "#17becf", true),
-            Series::line("Table 5.5 servo part", &table_pts, "#2ca02c", false),
-            Series::line(
-                "model: Table 5.5 counts through the kinematics",
-                &fit_pts,
-                "#000000",
-                true,
-            ),
-            Series::line(
-                "model: forward sag (identified servo gains)",
-                &sag_pts,
-                "#ff7f0e",
-                true,
-            ),
-        ],
+        "payload [kg]",
+        "gripper displacement [mm]",
+    )
+    .from_zero()
+    .legend(Legend::UpperLeft)
+    .with(line("Table 5.4 measured", &meas_pts, (0xd6, 0x27, 0x28)))
+    .with(line("Table 5.3 FEM", &fem_pts, (0x1f, 0x77, 0xb4)))
+    .with(line("Table 5.4 - Table 5.5", &corr_pts, (0x17, 0xbe, 0xcf)).dashed())
+    .with(line("Table 5.5 servo part", &table_pts, (0x2c, 0xa0, 0x2c)))
+    .with(
+        line(
+            "model: Table 5.5 counts through the kinematics",
+            &fit_pts,
+            (0, 0, 0),
+        )
+        .dashed(),
+    )
+    .with(
+        line(
+            "model: forward sag (identified servo gains)",
+            &sag_pts,
+            (0xff, 0x7f, 0x0e),
+        )
+        .dashed(),
     );
-    files.push(("servo_displacement.svg".into(), svg.into_bytes()));
+    files.extend(chart.figure(760, 480).files("servo_displacement")?);
     Ok(ServoStudy { fit, files })
 }
 

@@ -9,6 +9,8 @@
 //! the four plots); the master's own result tables and the SSP that ran stay in the work directory under
 //! [`SystemStudy::staged`].
 
+use super::gait;
+use super::load_torque::ARM_JOINTS;
 use super::replan::{self, Replan};
 use super::StudyError;
 use crate::cosim::package;
@@ -17,7 +19,7 @@ use crate::cosim::system::Scheme;
 use crate::cosim::{biped_gait, kubir_arm, FmiVersion};
 use crate::gait::contact::{ContactSummary, FootContact};
 use crate::io::csv::{self, Cell, NumTable, Table};
-use crate::io::plot::{Plot, Series};
+use crate::io::plot::{Chart, Figure, Legend, Series};
 use crate::io::IoError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -574,8 +576,9 @@ fn series(t: &[f64], y: &[f64], scale: f64) -> Vec<(f64, f64)> {
 
 impl SystemStudy {
     /// The files computed from the two runs (name, bytes): `system.csv` (time, ZMP margins, leg and trunk
-    /// torques with and without the payload, the arms' motor-torque ratios), `zmp_margin.svg`,
-    /// `leg_torques.svg`, `trunk_torques.svg`, `arm_torque_ratio.svg` and `summary.json`.
+    /// torques with and without the payload, the arms' motor-torque ratios), the figures `zmp_margin`,
+    /// `leg_torques` (one panel per joint), `trunk_torques`, `arm_torque_ratio` (one panel per arm joint), each
+    /// as `.svg` and `.png`, and `summary.json`.
     pub fn files(&self) -> Result<Vec<(String, Vec<u8>)>, StudyError> {
         let (ow, on, s) = (&self.with, &self.without, &self.summary);
         let t = ow.values("time")?;
@@ -613,84 +616,124 @@ impl SystemStudy {
         };
         let (mw, mn) = (ow.values(&margin_col())?, on.values(&margin_col())?);
         let (t0, t1) = (t[0], t[t.len() - 1]);
-        let zmp = Plot::new(
+        let zmp = Chart::new(
             &format!("ZMP stability margin, {label}"),
             "time [s]",
-            "margin [mm] (> 0: inside the support polygon)",
+            "ZMP margin [mm] (> 0: inside the support polygon)",
         )
+        .legend(Legend::LowerRight)
         .with(Series::new(
             &format!("{} kg payload", s.payload_kg),
             series(&t, &mw, 1e3),
             0,
         ))
         .with(Series::new("no payload", series(&t, &mn, 1e3), 1).dashed())
-        .with(Series::new("", vec![(t0, 0.0), (t1, 0.0)], 6).dashed());
+        .with(
+            Series::new("", vec![(t0, 0.0), (t1, 0.0)], 6)
+                .width(1)
+                .dashed(),
+        )
+        .figure(900, 420);
 
-        // joint torques with (solid) and without (dashed) the payload
-        let torques = |what: &str, joints: &[&str], first: usize| -> Result<Plot, StudyError> {
-            let mut p = Plot::new(
-                &format!("{what} joint torques, {label} (solid: payload, dashed: none)"),
-                "time [s]",
-                "torque [N·m]",
-            );
-            for (k, j) in joints.iter().enumerate() {
-                let name = tau_col(first + k);
-                p = p
+        // joint torques, one panel per joint: left and right legs (colour), with (solid) and without (dashed)
+        // the payload
+        let mut legs = Vec::new();
+        for (j, name) in gait::LEG_JOINT_NAMES.iter().enumerate() {
+            let mut c = Chart::new(name, "time [s]", "torque [N·m]");
+            for (side, first) in [("left", 0), ("right", 6)] {
+                let col = tau_col(first + j);
+                let k = first / 6;
+                c = c
                     .with(Series::new(
-                        &format!("tau_{j}"),
-                        series(&t, &ow.values(&name)?, 1.0),
+                        &format!("{side} ({}), payload", LEG_JOINTS[first + j]),
+                        series(&t, &ow.values(&col)?, 1.0),
                         k,
                     ))
-                    .with(Series::new("", series(&t, &on.values(&name)?, 1.0), k).dashed());
+                    .with(
+                        Series::new("no payload", series(&t, &on.values(&col)?, 1.0), k).dashed(),
+                    );
             }
-            Ok(p)
-        };
+            c.legend = if j == 0 {
+                Legend::UpperRight
+            } else {
+                Legend::None
+            };
+            legs.push(c);
+        }
+        let legs = Figure::grid(
+            &format!("Leg joint torques, {label} (blue: left, orange: right; solid: payload, dashed: none)"),
+            legs,
+            3,
+            1200,
+            700,
+        );
+        let mut trunk = Chart::new(
+            &format!("Trunk joint torques, {label} (solid: payload, dashed: none)"),
+            "time [s]",
+            "torque [N·m]",
+        );
+        for (k, j) in TRUNK_JOINTS.iter().enumerate() {
+            let col = tau_col(LEG_JOINTS.len() + k);
+            trunk = trunk
+                .with(Series::new(
+                    &format!("{} ({j}), payload", gait::TRUNK_JOINT_NAMES[k]),
+                    series(&t, &ow.values(&col)?, 1.0),
+                    k,
+                ))
+                .with(
+                    Series::new(
+                        &format!("{} ({j}), no payload", gait::TRUNK_JOINT_NAMES[k]),
+                        series(&t, &on.values(&col)?, 1.0),
+                        k,
+                    )
+                    .dashed(),
+                );
+        }
+        let trunk = trunk.figure(900, 420);
 
-        let mut ratio = Plot::new(
+        // the arms' motor torque over the rating, one panel per arm joint
+        let mut arms = Vec::new();
+        for (i, name) in ARM_JOINTS.iter().enumerate() {
+            let [l, r] = ssp::ARMS.map(|arm| ow.values(&ratio_col(arm, i + 1)));
+            arms.push(
+                Chart::new(
+                    &format!("q{} {name}", i + 1),
+                    "time [s]",
+                    "motor torque / rated [1]",
+                )
+                .legend(if i == 0 {
+                    Legend::UpperRight
+                } else {
+                    Legend::None
+                })
+                .with(Series::new("left arm", series(&t, &l?, 1.0), 0))
+                .with(Series::new("right arm", series(&t, &r?, 1.0), 1).dashed())
+                .with(
+                    Series::new("rating", vec![(t0, 1.0), (t1, 1.0)], 6)
+                        .width(1)
+                        .dashed(),
+                ),
+            );
+        }
+        let ratio = Figure::grid(
             &format!(
-                "Arm motor torque / rating, {} kg payload, {label} (solid: left, dashed: right)",
+                "Arm motor torque / rating, {} kg payload, {label}",
                 s.payload_kg
             ),
-            "time [s]",
-            "motor torque / rated torque [1]",
+            arms,
+            3,
+            1200,
+            640,
         );
-        for i in 1..=5 {
-            let [l, r] = ssp::ARMS.map(|arm| ow.values(&ratio_col(arm, i)));
-            ratio = ratio
-                .with(Series::new(
-                    &format!("joint {i}"),
-                    series(&t, &l?, 1.0),
-                    i - 1,
-                ))
-                .with(Series::new("", series(&t, &r?, 1.0), i - 1).dashed());
-        }
-        ratio = ratio.with(Series::new("rating", vec![(t0, 1.0), (t1, 1.0)], 6).dashed());
 
         let json = crate::io::json_sorted_pretty(s)
             .map_err(|e| StudyError::json("the system summary", e))?;
-        Ok(vec![
-            ("system.csv".into(), table.to_csv().into_bytes()),
-            (
-                "zmp_margin.svg".into(),
-                zmp.to_svg(900.0, 420.0).into_bytes(),
-            ),
-            (
-                "leg_torques.svg".into(),
-                torques("Leg", &LEG_JOINTS, 0)?
-                    .to_svg(900.0, 500.0)
-                    .into_bytes(),
-            ),
-            (
-                "trunk_torques.svg".into(),
-                torques("Trunk", &TRUNK_JOINTS, LEG_JOINTS.len())?
-                    .to_svg(900.0, 420.0)
-                    .into_bytes(),
-            ),
-            (
-                "arm_torque_ratio.svg".into(),
-                ratio.to_svg(900.0, 420.0).into_bytes(),
-            ),
-            ("summary.json".into(), (json + "\n").into_bytes()),
-        ])
+        let mut files = vec![("system.csv".to_string(), table.to_csv().into_bytes())];
+        files.extend(zmp.files("zmp_margin")?);
+        files.extend(legs.files("leg_torques")?);
+        files.extend(trunk.files("trunk_torques")?);
+        files.extend(ratio.files("arm_torque_ratio")?);
+        files.push(("summary.json".into(), (json + "\n").into_bytes()));
+        Ok(files)
     }
 }

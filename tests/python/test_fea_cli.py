@@ -23,7 +23,10 @@ def test_deflection_study_outputs(cli, tmp_path):
     print(f"RMS fem+servo vs Table 5.4: {rms:.4f} mm")
     assert rms < 0.63
     svg = (out / "fig5_3.svg").read_text()
-    assert svg.startswith("<svg") and svg.count("<polyline") == 5
+    assert svg.startswith("<svg")
+    for label in ["FEM (this model)", "FEM, Table 5.3", "measured, Table 5.4", "FEM + servo"]:
+        assert label in svg, label
+    assert (out / "fig5_3.png").read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     vtu = (out / "kubir2_10kg.vtu").read_text()
     assert "UnstructuredGrid" in vtu and 'Name="displacement"' in vtu
 
