@@ -454,7 +454,13 @@ pub fn walk_scene(result: &GaitResult, robot: &BipedRobot, label: &str) -> WalkS
         .map(|&(x, y)| up(f.pose * Point3::new(x, y, 0.0)))
         .collect()
     };
-    let every = ((0.1 / result.dt).round() as usize).max(1);
+    // a configuration every 0.1 s, or every 0.2, 0.25, 0.5, 1 s... so that a long walk shows at most about 16
+    let duration = s.last().map_or(0.0, |x| x.t) - s.first().map_or(0.0, |x| x.t);
+    let spacing = [0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .find(|d| duration / d <= 16.0)
+        .unwrap_or(10.0);
+    let every = ((spacing / result.dt).round() as usize).max(1);
     let mut sticks = Vec::new();
     for smp in s.iter().step_by(every) {
         let poses = tree.forward_kinematics(&smp.hip.pose, &BipedRobot::tree_q(&smp.q));

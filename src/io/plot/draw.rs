@@ -155,6 +155,13 @@ pub(super) fn ranges(c: &Chart, pw: f64, ph: f64) -> ((f64, f64), (f64, f64)) {
         y0 -= py;
     }
     y1 += py;
+    // room above the curves for a legend at the top (its box: about 19 px per entry)
+    let entries = c.series.iter().filter(|s| !s.label.is_empty()).count();
+    if !c.equal_aspect && entries > 0 && matches!(c.legend, Legend::UpperLeft | Legend::UpperRight)
+    {
+        let share = ((20.0 + 19.0 * entries as f64) / ph.max(1.0)).min(0.6);
+        y1 += share / (1.0 - share) * (y1 - y0);
+    }
     if let Some(r) = c.x_range {
         (x0, x1) = r;
     }

@@ -120,7 +120,14 @@ impl WalkScene {
 
     fn view(&self, view: View) -> Chart {
         let (title, x, y) = view.labels();
-        let mut c = Chart::new(title, x, y).legend(Legend::None);
+        let title = match view {
+            View::Side => format!(
+                "{title}, a configuration every {} s",
+                super::tick_label(self.spacing)
+            ),
+            _ => title.to_string(),
+        };
+        let mut c = Chart::new(&title, x, y).legend(Legend::None);
         c.equal_aspect = true;
         c = c.with(self.ground_series(view));
         if let View::Top = view {
@@ -205,10 +212,7 @@ impl WalkScene {
             ],
             colorbar: Some((
                 ColorBar {
-                    label: format!(
-                        "time [s], a configuration every {} s",
-                        super::tick_label(self.spacing)
-                    ),
+                    label: "time [s]".into(),
                     range: self.time_range,
                 },
                 bar,
