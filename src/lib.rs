@@ -8,7 +8,7 @@
 //! - [`dynamics`]: recursive Newton–Euler, mass matrix, gravity, forward dynamics;
 //! - [`gait`]: the biped gait of Kim & Kim;
 //! - [`arm`]: the KUBIR-2 arm of Lim (2007);
-//! - [`io`]: TOML configs, CSV, URDF, SVG plots, atomic output;
+//! - [`io`]: TOML configs, CSV, URDF, figures (SVG and PNG), atomic output;
 //! - [`studies`]: each study and system run as a function returning a serialisable result, and the report.
 #![forbid(unsafe_code)]
 
