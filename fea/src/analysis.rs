@@ -1,10 +1,12 @@
 //! One linear-static analysis: assemble, check rigid-body modes, solve, recover reactions and stresses.
+use crate::amg::{pcg_amg, Amg, AmgParams};
 use crate::assembly::Assembly;
 use crate::error::{FeaError, Result};
 use crate::material::von_mises;
 use crate::model::{Element, Model};
+use crate::progress::Progress;
 use crate::solid;
-use crate::solver::{check_rigid_modes, pcg, DirectSolver, SolverKind};
+use crate::solver::{check_rigid_modes, direct_cost_estimate, pcg, DirectSolver, SolverKind};
 use nalgebra::Vector3;
 use std::time::Instant;
 
@@ -15,8 +17,12 @@ pub struct Options {
     /// Relative residual tolerance of CG.
     pub cg_tol: f64,
     pub cg_max_iter: usize,
-    /// Print progress of long solves to stderr.
+    /// Print the solver's details (levels, iterations, time per level, the `auto` choice) to stderr.
     pub verbose: bool,
+    /// Show a progress line of long solves on stderr (phase, iteration, residual, elapsed).
+    pub progress: bool,
+    /// Parameters of the multigrid preconditioner (`SolverKind::Cg`).
+    pub amg: AmgParams,
 }
 
 impl Default for Options {
@@ -26,6 +32,8 @@ impl Default for Options {
             cg_tol: 1e-10,
             cg_max_iter: 100_000,
             verbose: false,
+            progress: false,
+            amg: AmgParams::default(),
         }
     }
 }
@@ -48,6 +56,8 @@ pub struct Solution {
     pub t_solve: f64,
     /// Solver that ran.
     pub solver: SolverKind,
+    /// CG iterations of this load case (multigrid-preconditioned CG only).
+    pub cg_iterations: Option<usize>,
 }
 
 impl Solution {
@@ -94,62 +104,53 @@ pub fn solve_cases(
         );
     }
     let mut rhs: Vec<Vec<f64>> = nodal.iter().map(|l| asm.load_vector(l)).collect();
+    let mut cg_iterations = Vec::new();
     let t1 = Instant::now();
     let n = asm.dofs.n_eq();
+    let mut bar = Progress::new(opts.progress);
     let kind = match opts.solver {
-        // Measured on this 2-core machine (README): the two-level CG overtakes the direct solver at about
-        // 50,000 equations of a hex20 solid and needs a fraction of its memory.
-        SolverKind::Auto if n > 50_000 => SolverKind::Cg,
-        SolverKind::Auto => SolverKind::Direct,
+        SolverKind::Auto => {
+            let (kind, why) = choose_solver(&asm.k, &asm.dofs)?;
+            if opts.verbose {
+                eprintln!("fea: auto solver: {why}");
+            }
+            kind
+        }
         k => k,
     };
     match kind {
         SolverKind::Cg => {
-            let tp = Instant::now();
-            let pre = crate::solver::TwoLevel::new(&asm.k, &asm.dofs, &m.nodes, 100)?;
-            if opts.verbose {
-                eprintln!(
-                    "fea: two-level preconditioner, coarse size {}, set up in {:.2} s",
-                    pre.coarse_size(),
-                    tp.elapsed().as_secs_f64()
-                );
-            }
+            bar.phase("multigrid set-up");
+            let pre = Amg::new(&asm.k, &asm.dofs, &m.nodes, opts.amg)?;
+            let mut iters = Vec::new();
             for (i, b) in rhs.iter_mut().enumerate() {
-                let verbose = opts.verbose;
-                let mut prog = |it: usize, r: f64| {
-                    if verbose {
-                        eprintln!(
-                            "fea: CG load case {i}: iteration {it}, relative residual {r:.3e}"
-                        );
-                    }
-                };
-                let (x, its) = crate::solver::pcg_two_level(
-                    &asm.k,
-                    b,
-                    &pre,
-                    opts.cg_tol,
-                    opts.cg_max_iter,
-                    &mut prog,
-                )?;
-                if opts.verbose {
-                    eprintln!("fea: CG load case {i}: converged in {its} iterations");
-                }
+                let phase = format!("AMG-CG load case {}/{}", i + 1, nodal.len());
+                let tol = opts.cg_tol;
+                let mut prog = |it: usize, r: f64| bar.update(&phase, it, r, tol);
+                let (x, its) = pcg_amg(&asm.k, b, &pre, opts.cg_tol, opts.cg_max_iter, &mut prog)?;
+                iters.push(its);
                 *b = x;
             }
+            bar.finish();
+            if opts.verbose {
+                eprint!("fea: {}", pre.report());
+                eprintln!("fea: CG iterations per load case: {iters:?}");
+            }
+            cg_iterations = iters;
         }
         SolverKind::JacobiCg => {
             for (i, b) in rhs.iter_mut().enumerate() {
-                let verbose = opts.verbose;
-                let mut prog = |it: usize, r: f64| {
-                    if verbose && it.is_multiple_of(500) {
-                        eprintln!("fea: Jacobi-CG load case {i}: iteration {it}, relative residual {r:.3e}");
-                    }
-                };
+                let phase = format!("Jacobi-CG load case {}/{}", i + 1, nodal.len());
+                let tol = opts.cg_tol;
+                let mut prog = |it: usize, r: f64| bar.update(&phase, it, r, tol);
                 *b = pcg(&asm.k, b, opts.cg_tol, opts.cg_max_iter, &mut prog)?;
             }
+            bar.finish();
         }
         _ => {
+            bar.phase("sparse Cholesky: ordering and symbolic analysis");
             let ds = DirectSolver::symbolic(&asm.k)?;
+            bar.phase("sparse Cholesky: numeric factorisation and solve");
             ds.solve(&asm.k, &asm.dofs, &mut rhs)?;
         }
     }
@@ -193,6 +194,7 @@ pub fn solve_cases(
             t_assembly,
             t_solve,
             solver: kind,
+            cg_iterations: cg_iterations.get(out.len()).copied(),
         });
     }
     Ok(out)
@@ -228,4 +230,51 @@ fn nodal_von_mises(m: &Model, u: &[[f64; 6]]) -> Vec<Option<f64>> {
         .zip(&cnt)
         .map(|(s, &c)| if c > 0 { Some(s / c as f64) } else { None })
         .collect()
+}
+
+/// Direct solver speed on this 2-core machine: floating-point operations per second of faer's supernodal
+/// Cholesky, and the seconds per stiffness non-zero of a multigrid-preconditioned CG solve (set-up and about
+/// 30 iterations to 1e-10), both measured by `scripts/bench_fea.py` on the tet10 tube meshes.
+const DIRECT_FLOPS_PER_S: f64 = 2.0e10;
+const AMG_S_PER_NNZ: f64 = 2.0e-7;
+
+/// Available memory (bytes) from /proc/meminfo, if known.
+fn mem_available() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let l = s.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = l.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
+/// `solver.kind = "auto"`: the direct solver unless multigrid CG is estimated faster, or the factor (8 bytes
+/// per entry, ×1.3 for the supernodal workspace) would not fit in 80 % of the available memory. The direct
+/// cost comes from a symbolic analysis of the nodal graph ([`direct_cost_estimate`]). Returns the choice and
+/// the reason.
+pub fn choose_solver(
+    k: &sprs::CsMatI<f64, u32>,
+    dofs: &crate::assembly::DofMap,
+) -> Result<(SolverKind, String)> {
+    let (flops, nnz_l) = direct_cost_estimate(k, dofs)?;
+    let t_direct = flops / DIRECT_FLOPS_PER_S;
+    let mem_direct = 8.0 * 1.3 * nnz_l;
+    let t_amg = AMG_S_PER_NNZ * k.nnz() as f64;
+    let avail = mem_available();
+    let gib = |b: f64| b / (1u64 << 30) as f64;
+    let too_big = avail.is_some_and(|a| mem_direct > 0.8 * a);
+    let kind = if too_big || t_amg < t_direct {
+        SolverKind::Cg
+    } else {
+        SolverKind::Direct
+    };
+    let why = format!(
+        "{kind:?}: direct estimated {t_direct:.1} s and {:.2} GiB ({:.2e} flops, {:.2e} factor entries), multigrid CG {t_amg:.1} s{}",
+        gib(mem_direct),
+        flops,
+        nnz_l,
+        match avail {
+            Some(a) => format!(", {:.1} GiB available", gib(a)),
+            None => String::new(),
+        }
+    );
+    Ok((kind, why))
 }

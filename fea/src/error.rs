@@ -34,15 +34,18 @@ pub enum FeaError {
     /// A beam section has non-physical properties.
     #[error("section `{name}`: {message}")]
     BadSection { name: String, message: String },
-    /// An element has zero or negative volume (or Jacobian) somewhere.
+    /// An element has zero or negative volume (or Jacobian) somewhere. `element` is the model's index;
+    /// `origin` names the element in its source file (Gmsh tag and line) when it came from one.
     #[error(
-        "element {element} ({kind}) is degenerate or inverted: det J = {det_j:.3e} at {where_}"
+        "{} ({kind}) is degenerate or inverted: det J = {det_j:.3e} at {where_}",
+        element_label(.element, .origin)
     )]
     BadElement {
         element: usize,
         kind: &'static str,
         det_j: f64,
         where_: String,
+        origin: Option<String>,
     },
     /// A beam has zero length.
     #[error("beam element {element} has length {length:.3e} m")]
@@ -93,6 +96,13 @@ impl FeaError {
             path: path.into(),
             source,
         }
+    }
+}
+
+fn element_label(element: &usize, origin: &Option<String>) -> String {
+    match origin {
+        Some(o) => o.clone(),
+        None => format!("element {element}"),
     }
 }
 

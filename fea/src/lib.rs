@@ -6,6 +6,8 @@
 //! - [`assembly`]: DOF numbering (exact elimination of supports and couplings), sparsity pattern once,
 //!   parallel refill;
 //! - [`solver`]: sparse direct Cholesky (faer) and preconditioned CG, rigid-body-mode check;
+//! - [`amg`]: smoothed-aggregation algebraic multigrid for elasticity, the CG preconditioner;
+//! - [`progress`]: the progress line of long solves on stderr;
 //! - [`analysis`]: one linear-static solve with displacements, reactions and von Mises stress;
 //! - [`generate`]: parametric meshes (bars, tubes);
 //! - [`io`]: TOML model files, Gmsh `.msh` 4.1, CSV, VTU, CalculiX `.inp`, SVG.
@@ -16,6 +18,7 @@
 // Index loops mirror the element formulas (i, j, k over DOFs); `!(x > tol)` is deliberate: it also rejects NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod amg;
 pub mod analysis;
 pub mod assembly;
 pub mod beam;
@@ -24,6 +27,7 @@ pub mod generate;
 pub mod io;
 pub mod material;
 pub mod model;
+pub mod progress;
 pub mod solid;
 pub mod solver;
 

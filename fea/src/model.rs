@@ -93,6 +93,9 @@ pub struct Model {
     pub couplings: Vec<RigidCoupling>,
     /// Gravitational acceleration (m/s², global); applied to every element with its density.
     pub gravity: Option<Vector3<f64>>,
+    /// Where each element came from, for error messages (e.g. "Gmsh element 812, arm.msh line 9410");
+    /// empty, or one entry per element.
+    pub element_origin: Vec<String>,
 }
 
 impl Model {
@@ -213,7 +216,27 @@ impl Model {
                             nodes.len()
                         )));
                     }
-                    solid::check_geometry(*kind, &self.coords(nodes), ei)?;
+                    solid::check_geometry(*kind, &self.coords(nodes), ei).map_err(|e| {
+                        match (e, self.element_origin.get(ei)) {
+                            (
+                                FeaError::BadElement {
+                                    element,
+                                    kind,
+                                    det_j,
+                                    where_,
+                                    ..
+                                },
+                                Some(o),
+                            ) => FeaError::BadElement {
+                                element,
+                                kind,
+                                det_j,
+                                where_,
+                                origin: Some(o.clone()),
+                            },
+                            (e, _) => e,
+                        }
+                    })?;
                 }
             }
         }

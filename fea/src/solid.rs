@@ -253,6 +253,7 @@ pub fn check_geometry(kind: SolidKind, coords: &[Vector3<f64>], element: usize) 
                 kind: kind.name(),
                 det_j: det,
                 where_: wh,
+                origin: None,
             });
         }
     }

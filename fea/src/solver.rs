@@ -1,5 +1,6 @@
 //! Linear solvers for the assembled stiffness: sparse direct Cholesky (faer, AMD fill-reducing ordering,
-//! symbolic and numeric phases separate) and a Jacobi-preconditioned conjugate gradient (parallel SpMV),
+//! symbolic and numeric phases separate) and the preconditioned conjugate gradient (parallel SpMV; Jacobi here,
+//! smoothed-aggregation multigrid in [`crate::amg`]),
 //! plus the rigid-body-mode check that names free modes of an under-constrained model.
 use crate::assembly::DofMap;
 use crate::error::{FeaError, Result};
@@ -15,11 +16,11 @@ use sprs::CsMatI;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SolverKind {
-    /// Direct up to 50,000 equations, two-level CG above.
+    /// The cheaper of the two by an estimate of time and memory (see `analysis::choose_solver`).
     #[default]
     Auto,
     Direct,
-    /// CG with the two-level (rigid-body-mode aggregation) preconditioner.
+    /// CG preconditioned by smoothed-aggregation algebraic multigrid ([`crate::amg`]).
     Cg,
     /// CG with the diagonal (Jacobi) preconditioner only.
     JacobiCg,
@@ -44,11 +45,16 @@ impl DirectSolver {
         Ok(DirectSolver { symbolic })
     }
 
-    /// Numeric phase and solve for one or more right-hand sides (columns of `rhs`, in place).
-    pub fn solve(&self, k: &CsMatI<f64, u32>, dofs: &DofMap, rhs: &mut [Vec<f64>]) -> Result<()> {
+    /// Numeric phase: the factor of `k` (pattern as in [`DirectSolver::symbolic`]); `dofs` names the node of
+    /// a non-positive pivot.
+    pub fn factor(
+        &self,
+        k: &CsMatI<f64, u32>,
+        dofs: Option<&DofMap>,
+    ) -> Result<faer::sparse::linalg::solvers::Llt<u32, f64>> {
         let n = k.rows();
         let mat = SparseColMatRef::new(sym_ref(k), k.data());
-        let llt = faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
+        faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
             self.symbolic.clone(),
             mat,
             Side::Lower,
@@ -57,10 +63,9 @@ impl DirectSolver {
             LltError::Numeric(
                 faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index },
             ) => {
-                let (node, dof) = if index < n {
-                    dofs.describe(index)
-                } else {
-                    (usize::MAX, "?")
+                let (node, dof) = match dofs {
+                    Some(d) if index < n => d.describe(index),
+                    _ => (usize::MAX, "?"),
                 };
                 FeaError::Singular {
                     equation: index,
@@ -70,7 +75,13 @@ impl DirectSolver {
                 }
             }
             LltError::Generic(g) => FeaError::Factor(format!("{g:?}")),
-        })?;
+        })
+    }
+
+    /// Numeric phase and solve for one or more right-hand sides (columns of `rhs`, in place).
+    pub fn solve(&self, k: &CsMatI<f64, u32>, dofs: &DofMap, rhs: &mut [Vec<f64>]) -> Result<()> {
+        let n = k.rows();
+        let llt = self.factor(k, Some(dofs))?;
         for col in rhs.iter_mut() {
             assert_eq!(col.len(), n, "rhs length: expected {n}, got {}", col.len());
             let m = MatMut::from_column_major_slice_mut(col.as_mut_slice(), n, 1);
@@ -119,10 +130,10 @@ fn inverse_diagonal(k: &CsMatI<f64, u32>) -> Vec<f64> {
     diag
 }
 
-/// Preconditioned conjugate gradient from x = 0, shared by [`pcg`] and [`pcg_two_level`]:
+/// Preconditioned conjugate gradient from x = 0, shared by [`pcg`] and [`crate::amg`]:
 /// `precondition(r, z)` sets z = M⁻¹ r; `progress` gets (iteration, relative residual) every
 /// `progress_every` steps. Returns the solution and the number of iterations.
-fn pcg_core(
+pub(crate) fn pcg_core(
     k: &CsMatI<f64, u32>,
     b: &[f64],
     tol: f64,
@@ -357,214 +368,72 @@ pub fn check_rigid_modes(
     }
 }
 
-/// Two-level preconditioner for CG: damped-Jacobi smoothing and a coarse correction on the rigid-body modes
-/// of geometric node aggregates (unsmoothed aggregation with six modes per aggregate, the coarse space of
-/// smoothed-aggregation AMG without the prolongator smoothing), coarse matrix $P^T K P$ factored by Cholesky.
-/// Symmetric V(ν,ν) cycle, so CG stays valid.
-pub struct TwoLevel {
-    diag_inv: Vec<f64>,
-    omega: f64,
-    sweeps: usize,
-    p: CsMatI<f64, u32>,
-    pt: CsMatI<f64, u32>,
-    ac: CsMatI<f64, u32>,
-    coarse: DirectSolver,
-    coarse_dofs: DofMap,
-}
-
-impl TwoLevel {
-    /// Builds the preconditioner; `nodes_per_aggregate` sets the coarsening (about 100 is good for hex20).
-    pub fn new(
-        k: &CsMatI<f64, u32>,
-        dofs: &DofMap,
-        nodes: &[Vector3<f64>],
-        nodes_per_aggregate: usize,
-    ) -> Result<Self> {
-        let n = k.rows();
-        let diag_inv = inverse_diagonal(k);
-        // Geometric aggregates: cubic cells of the bounding box with about `nodes_per_aggregate` nodes each.
-        let act: Vec<usize> = {
-            let mut v: Vec<usize> = dofs.eq_owner.iter().map(|e| e.0).collect();
-            v.dedup();
-            v.sort_unstable();
-            v.dedup();
-            v
-        };
-        let (mut lo, mut hi) = (
-            Vector3::repeat(f64::INFINITY),
-            Vector3::repeat(f64::NEG_INFINITY),
-        );
-        for &i in &act {
-            lo = lo.inf(&nodes[i]);
-            hi = hi.sup(&nodes[i]);
+/// Estimated cost of the sparse Cholesky of `k`: (floating-point operations, non-zeros of the factor),
+/// from the symbolic analysis of the nodal block graph (the equations of a node as one vertex, a ninth of the
+/// scalar pattern), scaled by the mean block size b (flops by b³, factor entries by b²).
+pub fn direct_cost_estimate(k: &CsMatI<f64, u32>, dofs: &DofMap) -> Result<(f64, f64)> {
+    let n = k.rows();
+    if n == 0 {
+        return Ok((0.0, 0.0));
+    }
+    let mut eq_block = vec![0u32; n];
+    let mut nb = 0u32;
+    for e in 0..n {
+        if e > 0 && dofs.eq_owner[e].0 != dofs.eq_owner[e - 1].0 {
+            nb += 1;
         }
-        let ext = (hi - lo).map(|v| v.max(1e-12));
-        let n_agg = (act.len() / nodes_per_aggregate.max(1)).max(1) as f64;
-        let mut cell = (ext.x * ext.y * ext.z / n_agg).cbrt();
-        // Thin directions: never more cells than the extent allows.
-        cell = cell.max(1e-12);
-        let dims = ext.map(|e| ((e / cell).ceil() as usize).max(1));
-        let cell_of = |p: &Vector3<f64>| -> usize {
-            let c = (p - lo).component_div(&ext);
-            let ix = ((c.x * dims.x as f64) as usize).min(dims.x - 1);
-            let iy = ((c.y * dims.y as f64) as usize).min(dims.y - 1);
-            let iz = ((c.z * dims.z as f64) as usize).min(dims.z - 1);
-            (ix * dims.y + iy) * dims.z + iz
-        };
-        let mut agg_nodes: std::collections::HashMap<usize, Vec<usize>> =
-            std::collections::HashMap::new();
-        for &i in &act {
-            agg_nodes.entry(cell_of(&nodes[i])).or_default().push(i);
-        }
-        let mut node_col: Vec<(usize, bool)> = vec![(usize::MAX, false); nodes.len()];
-        let mut centres: Vec<Vector3<f64>> = Vec::new();
-        let mut keys: Vec<usize> = agg_nodes.keys().copied().collect();
-        keys.sort_unstable();
-        for key in keys {
-            let ns = &agg_nodes[&key];
-            let a = centres.len();
-            centres.push(ns.iter().map(|&i| nodes[i]).sum::<Vector3<f64>>() / ns.len() as f64);
-            for &i in ns {
-                node_col[i] = (a, ns.len() >= 4);
-            }
-        }
-        let scale = cell;
-        let mut tri = sprs::TriMatI::<f64, u32>::new((n, 6 * centres.len()));
-        for (e, &(node, d)) in dofs.eq_owner.iter().enumerate() {
-            let (a, rot) = node_col[node];
-            if d < 3 {
-                tri.add_triplet(e, 6 * a + d, 1.0);
-                if rot {
-                    let x = (nodes[node] - centres[a]) / scale;
-                    for (j, v) in rotation_components(&x, d).into_iter().enumerate() {
-                        if v != 0.0 {
-                            tri.add_triplet(e, 6 * a + 3 + j, v);
-                        }
-                    }
-                }
-            } else if rot {
-                tri.add_triplet(e, 6 * a + d, 1.0 / scale);
-            }
-        }
-        let p_full: CsMatI<f64, u32> = tri.to_csc();
-        // Drop empty columns (modes an aggregate cannot carry).
-        let keep: Vec<usize> = (0..p_full.cols())
-            .filter(|&c| p_full.outer_view(c).map(|v| v.nnz() > 0).unwrap_or(false))
-            .collect();
-        let mut tri2 = sprs::TriMatI::<f64, u32>::new((n, keep.len()));
-        for (newc, &c) in keep.iter().enumerate() {
-            if let Some(col) = p_full.outer_view(c) {
-                for (r, v) in col.iter() {
-                    tri2.add_triplet(r, newc, *v);
-                }
-            }
-        }
-        let p: CsMatI<f64, u32> = tri2.to_csr();
-        let pt: CsMatI<f64, u32> = p.transpose_view().to_csr();
-        let kp: CsMatI<f64, u32> = (k * &p).to_csr();
-        let ac: CsMatI<f64, u32> = (&pt * &kp).to_csr();
-        let nc = ac.rows();
-        // Pseudo DOF map for error messages of the coarse factorisation.
-        let coarse_dofs = DofMap {
-            node: Vec::new(),
-            eq_owner: (0..nc).map(|i| (i / 6, i % 6)).collect(),
-            active: Vec::new(),
-        };
-        let coarse = DirectSolver::symbolic(&ac)?;
-        // Damping from a power-iteration estimate of λmax(D⁻¹K).
-        let mut v: Vec<f64> = (0..n)
-            .map(|i| 1.0 + ((i * 7919) % 13) as f64 / 13.0)
-            .collect();
-        let mut w = vec![0.0; n];
-        let mut lam = 1.0;
-        for _ in 0..20 {
-            spmv(k, &v, &mut w);
-            for i in 0..n {
-                w[i] *= diag_inv[i];
-            }
-            let nw = dot(&w, &w).sqrt();
-            let nv = dot(&v, &v).sqrt();
-            lam = nw / nv;
-            for i in 0..n {
-                v[i] = w[i] / nw;
-            }
-        }
-        let omega = 1.0 / (1.1 * lam);
-        Ok(TwoLevel {
-            diag_inv,
-            omega,
-            sweeps: 1,
-            p,
-            pt,
-            ac,
-            coarse,
-            coarse_dofs,
+        eq_block[e] = nb;
+    }
+    let nb = nb as usize + 1;
+    let mut first = vec![0usize; nb + 1];
+    for e in (0..n).rev() {
+        first[eq_block[e] as usize] = e;
+    }
+    first[nb] = n;
+    let rows: Vec<Vec<u32>> = (0..nb)
+        .into_par_iter()
+        .with_min_len(512)
+        .map(|b| {
+            let mut c: Vec<u32> = (first[b]..first[b + 1])
+                .flat_map(|e| k.outer_view(e).unwrap().indices().to_vec())
+                .map(|j| eq_block[j as usize])
+                .collect();
+            c.sort_unstable();
+            c.dedup();
+            c
         })
+        .collect();
+    let mut ptr = vec![0u32];
+    let mut ind = Vec::new();
+    for r in &rows {
+        ind.extend_from_slice(r);
+        ptr.push(ind.len() as u32);
     }
-
-    /// Coarse size.
-    pub fn coarse_size(&self) -> usize {
-        self.ac.rows()
-    }
-
-    /// `sweeps` damped-Jacobi sweeps z ← z + ω D⁻¹ (r − K z); `tmp` is scratch of the same length.
-    fn smooth(&self, k: &CsMatI<f64, u32>, r: &[f64], z: &mut [f64], tmp: &mut [f64]) {
-        for _ in 0..self.sweeps {
-            spmv(k, z, tmp);
-            z.par_iter_mut()
-                .zip(&*tmp)
-                .zip(r)
-                .zip(&self.diag_inv)
-                .for_each(|(((zi, ti), ri), di)| *zi += self.omega * di * (ri - ti));
+    drop(rows);
+    let pat = SymbolicSparseColMatRef::new_checked(nb, nb, &ptr, None, &ind);
+    let sym = faer::sparse::linalg::cholesky::factorize_symbolic_cholesky(
+        pat,
+        Side::Lower,
+        Default::default(),
+        Default::default(),
+    )
+    .map_err(|e| FeaError::Factor(format!("{e:?}")))?;
+    let bs = n as f64 / nb as f64;
+    let nnz_l = sym.len_val() as f64;
+    let flops = match sym.raw() {
+        faer::sparse::linalg::cholesky::SymbolicCholeskyRaw::Supernodal(s) => {
+            let (b, e) = (s.supernode_begin(), s.supernode_end());
+            (0..s.n_supernodes())
+                .map(|i| {
+                    let c = (e[i] - b[i]) as f64;
+                    let r = s.supernode(i).pattern().len() as f64;
+                    c * c * c / 3.0 + c * c * r + c * r * r
+                })
+                .sum::<f64>()
         }
-    }
-
-    fn factor(&self) -> Result<faer::sparse::linalg::solvers::Llt<u32, f64>> {
-        let mat = SparseColMatRef::new(sym_ref(&self.ac), self.ac.data());
-        faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
-            self.coarse.symbolic.clone(),
-            mat,
-            Side::Lower,
-        )
-        .map_err(|e| {
-            FeaError::Factor(format!(
-                "coarse level of the two-level preconditioner: {e:?}"
-            ))
-        })
-    }
-}
-
-/// CG preconditioned by [`TwoLevel`]. Falls back to an error if the coarse matrix cannot be factored.
-pub fn pcg_two_level(
-    k: &CsMatI<f64, u32>,
-    b: &[f64],
-    pre: &TwoLevel,
-    tol: f64,
-    max_iter: usize,
-    progress: &mut dyn FnMut(usize, f64),
-) -> Result<(Vec<f64>, usize)> {
-    let _ = &pre.coarse_dofs;
-    let n = b.len();
-    let llt = pre.factor()?;
-    let nc = pre.ac.rows();
-    let mut tmp = vec![0.0; n];
-    let mut rc = vec![0.0; nc];
-    let apply = |r: &[f64], z: &mut [f64]| {
-        // Pre-smoothing from z = 0.
-        z.iter_mut().for_each(|v| *v = 0.0);
-        pre.smooth(k, r, z, &mut tmp);
-        // Coarse correction.
-        spmv(k, z, &mut tmp);
-        let res: Vec<f64> = r.iter().zip(&tmp).map(|(a, b)| a - b).collect();
-        spmv(&pre.pt, &res, &mut rc);
-        llt.solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(rc.as_mut_slice(), nc, 1),
-        );
-        spmv(&pre.p, &rc, &mut tmp);
-        z.par_iter_mut().zip(&tmp).for_each(|(zi, ti)| *zi += ti);
-        // Post-smoothing.
-        pre.smooth(k, r, z, &mut tmp);
+        faer::sparse::linalg::cholesky::SymbolicCholeskyRaw::Simplicial(_) => {
+            nnz_l * nnz_l / nb as f64
+        }
     };
-    pcg_core(k, b, tol, max_iter, 10, progress, apply)
+    Ok((flops * bs * bs * bs, nnz_l * bs * bs))
 }

@@ -173,6 +173,11 @@ fn cg_matches_direct_and_reports_non_convergence() {
                 solver: kind,
                 cg_tol: 1e-12,
                 cg_max_iter: 2,
+                // Two levels at least, so that the multigrid is not an exact solve on this small bar.
+                amg: fea::amg::AmgParams {
+                    coarse_size: 20,
+                    ..Default::default()
+                },
                 ..Options::default()
             },
         )
@@ -285,4 +290,50 @@ fn gmsh_mesh_round_trip_gives_the_same_answer() {
             .to_string();
         assert!(e.contains("x.msh") && e.contains("line"), "{e}");
     }
+}
+
+#[test]
+fn gmsh_errors_name_the_element_tag_and_its_line() {
+    let mut m = bar(GenElement::Tet10);
+    // Invert solid 2 (two corners swapped); in the .msh file its tag is offset by the point elements.
+    if let Element::Solid { nodes, .. } = &mut m.elements[2] {
+        nodes.swap(0, 1);
+    }
+    let text = to_msh(&m);
+    let lines: Vec<&str> = text.lines().collect();
+    let header = lines.iter().position(|l| l.starts_with("3 1 11 ")).unwrap();
+    let (line, tag) = (header + 4, lines[header + 3].split(' ').next().unwrap());
+    let d = dir("msh_tag");
+    std::fs::write(d.join("bar.msh"), &text).unwrap();
+    let toml = "[mesh]\nfile = \"bar.msh\"\nmaterial = \"al\"\n[materials.al]\ne = 68.9e9\nnu = 0.35\ndensity = 2710.0\n[[supports]]\ngroup = \"root\"\ndofs = \"all\"\n[[loads]]\ngroup = \"tip\"\nforce = [0.0, 0.0, -100.0]\n";
+    std::fs::write(d.join("m.toml"), toml).unwrap();
+    let mf = toml_model::read(&d.join("m.toml")).unwrap();
+    let e = solve(&mf.model, &mf.options).unwrap_err().to_string();
+    assert!(
+        e.contains(&format!("Gmsh element {tag} (bar.msh line {line})")),
+        "{e}"
+    );
+    assert_ne!(tag, "3", "the tag must differ from the internal index + 1");
+    // An undefined node: the message gives the element's line and tag, not its block header's line.
+    let bad: Vec<String> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            if i + 1 == line {
+                let mut f: Vec<&str> = l.split(' ').collect();
+                f[1] = "999999";
+                f.join(" ")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    let e = fea::io::msh::parse(&bad.join("\n"), std::path::Path::new("x.msh"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains(&format!("line {line}"))
+            && e.contains(&format!("element {tag} references undefined node 999999")),
+        "{e}"
+    );
 }

@@ -1,4 +1,5 @@
-//! File formats: the TOML model, Gmsh `.msh` 4.1 input, CSV / VTU / CalculiX `.inp` / SVG output.
+//! File formats: the TOML model, Gmsh `.msh` 4.1 input, CSV / VTU / CalculiX `.inp` / Matrix Market / SVG
+//! output.
 //! Every writer writes to a temporary file beside the target and renames it, so a failure leaves no partial file.
 use crate::error::{FeaError, Result};
 use std::path::Path;
@@ -6,6 +7,7 @@ use std::path::Path;
 pub mod csv;
 pub mod inp;
 pub mod msh;
+pub mod mtx;
 pub mod svg;
 pub mod toml_model;
 pub mod vtu;

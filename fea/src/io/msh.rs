@@ -1,6 +1,7 @@
 //! Gmsh `.msh` 4.1 ASCII reader: nodes, tet10 (type 11) and hex20 (type 17) volume elements, physical groups.
 //! Every physical group (any dimension) becomes a node group with its name; physical volumes also name
-//! element sets for material assignment. Node orders are converted to VTK / CalculiX order.
+//! element sets for material assignment. Node orders are converted to VTK / CalculiX order. Each solid keeps
+//! its Gmsh element tag and line, so that errors name them rather than internal indices.
 use crate::error::{FeaError, Result};
 use nalgebra::Vector3;
 use std::collections::{BTreeMap, HashMap};
@@ -12,6 +13,8 @@ pub struct Mesh {
     pub nodes: Vec<Vector3<f64>>,
     /// (kind, nodes in VTK order, physical volume names).
     pub solids: Vec<(crate::solid::SolidKind, Vec<usize>, Vec<String>)>,
+    /// Per solid: its Gmsh element tag and the (1-based) line of the file that defines it.
+    pub solid_origin: Vec<(usize, usize)>,
     pub groups: BTreeMap<String, Vec<usize>>,
 }
 
@@ -37,8 +40,8 @@ fn nodes_of_type(t: usize) -> Option<usize> {
     })
 }
 
-/// (entity dim, entity tag, element type, node tags per element, line of the block header).
-type ElementBlock = (usize, i64, usize, Vec<Vec<usize>>, usize);
+/// (entity dim, entity tag, element type, per element (tag, 0-based line, node tags)).
+type ElementBlock = (usize, i64, usize, Vec<(usize, usize, Vec<usize>)>);
 
 /// Gmsh hex20 order → VTK order: VTK node i is Gmsh node `GMSH_HEX20[i]`.
 const GMSH_HEX20: [usize; 20] = [
@@ -203,9 +206,9 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
                                 ),
                             ));
                         }
-                        els.push(v[1..].to_vec());
+                        els.push((v[0], ln + 1 + k, v[1..].to_vec()));
                     }
-                    elem_blocks.push((dim, etag, ty, els, ln));
+                    elem_blocks.push((dim, etag, ty, els));
                     ln += 1 + n;
                 }
                 i = ln + 1;
@@ -217,7 +220,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
         return Err(err(0, "no $MeshFormat section".into()));
     }
     let mut groups: BTreeMap<String, Vec<usize>> = BTreeMap::new();
-    for (dim, etag, ty, els, ln) in elem_blocks {
+    for (dim, etag, ty, els) in elem_blocks {
         let phys = entity_phys.get(&(dim, etag)).cloned().unwrap_or_default();
         let names: Vec<String> = phys
             .iter()
@@ -228,14 +231,12 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
                     .unwrap_or_else(|| format!("{dim}:{p}"))
             })
             .collect();
-        for v in els {
+        for (tag, ln, v) in els {
             let mut idx = Vec::with_capacity(v.len());
             for t in &v {
-                idx.push(
-                    *tag_to_idx
-                        .get(t)
-                        .ok_or_else(|| err(ln, format!("element references undefined node {t}")))?,
-                );
+                idx.push(*tag_to_idx.get(t).ok_or_else(|| {
+                    err(ln, format!("element {tag} references undefined node {t}"))
+                })?);
             }
             for nm in &names {
                 groups
@@ -243,12 +244,15 @@ pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
                     .or_default()
                     .extend(idx.iter().copied());
             }
-            match ty {
-                11 => mesh.solids.push((crate::solid::SolidKind::Tet10, GMSH_TET10.iter().map(|&k| idx[k]).collect(), names.clone())),
-                17 => mesh.solids.push((crate::solid::SolidKind::Hex20, GMSH_HEX20.iter().map(|&k| idx[k]).collect(), names.clone())),
-                4 | 5 | 12 if dim == 3 => return Err(err(ln, format!("volume element type {ty} is linear or unsupported; mesh with second order tet10 (11) or hex20 (17, Mesh.SecondOrderIncomplete = 1)"))),
-                _ => {}
-            }
+            let (kind, order): (_, &[usize]) = match ty {
+                11 => (crate::solid::SolidKind::Tet10, &GMSH_TET10),
+                17 => (crate::solid::SolidKind::Hex20, &GMSH_HEX20),
+                4 | 5 | 12 if dim == 3 => return Err(err(ln, format!("element {tag}: volume element type {ty} is linear or unsupported; mesh with second order tet10 (11) or hex20 (17, Mesh.SecondOrderIncomplete = 1)"))),
+                _ => continue,
+            };
+            mesh.solids
+                .push((kind, order.iter().map(|&k| idx[k]).collect(), names.clone()));
+            mesh.solid_origin.push((tag, ln + 1));
         }
     }
     for v in groups.values_mut() {

@@ -283,6 +283,13 @@ pub fn read(path: &Path) -> Result<ModelFile> {
                         ));
                     }
                 }
+                let fname = p.file_name().map(|f| f.to_string_lossy().into_owned());
+                let fname = fname.unwrap_or_else(|| p.display().to_string());
+                m.element_origin = mesh
+                    .solid_origin
+                    .iter()
+                    .map(|(tag, line)| format!("Gmsh element {tag} ({fname} line {line})"))
+                    .collect();
                 for (kind, nodes, names) in mesh.solids {
                     let material = overrides
                         .iter()

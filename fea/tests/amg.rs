@@ -1,0 +1,129 @@
+//! Smoothed-aggregation multigrid CG: agreement with the direct solver, a symmetric preconditioner, and an
+//! iteration count bounded under mesh refinement (small meshes; the large ones are in scripts/bench_fea.py).
+use fea::amg::{pcg_amg, Amg, AmgParams};
+use fea::analysis::{solve, Options};
+use fea::assembly::Assembly;
+use fea::generate::{cantilever, GenElement, Generate, Shape};
+use fea::material::Material;
+use fea::solver::SolverKind;
+use nalgebra::Vector3;
+
+fn tube(el: GenElement, div: [usize; 3]) -> fea::model::Model {
+    let g = Generate {
+        shape: Shape::Tube {
+            length: 0.8,
+            d: 0.06,
+            t: 0.006,
+        },
+        element: el,
+        divisions: div,
+    };
+    cantilever(
+        &g,
+        "al",
+        Material::al6061(),
+        Vector3::new(0.0, -500.0, 200.0),
+    )
+}
+
+fn small_coarse() -> AmgParams {
+    AmgParams {
+        coarse_size: 150,
+        ..AmgParams::default()
+    }
+}
+
+#[test]
+fn amg_cg_agrees_with_the_direct_solver() {
+    for (m, what) in [
+        (tube(GenElement::Tet10, [24, 12, 2]), "tet10 tube"),
+        (tube(GenElement::Hex20, [24, 12, 1]), "hex20 tube"),
+        (
+            cantilever(
+                &Generate::bar(1.0, 0.1, 0.1, GenElement::Hex20, [20, 4, 4]),
+                "al",
+                Material::al6061(),
+                Vector3::new(0.0, -1000.0, 0.0),
+            ),
+            "hex20 bar",
+        ),
+    ] {
+        let run = |solver| {
+            solve(
+                &m,
+                &Options {
+                    solver,
+                    cg_tol: 1e-12,
+                    ..Options::default()
+                },
+            )
+            .unwrap()
+        };
+        let (d, c) = (run(SolverKind::Direct), run(SolverKind::Cg));
+        let tip = m.group("tip").unwrap();
+        let (a, b) = (d.mean_translation(tip), c.mean_translation(tip));
+        assert!(
+            (a - b).norm() < 1e-9 * a.norm(),
+            "{what}: direct {a:?} vs AMG-CG {b:?}"
+        );
+        let umax =
+            d.u.iter()
+                .map(|u| u[0].abs().max(u[1].abs()).max(u[2].abs()))
+                .fold(0.0, f64::max);
+        let dmax =
+            d.u.iter()
+                .zip(&c.u)
+                .map(|(x, y)| (0..3).map(|i| (x[i] - y[i]).abs()).fold(0.0, f64::max))
+                .fold(0.0, f64::max);
+        assert!(
+            dmax < 1e-8 * umax,
+            "{what}: max difference {dmax:e} of {umax:e}"
+        );
+        assert!(
+            c.cg_iterations.unwrap() < 400,
+            "{what}: {:?}",
+            c.cg_iterations
+        );
+    }
+}
+
+#[test]
+fn v_cycle_is_symmetric_and_multilevel() {
+    let m = tube(GenElement::Tet10, [32, 12, 2]);
+    let asm = Assembly::new(&m).unwrap();
+    let amg = Amg::new(&asm.k, &asm.dofs, &m.nodes, small_coarse()).unwrap();
+    assert!(amg.n_levels() >= 3, "{}", amg.report());
+    let n = asm.k.rows();
+    let x: Vec<f64> = (0..n)
+        .map(|i| ((i * 37) % 101) as f64 / 101.0 - 0.5)
+        .collect();
+    let y: Vec<f64> = (0..n)
+        .map(|i| ((i * 53) % 97) as f64 / 97.0 - 0.5)
+        .collect();
+    let (mut mx, mut my) = (vec![0.0; n], vec![0.0; n]);
+    amg.apply(&asm.k, &x, &mut mx);
+    amg.apply(&asm.k, &y, &mut my);
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
+    let (a, b) = (dot(&mx, &y), dot(&x, &my));
+    assert!((a - b).abs() < 1e-10 * a.abs().max(b.abs()), "{a} vs {b}");
+    assert!(dot(&mx, &x) > 0.0);
+}
+
+#[test]
+fn iterations_stay_bounded_under_refinement() {
+    let mut its = Vec::new();
+    for div in [[16, 8, 1], [32, 12, 2], [64, 16, 2]] {
+        let m = tube(GenElement::Tet10, div);
+        let asm = Assembly::new(&m).unwrap();
+        let b = asm.load_vector(&asm.nodal_loads(&m).unwrap());
+        let amg = Amg::new(&asm.k, &asm.dofs, &m.nodes, small_coarse()).unwrap();
+        let (_, it) = pcg_amg(&asm.k, &b, &amg, 1e-10, 500, &mut |_, _| {}).unwrap();
+        its.push((asm.k.rows(), amg.n_levels(), it));
+    }
+    let (first, last) = (its[0].2 as f64, its[2].2 as f64);
+    assert!(
+        last <= 1.5 * first,
+        "iterations (equations, levels, iterations): {its:?}"
+    );
+    assert!(its.iter().all(|t| t.2 < 250), "{its:?}");
+}
