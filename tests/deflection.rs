@@ -1,6 +1,7 @@
 //! The KUBIR-2 deflection study of Lim, "Two Arms Design and Dynamic Analysis of Biped Walking Robot", M.S.
 //! thesis, Korea Maritime University, 2007, ch. 5, against Tables 5.3–5.5 (read from `data/`), the gripper
-//! compliance, and the structural model through the `fea` crate's two-level CG.
+//! compliance, the structural model through the `fea` crate's multigrid CG, and the solid model of Table 5.2 on a
+//! coarse Gmsh mesh.
 use biped_cosim::arm::io::{read_csv, Table};
 use biped_cosim::arm::structure::{self, Geometry};
 use biped_cosim::studies::deflection::{self, Servo};
@@ -162,6 +163,47 @@ fn cg_matches_direct_on_the_arm() {
     let (a, b) = (d.u[arm.gripper][2], c.u[arm.gripper][2]);
     assert!(
         (a / b - 1.0).abs() < 1e-7,
-        "arm: direct {a} vs two-level cg {b}"
+        "arm: direct {a} vs multigrid cg {b}"
     );
+}
+
+/// The solid model of Table 5.2 on a coarse Gmsh mesh of the housings (3,000 tet10; the full 104,642-element
+/// mesh is for `biped-cosim deflection --solid` and the benchmark): its gripper deflection agrees with the
+/// beam/hex model within 2 %, the beams number 360, and a housing face off its place is refused.
+#[test]
+fn solid_model_of_table5_2_agrees_with_the_beam_hex_model() {
+    let dir = std::env::temp_dir().join(format!("biped_cosim_solid_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let msh = dir.join("coarse.msh");
+    let python = biped_cosim::studies::system::find_python(None).unwrap();
+    let st = std::process::Command::new(python)
+        .arg(root().join("scripts/mesh_kubir2.py"))
+        .arg("--geometry")
+        .arg(root().join("data/kubir2_structure.toml"))
+        .args(["--elements", "3000", "--out"])
+        .arg(&msh)
+        .status()
+        .unwrap();
+    assert!(st.success(), "mesh_kubir2.py failed: {st}");
+    let mesh = fea::io::msh::read(&msh).unwrap();
+    let geo = geometry();
+    let c = deflection::solid_comparison(&geo, &mesh, 360, &Options::default()).unwrap();
+    assert_eq!(c.beam_elements, 360);
+    assert!(
+        (c.solid_elements as f64 / 3000.0 - 1.0).abs() < 0.1,
+        "{} solids",
+        c.solid_elements
+    );
+    assert!(c.rel_diff_vs_beam_hex().abs() < 0.02, "{}", c.summary());
+    // The beam/hex side is the study's own model.
+    let s = deflection::study(&geo, &fixture()).unwrap();
+    assert!((c.beam_hex_mm[9] / s.fem_mm[9] - 1.0).abs() < 1e-9);
+    // A mesh whose elbow sits 1 mm off the geometry is refused, naming the face.
+    let mut off = mesh.clone();
+    for &n in &mesh.groups["elbow_root"] {
+        off.nodes[n].x += 1e-3;
+    }
+    let e = geo.build_solid(&off, 360).err().unwrap().to_string();
+    assert!(e.contains("elbow_root"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -8,6 +8,8 @@
 //!   not give the posture);
 //! - joint housings (shoulder, elbow, wrist) as hex20 solid blocks, links as Timoshenko beams (Table 5.2:
 //!   "mechanism parts SOLID, links BEAM"), each beam end rigidly coupled to the whole housing face it meets;
+//!   [`Geometry::build_solid`] takes the housings from a Gmsh tet10 mesh at Table 5.2's element count instead
+//!   (104,642 solids, 360 beams), with everything else the same;
 //! - AL6061 of Table 5.1 (E = 68.9 GPa, ν = 0.35, ρ = 2710 kg/m³);
 //! - shoulder root face clamped in all directions ("shoulder fixed to a rigid body");
 //! - loads at the gripper centre (the study's payload m·g, g = 9.80665 m/s², downward).
@@ -83,8 +85,46 @@ impl Geometry {
         Ok(g)
     }
 
-    /// Builds the FE model.
+    /// Builds the FE model: hex20 housings, links with their `segments` beams.
     pub fn build(&self) -> Result<StructureModel> {
+        self.build_with(None, None)
+    }
+
+    /// Builds the solid model of Table 5.2 (Lim 2007): the housings from a Gmsh tet10 mesh (physical volumes
+    /// `NAME`, faces `NAME_root` / `NAME_tip`, as `scripts/mesh_kubir2.py` writes them; each face must lie at
+    /// the housing's place along x), the links as `beams` Timoshenko beams in all, shared out by length (Table
+    /// 5.2: 360). Same sections, supports, couplings and load point as [`Geometry::build`].
+    pub fn build_solid(&self, mesh: &fea::io::msh::Mesh, beams: usize) -> Result<StructureModel> {
+        let links: Vec<f64> = self
+            .parts
+            .iter()
+            .filter_map(|p| match p {
+                Part::Link { length, .. } => Some(*length),
+                _ => None,
+            })
+            .collect();
+        if beams < links.len() {
+            return Err(FeaError::Invalid(format!(
+                "{beams} beam elements for {} links: need at least one per link",
+                links.len()
+            )));
+        }
+        let total: f64 = links.iter().sum();
+        let mut seg: Vec<usize> = links
+            .iter()
+            .map(|l| ((beams as f64 * l / total).round() as usize).max(1))
+            .collect();
+        let sum: usize = seg.iter().sum();
+        let last = seg.len() - 1;
+        seg[last] = (seg[last] + beams).saturating_sub(sum).max(1);
+        self.build_with(Some(mesh), Some(seg))
+    }
+
+    fn build_with(
+        &self,
+        mesh: Option<&fea::io::msh::Mesh>,
+        link_segments: Option<Vec<usize>>,
+    ) -> Result<StructureModel> {
         let len: f64 = self
             .parts
             .iter()
@@ -100,6 +140,23 @@ impl Geometry {
         }
         let mut m = Model::default();
         m.materials.push(("AL6061".into(), self.material.clone()));
+        if let Some(mesh) = mesh {
+            m.nodes = mesh.nodes.clone();
+            m.groups = mesh.groups.clone();
+            for (kind, nodes, _) in &mesh.solids {
+                m.elements.push(Element::Solid {
+                    kind: *kind,
+                    nodes: nodes.clone(),
+                    material: 0,
+                });
+            }
+            m.element_origin = mesh
+                .solid_origin
+                .iter()
+                .map(|(tag, line)| format!("Gmsh element {tag} (line {line})"))
+                .collect();
+        }
+        let mut link_index = 0;
         let mut x = 0.0;
         // Node at the end of the previous part (beam node) or the previous housing's tip face group.
         enum Prev {
@@ -118,19 +175,29 @@ impl Geometry {
                     height,
                     divisions,
                 } => {
-                    let g = Generate {
-                        shape: Shape::Bar {
-                            length: *length,
-                            width: *width,
-                            height: *height,
-                            x0: x,
-                        },
-                        element: GenElement::Hex20,
-                        divisions: *divisions,
-                    };
-                    add_solid(&mut m, &g, 0, &format!("{name}_"));
+                    if mesh.is_none() {
+                        let g = Generate {
+                            shape: Shape::Bar {
+                                length: *length,
+                                width: *width,
+                                height: *height,
+                                x0: x,
+                            },
+                            element: GenElement::Hex20,
+                            divisions: *divisions,
+                        };
+                        add_solid(&mut m, &g, 0, &format!("{name}_"));
+                    }
                     let root = m.group(&format!("{name}_root"))?.to_vec();
                     let tip = m.group(&format!("{name}_tip"))?.to_vec();
+                    for (face, nodes, at) in [("root", &root, x), ("tip", &tip, x + length)] {
+                        if let Some(n) = nodes.iter().find(|&&n| (m.nodes[n].x - at).abs() > 1e-6) {
+                            return Err(FeaError::Invalid(format!(
+                                "housing `{name}`: node {n} of face {name}_{face} is at x = {:.6} m, the geometry puts that face at x = {at:.6} m",
+                                m.nodes[*n].x
+                            )));
+                        }
+                    }
                     match prev {
                         Prev::Node(n) => m.couplings.push(RigidCoupling {
                             master: n,
@@ -197,10 +264,12 @@ impl Geometry {
                             n
                         }
                     };
+                    let segments = link_segments.as_ref().map_or(*segments, |s| s[link_index]);
+                    link_index += 1;
                     let mut a = start;
-                    for s in 1..=*segments {
+                    for s in 1..=segments {
                         m.nodes.push(Vector3::new(
-                            x + length * s as f64 / *segments as f64,
+                            x + length * s as f64 / segments as f64,
                             0.0,
                             0.0,
                         ));

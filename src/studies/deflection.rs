@@ -429,3 +429,159 @@ impl DeflectionStudy {
         o
     }
 }
+
+/// The solid model of Table 5.2 (Lim 2007: mechanism parts 104,642 SOLID elements, links 360 BEAM elements)
+/// beside the beam/hex model and Table 5.3: the gripper deflection under 1..10 kg, and the vertical
+/// deflection and rotation at every link end (where the two models can differ: only the housings are meshed
+/// differently, the links share their sections).
+#[derive(Debug, Clone)]
+pub struct SolidComparison {
+    pub solid_elements: usize,
+    pub beam_elements: usize,
+    pub nodes: usize,
+    pub equations: usize,
+    pub solver: String,
+    pub solve_s: f64,
+    pub solid_mm: Vec<f64>,
+    pub beam_hex_mm: Vec<f64>,
+    pub table5_3_mm: Vec<f64>,
+    /// Per link end (name): (solid uz mm, beam/hex uz mm, solid ry mrad, beam/hex ry mrad) at 10 kg.
+    pub stations: Vec<(String, [f64; 4])>,
+    /// The solid model with the 10 kg load and its solution (for the .vtu).
+    pub model: Model,
+    pub solution_10kg: Solution,
+}
+
+/// Runs the payload study on the solid model built from `mesh` (see
+/// [`crate::arm::structure::Geometry::build_solid`]) and on the beam/hex model of the same geometry. The
+/// statics are linear, so each model is solved once for 10 kg and the 1..9 kg rows are scaled from it.
+pub fn solid_comparison(
+    geo: &Geometry,
+    mesh: &fea::io::msh::Mesh,
+    beams: usize,
+    opts: &Options,
+) -> Result<SolidComparison, StudyError> {
+    let tables = Tables::read()?;
+    let solid = geo.build_solid(mesh, beams)?;
+    let hex = geo.build()?;
+    let load = |arm: &crate::arm::structure::StructureModel| {
+        let mut m = arm.model.clone();
+        m.loads = vec![fea::model::PointLoad {
+            node: arm.gripper,
+            force: Vector3::new(0.0, 0.0, -(PAYLOADS as f64) * geo.g),
+            moment: Vector3::zeros(),
+        }];
+        m
+    };
+    let (ms, mh) = (load(&solid), load(&hex));
+    let ss = fea::analysis::solve(&ms, opts)?;
+    let sh = fea::analysis::solve(&mh, &Options::default())?;
+    let rows = |u: f64| -> Vec<f64> {
+        (1..=PAYLOADS)
+            .map(|kg| -u * 1e3 * kg as f64 / PAYLOADS as f64)
+            .collect()
+    };
+    let mut stations = Vec::new();
+    for p in &geo.parts {
+        if let Part::Link { name, .. } = p {
+            let g = format!("{name}_end");
+            let (a, b) = (ms.group(&g)?[0], mh.group(&g)?[0]);
+            stations.push((
+                g,
+                [
+                    ss.u[a][2] * 1e3,
+                    sh.u[b][2] * 1e3,
+                    ss.u[a][4] * 1e3,
+                    sh.u[b][4] * 1e3,
+                ],
+            ));
+        }
+    }
+    let n_solid = ms
+        .elements
+        .iter()
+        .filter(|e| matches!(e, fea::model::Element::Solid { .. }))
+        .count();
+    Ok(SolidComparison {
+        solid_elements: n_solid,
+        beam_elements: ms.elements.len() - n_solid,
+        nodes: ms.nodes.len(),
+        equations: ss.n_eq,
+        solver: format!("{:?}", ss.solver),
+        solve_s: ss.t_solve,
+        solid_mm: rows(ss.u[solid.gripper][2]),
+        beam_hex_mm: rows(sh.u[hex.gripper][2]),
+        table5_3_mm: tables.fem_mm,
+        stations,
+        model: ms,
+        solution_10kg: ss,
+    })
+}
+
+impl SolidComparison {
+    /// `deflection_solid.csv`, `summary_solid.txt`, `kubir2_solid_10kg.vtu`.
+    pub fn files(&self) -> Files {
+        vec![
+            ("deflection_solid.csv".into(), self.csv().into_bytes()),
+            ("summary_solid.txt".into(), self.summary().into_bytes()),
+            (
+                "kubir2_solid_10kg.vtu".into(),
+                fea::io::vtu::vtu(&self.model, Some(&self.solution_10kg)).into_bytes(),
+            ),
+        ]
+    }
+
+    /// Relative difference solid / beam-hex − 1 of the gripper deflection.
+    pub fn rel_diff_vs_beam_hex(&self) -> f64 {
+        self.solid_mm[PAYLOADS - 1] / self.beam_hex_mm[PAYLOADS - 1] - 1.0
+    }
+
+    /// deflection_solid.csv.
+    pub fn csv(&self) -> String {
+        let mut o = String::from(
+            "payload_kg,solid_mm,beam_hex_mm,table5_3_mm,solid_vs_beam_hex_pct,solid_vs_table5_3_pct\n",
+        );
+        for i in 0..PAYLOADS {
+            let (s, h, t) = (self.solid_mm[i], self.beam_hex_mm[i], self.table5_3_mm[i]);
+            let _ = writeln!(
+                o,
+                "{},{s:.4},{h:.4},{t},{:+.3},{:+.3}",
+                i + 1,
+                100.0 * (s / h - 1.0),
+                100.0 * (s / t - 1.0)
+            );
+        }
+        o
+    }
+
+    /// summary_solid.txt.
+    pub fn summary(&self) -> String {
+        let mut o = String::new();
+        let _ = writeln!(o, "solid model (Lim 2007, Table 5.2: 104642 SOLID + 360 BEAM elements): {} tet10 + {} beam elements, {} nodes, {} equations", self.solid_elements, self.beam_elements, self.nodes, self.equations);
+        let _ = writeln!(o, "solver {} solve_s {:.2}", self.solver, self.solve_s);
+        let i = PAYLOADS - 1;
+        let _ = writeln!(
+            o,
+            "gripper deflection at 10 kg: solid {:.4} mm, beam/hex {:.4} mm, Table 5.3 {} mm",
+            self.solid_mm[i], self.beam_hex_mm[i], self.table5_3_mm[i]
+        );
+        let _ = writeln!(
+            o,
+            "solid_vs_beam_hex_rel_diff {:+.4e}",
+            self.rel_diff_vs_beam_hex()
+        );
+        let _ = writeln!(
+            o,
+            "solid_vs_table5_3_rel_diff {:+.4e}",
+            self.solid_mm[i] / self.table5_3_mm[i] - 1.0
+        );
+        let _ = writeln!(
+            o,
+            "at each link end, 10 kg (uz mm solid / beam-hex, ry mrad solid / beam-hex):"
+        );
+        for (name, [a, b, c, d]) in &self.stations {
+            let _ = writeln!(o, "  {name}: uz {a:+.4} / {b:+.4}, ry {c:+.4} / {d:+.4}");
+        }
+        o
+    }
+}
