@@ -29,8 +29,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-# Tube 0.8 m x d 60 mm x 6 mm wall; divisions (axial, circumferential, wall) giving about 90k and 225k nodes.
-DEFAULT_MESHES = ["tube-tet10:110x24x2", "tube-tet10:180x32x2"]
+# Tube 0.8 m x d 60 mm x 6 mm wall; divisions (axial, circumferential, wall) giving 90,300 and 225,200 nodes.
+DEFAULT_MESHES = ["tube-tet10:150x30x2", "tube-tet10:281x40x2"]
 
 
 def cholmod_child(mtx: str) -> None:

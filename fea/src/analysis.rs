@@ -232,11 +232,12 @@ fn nodal_von_mises(m: &Model, u: &[[f64; 6]]) -> Vec<Option<f64>> {
         .collect()
 }
 
-/// Direct solver speed on this 2-core machine: floating-point operations per second of faer's supernodal
-/// Cholesky, and the seconds per stiffness non-zero of a multigrid-preconditioned CG solve (set-up and about
-/// 30 iterations to 1e-10), both measured by `scripts/bench_fea.py` on the tet10 tube meshes.
-const DIRECT_FLOPS_PER_S: f64 = 2.0e10;
-const AMG_S_PER_NNZ: f64 = 2.0e-7;
+/// Solver speeds measured on this shared 2-core machine (tet10 tube cantilevers, `fea/examples/scaling.rs`,
+/// December 2026): faer's supernodal Cholesky ran 3.4e10 estimated flops in 8.1 s (76,800 equations, ordering
+/// included), the multigrid-preconditioned CG 3.8e-6 to 6.5e-6 s per stiffness non-zero (set-up and 42–65
+/// iterations to 1e-8, 76,800 and 270,000 equations).
+const DIRECT_FLOPS_PER_S: f64 = 4.0e9;
+const AMG_S_PER_NNZ: f64 = 5.0e-6;
 
 /// Available memory (bytes) from /proc/meminfo, if known.
 fn mem_available() -> Option<f64> {
