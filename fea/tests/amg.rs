@@ -127,3 +127,40 @@ fn iterations_stay_bounded_under_refinement() {
     );
     assert!(its.iter().all(|t| t.2 < 250), "{its:?}");
 }
+
+#[test]
+fn matrix_market_export_round_trips() {
+    let m = tube(GenElement::Tet10, [4, 6, 1]);
+    let asm = Assembly::new(&m).unwrap();
+    let text = fea::io::mtx::symmetric(&asm.k);
+    let mut lines = text.lines().filter(|l| !l.starts_with('%'));
+    let head: Vec<usize> = lines
+        .next()
+        .unwrap()
+        .split(' ')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let n = asm.k.rows();
+    assert_eq!(head[..2], [n, n]);
+    let mut count = 0;
+    for l in lines {
+        let f: Vec<&str> = l.split(' ').collect();
+        let (i, j): (usize, usize) = (f[0].parse().unwrap(), f[1].parse().unwrap());
+        let v: f64 = f[2].parse().unwrap();
+        assert!(j <= i, "upper-triangle entry ({i}, {j})");
+        assert_eq!(v, *asm.k.get(i - 1, j - 1).unwrap());
+        // The assembled matrix is symmetric to rounding (element matrices summed in different orders).
+        let t = *asm.k.get(j - 1, i - 1).unwrap();
+        let scale = (asm.k.get(i - 1, i - 1).unwrap() * asm.k.get(j - 1, j - 1).unwrap()).sqrt();
+        assert!((v - t).abs() <= 1e-13 * scale, "({i}, {j}): {v} vs {t}");
+        count += 1;
+    }
+    assert_eq!(count, head[2]);
+    assert_eq!(
+        2 * count - n,
+        asm.k.nnz(),
+        "full pattern = twice the lower triangle minus the diagonal"
+    );
+    let b = fea::io::mtx::vector(&[1.5, -2.0]);
+    assert_eq!(b, "%%MatrixMarket matrix array real general\n2 1\n1.50000000000000000e0\n-2.00000000000000000e0\n");
+}
