@@ -476,6 +476,17 @@ fn chebyshev(
 impl Amg {
     /// Builds the hierarchy for the stiffness `k` with the DOF map and node coordinates of its model.
     pub fn new(k: &Csr, dofs: &DofMap, nodes: &[Vector3<f64>], params: AmgParams) -> Result<Self> {
+        Self::new_with_progress(k, dofs, nodes, params, &mut |_| {})
+    }
+
+    /// [`Amg::new`], telling `phase` what it builds (level, step) as it goes.
+    pub fn new_with_progress(
+        k: &Csr,
+        dofs: &DofMap,
+        nodes: &[Vector3<f64>],
+        params: AmgParams,
+        phase: &mut dyn FnMut(&str),
+    ) -> Result<Self> {
         let n = k.rows();
         // Fine nodal blocks (equations of a node are consecutive) and the rigid-body modes.
         let mut ptr = vec![0usize];
@@ -527,6 +538,10 @@ impl Amg {
             if na <= params.coarse_size || levels.len() + 1 >= params.max_levels {
                 break;
             }
+            let lv = levels.len();
+            phase(&format!(
+                "multigrid level {lv}: {na} equations, aggregation"
+            ));
             let dinv = inverse_diagonal(a);
             let lmax = params.lmax_safety * lambda_max(a, &dinv);
             let (gptr, gind, gval) = strength_graph(a, &ptr, params.theta, params.max_neighbours);
@@ -538,6 +553,10 @@ impl Amg {
             }
             // P = T − ω D⁻¹ A T.
             let omega = 4.0 / 3.0 / lmax * params.lmax_safety;
+            phase(&format!(
+                "multigrid level {lv}: smoothed prolongator and Galerkin product ({} coarse equations)",
+                t_p.cols()
+            ));
             let at = spgemm(a, &t_p);
             let p = smooth_prolongator(&t_p, &at, &dinv, omega);
             drop(at);
@@ -569,6 +588,10 @@ impl Amg {
             Some(a) => a,
             None => k.clone(),
         };
+        phase(&format!(
+            "multigrid coarsest level: Cholesky of {} equations",
+            coarse_a.rows()
+        ));
         let coarse = factor(&coarse_a)?;
         info.push(LevelInfo {
             equations: coarse_a.rows(),

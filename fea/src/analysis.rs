@@ -120,8 +120,9 @@ pub fn solve_cases(
     };
     match kind {
         SolverKind::Cg => {
-            bar.phase("multigrid set-up");
-            let pre = Amg::new(&asm.k, &asm.dofs, &m.nodes, opts.amg)?;
+            let pre = Amg::new_with_progress(&asm.k, &asm.dofs, &m.nodes, opts.amg, &mut |p| {
+                bar.phase(p)
+            })?;
             let mut iters = Vec::new();
             for (i, b) in rhs.iter_mut().enumerate() {
                 let phase = format!("AMG-CG load case {}/{}", i + 1, nodal.len());

@@ -164,3 +164,21 @@ fn matrix_market_export_round_trips() {
     let b = fea::io::mtx::vector(&[1.5, -2.0]);
     assert_eq!(b, "%%MatrixMarket matrix array real general\n2 1\n1.50000000000000000e0\n-2.00000000000000000e0\n");
 }
+
+#[test]
+fn progress_line_shows_phase_iteration_residual_and_elapsed() {
+    use fea::progress::Progress;
+    // Residual 1e-5 of a 1e-10 tolerance: half way on the log scale.
+    let l = Progress::line("AMG-CG load case 1/1", 17, 1e-5, 1e-10, 3.25);
+    assert!(l.contains("AMG-CG load case 1/1"), "{l}");
+    assert!(
+        l.contains("iteration 17") && l.contains("1.00e-5") && l.contains("3.2 s"),
+        "{l}"
+    );
+    assert!(
+        l.contains(&format!("[{}{}]", "#".repeat(12), "-".repeat(12))),
+        "{l}"
+    );
+    let done = Progress::line("x", 1, 1e-11, 1e-10, 0.0);
+    assert!(done.contains(&"#".repeat(24)), "{done}");
+}
