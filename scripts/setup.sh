@@ -12,6 +12,7 @@ ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || need_apt+=(libclang-dev) 
 ls /usr/lib/x86_64-linux-gnu/libtbb.so.12* >/dev/null 2>&1 || need_apt+=(libtbb12)  # ecospy's native library links TBB
 command -v chromium >/dev/null 2>&1 || need_apt+=(chromium)  # headless WebGL test of the walk viewer (tests/python/test_view.py)
 command -v objdump >/dev/null 2>&1 || need_apt+=(binutils)  # objdump -T: the glibc check of the FMU binaries
+ls /usr/lib/x86_64-linux-gnu/libGLU.so.1* >/dev/null 2>&1 || need_apt+=(libglu1-mesa libxcursor1 libxinerama1 libxft2)  # the gmsh wheel's libgmsh links them
 if [ ${#need_apt[@]} -gt 0 ]; then
     echo "setup: installing Debian packages: ${need_apt[*]}"
     SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
@@ -23,7 +24,7 @@ if [ ! -x .venv/bin/python ]; then
     echo "setup: creating .venv"
     python3 -m venv .venv
 fi
-if ! .venv/bin/python -c 'import fmpy, pinocchio, pytest, numpy, lxml, ecospy, libcosimpy, PIL' >/dev/null 2>&1; then
+if ! .venv/bin/python -c 'import fmpy, pinocchio, pytest, numpy, lxml, ecospy, libcosimpy, PIL, gmsh' >/dev/null 2>&1; then
     echo "setup: installing Python packages into .venv"
     .venv/bin/pip install -q --disable-pip-version-check -r scripts/requirements.txt
 fi
