@@ -311,10 +311,13 @@ fn sole(robot: &BipedRobot, foot: &Pose) -> (Vec<Point3<f64>>, Vec<[f64; 2]>) {
     (on, corners.iter().map(|p| [r5(p.x), r5(p.y)]).collect())
 }
 
+/// A polygon on the ground, its corners (x, y) in m.
+type Polygon = Vec<[f64; 2]>;
+
 /// Support polygons and footprints of the feet poses `[left, right]` per frame.
-fn ground(robot: &BipedRobot, feet: &[[Pose; 2]]) -> (Vec<Vec<[f64; 2]>>, Vec<Vec<[f64; 2]>>) {
+fn ground(robot: &BipedRobot, feet: &[[Pose; 2]]) -> (Vec<Polygon>, Vec<Polygon>) {
     let mut support = Vec::with_capacity(feet.len());
-    let mut prints: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut prints: Vec<Polygon> = Vec::new();
     for f in feet {
         let mut on = Vec::new();
         for p in f {
@@ -588,7 +591,10 @@ mod tests {
         let v = from_gait(&st, 50);
         let n = st.result.samples.len();
         // every 20th sample and the last
-        assert_eq!(v.t.len(), (n - 1) / 20 + 1 + usize::from((n - 1) % 20 != 0));
+        assert_eq!(
+            v.t.len(),
+            (n - 1) / 20 + 1 + usize::from(!(n - 1).is_multiple_of(20))
+        );
         assert_eq!(v.t.last().copied(), Some(r5(st.result.samples[n - 1].t)));
         let b = &v.robots[0];
         let (q, base) = (&b.q, b.base.as_ref().unwrap());
