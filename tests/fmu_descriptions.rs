@@ -164,3 +164,128 @@ fn handles_name_and_address_the_declared_variables() {
     assert_eq!(g.n_steps.get(&values), 4);
     assert!(!g.continuous.get(&values));
 }
+
+/// The `<Float64 …>` element (with its children) of FMI 3 variable `name` in `xml`.
+fn fmi3_element<'a>(xml: &'a str, name: &str) -> &'a str {
+    let at = xml
+        .find(&format!("<Float64 name=\"{name}\""))
+        .unwrap_or_else(|| panic!("no Float64 {name}"));
+    let rest = &xml[at..];
+    let end = rest
+        .find("</Float64>")
+        .map(|e| e + "</Float64>".len())
+        .filter(|e| rest[..*e].matches("<Float64").count() == 1)
+        .unwrap_or_else(|| rest.find("/>").unwrap() + 2);
+    &rest[..end]
+}
+
+#[test]
+fn joint_ranges_come_from_the_arm_data_and_fmi3_declares_joint_vectors_as_arrays() {
+    use biped_cosim::cosim::{biped_gait, kubir_arm};
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("data/kubir2.toml"))
+            .unwrap();
+    let data: toml::Value = toml::from_str(&text).unwrap();
+    let info = ModelKind::KubirArm.info();
+    let v = kubir_arm::vars();
+    for (i, link) in data["link"].as_array().unwrap().iter().enumerate() {
+        let r = link["q_range_deg"].as_array().unwrap();
+        let (lo, hi) = (
+            r[0].as_float().unwrap().to_radians(),
+            r[1].as_float().unwrap().to_radians(),
+        );
+        for h in [&v.q0, &v.q_set] {
+            let var = info.var(h.vr(i)).unwrap();
+            assert_eq!((var.min, var.max), (Some(lo), Some(hi)), "{}", var.name);
+        }
+        assert!(info.var(v.q_set.vr(i)).unwrap().range_checked_at_step);
+    }
+    for (k, screw) in data["screw"].as_array().unwrap().iter().enumerate() {
+        let r = screw["screw_range"].as_array().unwrap();
+        let var = info.var(v.stroke.vr(k)).unwrap();
+        assert_eq!(
+            (var.min, var.max),
+            (r[0].as_float(), r[1].as_float()),
+            "{}",
+            var.name
+        );
+    }
+    // FMI 2: the flat names with each joint's range.
+    let x2 = xml::model_description(&info, FmiVersion::Fmi2).unwrap();
+    assert!(
+        x2.contains("name=\"q_set[2]\""),
+        "FMI 2 keeps the flat names"
+    );
+    assert!(!x2.contains("<Dimension"));
+    let q2 = info.var(v.q_set.vr(1)).unwrap();
+    assert!(x2.contains(&format!(
+        "min=\"{}\" max=\"{}\"",
+        q2.min.unwrap(),
+        q2.max.unwrap()
+    )));
+    // FMI 3: one array per joint vector, addressed by its first element's value reference.
+    let x3 = xml::model_description(&info, FmiVersion::Fmi3).unwrap();
+    assert!(!x3.contains("name=\"q_set[2]\"") && !x3.contains("name=\"q[1]\""));
+    for (name, first) in [
+        ("q0", v.q0.vr(0)),
+        ("q_set", v.q_set.vr(0)),
+        ("q", v.q.vr(0)),
+        ("qd", v.qd.vr(0)),
+        ("joint_torque", v.joint_torque.vr(0)),
+        ("torque_ratio", v.torque_ratio.vr(0)),
+    ] {
+        let e = fmi3_element(&x3, name);
+        assert!(e.contains(&format!("valueReference=\"{first}\"")), "{e}");
+        assert!(e.contains("<Dimension start=\"5\"/>"), "{e}");
+        assert_eq!(info.fmi3_len(first), Some(5));
+        assert_eq!(
+            info.fmi3_len(first + 1),
+            None,
+            "an element is no FMI 3 variable"
+        );
+    }
+    // the envelope of the joint ranges, and every element's start value
+    let q_set = fmi3_element(&x3, "q_set");
+    let lo = (0..5)
+        .map(|i| info.var(v.q_set.vr(i)).unwrap().min.unwrap())
+        .fold(f64::INFINITY, f64::min);
+    let hi = (0..5)
+        .map(|i| info.var(v.q_set.vr(i)).unwrap().max.unwrap())
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        q_set.contains(&format!("min=\"{lo}\" max=\"{hi}\"")),
+        "{q_set}"
+    );
+    let starts: Vec<String> = (0..5)
+        .map(|i| info.var(v.q_set.vr(i)).unwrap().start.unwrap().to_string())
+        .collect();
+    assert!(
+        q_set.contains(&format!("start=\"{}\"", starts.join(" "))),
+        "{q_set}"
+    );
+    // the gait's joint vectors
+    let info = ModelKind::BipedGait.info();
+    let g = biped_gait::vars();
+    let x3 = xml::model_description(&info, FmiVersion::Fmi3).unwrap();
+    for (name, first) in [("q", g.q.vr(0)), ("qd", g.qd.vr(0)), ("tau", g.tau.vr(0))] {
+        let e = fmi3_element(&x3, name);
+        assert!(
+            e.contains(&format!("valueReference=\"{first}\""))
+                && e.contains("<Dimension start=\"14\"/>"),
+            "{e}"
+        );
+    }
+    let x2 = xml::model_description(&info, FmiVersion::Fmi2).unwrap();
+    assert!(x2.contains("name=\"q_L1\"") && x2.contains("name=\"tau_T2\""));
+    // every FMI 3 output is listed once in ModelStructure, arrays by their value reference
+    let outputs = x3.matches("<Output ").count();
+    let fmi3_outputs = info
+        .variables
+        .iter()
+        .filter(|x| {
+            x.causality == biped_cosim::cosim::vars::Causality::Output
+                && info.fmi3_len(x.vr).is_some()
+        })
+        .count();
+    assert_eq!(outputs, fmi3_outputs);
+}

@@ -102,7 +102,8 @@ fn ssd_connectors_connections_units_match_the_fmu_declarations() {
         let names: Vec<&str> = comps.iter().map(|c| c.attr("name")).collect();
         assert_eq!(names, ["gait", "left", "right"]);
 
-        // connectors = every input, output and parameter of the FMU, with kind, type and unit
+        // connectors = every input, output and parameter of the FMU, with kind, type and unit; FMI 3: not the
+        // elements of its arrays (SSP 1.0 connectors are scalars; no connection uses them)
         let mut connectors: BTreeMap<(String, String), (String, String, Option<String>)> =
             BTreeMap::new();
         for c in &comps {
@@ -125,7 +126,7 @@ fn ssd_connectors_connections_units_match_the_fmu_declarations() {
                     matches!(
                         v.causality,
                         Causality::Input | Causality::Output | Causality::Parameter
-                    )
+                    ) && !(version == FmiVersion::Fmi3 && v.array.is_some())
                 })
                 .map(|v| (v.name.clone(), v.causality.as_str()))
                 .collect();

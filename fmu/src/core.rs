@@ -227,6 +227,8 @@ pub struct Instance {
     pub event_mode_used: bool,
     /// The state right after instantiation, restored by Reset.
     pub initial_state: Vec<u8>,
+    /// FMI 3: reused buffer of the flat value references an array get/set expands to (no allocation per call).
+    pub flat_vrs: Vec<u32>,
 }
 
 /// The arguments of instantiate, converted from C by the export.
@@ -290,6 +292,9 @@ pub unsafe fn free_instance(c: *mut c_void, fname: &str) {
     }
 }
 
+/// Values converted at a time between the host's type and the model's (see [`Instance::get_converted`]).
+pub const CONVERT_CHUNK: usize = 64;
+
 /// The variable types the models declare, each with the session's get and set: the dispatch by type.
 pub trait Scalar: Copy + Default {
     fn get(session: &mut Session, vrs: &[u32], out: &mut [Self]) -> Result<(), CosimError>;
@@ -352,6 +357,7 @@ impl Instance {
             last_step_status: Status::Ok,
             event_mode_used: args.event_mode_used,
             initial_state: Vec::new(),
+            flat_vrs: Vec::new(),
         });
         inst.initial_state = inst.session.save_state();
         inst.log(
@@ -534,6 +540,11 @@ impl Instance {
         let s = match self.session.do_step(t, h) {
             Ok(_) => {
                 self.log_model_warnings(fname);
+                if self.logging_on && self.categories[Category::Events as usize] {
+                    if let Some(d) = self.session.model.step_diagnostics() {
+                        self.log(Status::Ok, Category::Events, &format!("{fname}: {d}"));
+                    }
+                }
                 Status::Ok
             }
             Err(CosimError::StepFailed {
@@ -578,6 +589,175 @@ impl Instance {
         let phase = self.phase();
         let r = T::set(&mut self.session, vrs, vals, phase);
         self.status(fname, r)
+    }
+
+    /// FMI 3 value references as the session's flat ones: a scalar is itself, an array its elements (consecutive
+    /// from its value reference). `Ok(None)`: `vrs` are flat already (scalars only); `Ok(Some(buffer))`: the
+    /// expansion, in the instance's reused buffer (give it back with [`Instance::give_back`]). Checks that
+    /// `n_values` is the number of values the value references denote.
+    fn fmi3_flat(
+        &mut self,
+        fname: &str,
+        vrs: &[u32],
+        n_values: usize,
+    ) -> Result<Option<Vec<u32>>, Status> {
+        let counted = {
+            let info = self.session.model.info();
+            let mut total = 0usize;
+            let mut arrays = false;
+            let mut element = None;
+            for &vr in vrs {
+                match info.fmi3_len(vr) {
+                    Some(n) => {
+                        total += n;
+                        arrays |= n != 1;
+                    }
+                    None => match info.var(vr).and_then(|v| v.array.as_ref()) {
+                        Some(a) => {
+                            element = Some(format!(
+                                "value reference {vr} is no FMI 3 variable: it is element {} of the array {} (value reference {})",
+                                a.element + 1,
+                                a.name,
+                                vr - a.element as u32
+                            ));
+                            break;
+                        }
+                        // unknown: the session names it
+                        None => total += 1,
+                    },
+                }
+            }
+            element.map_or(Ok((total, arrays)), Err)
+        };
+        let (total, arrays) = match counted {
+            Ok(c) => c,
+            Err(msg) => return Err(self.error(fname, msg)),
+        };
+        if total != n_values {
+            return Err(self.error(
+                fname,
+                format_args!(
+                    "nValues = {n_values}, the {} value references denote {total} values (an array counts its elements)",
+                    vrs.len()
+                ),
+            ));
+        }
+        if !arrays {
+            return Ok(None);
+        }
+        let mut flat = std::mem::take(&mut self.flat_vrs);
+        flat.clear();
+        let info = self.session.model.info();
+        for &vr in vrs {
+            let n = info.fmi3_len(vr).unwrap_or(1) as u32;
+            flat.extend(vr..vr + n);
+        }
+        Ok(Some(flat))
+    }
+
+    fn give_back(&mut self, flat: Option<Vec<u32>>) {
+        if let Some(f) = flat {
+            self.flat_vrs = f;
+        }
+    }
+
+    /// FMI 3 get: an array's value reference yields its N values (`out` has one value per element).
+    pub fn get_fmi3<T: Scalar>(&mut self, fname: &str, vrs: &[u32], out: &mut [T]) -> Status {
+        let flat = match self.fmi3_flat(fname, vrs, out.len()) {
+            Ok(f) => f,
+            Err(s) => return s,
+        };
+        let r = T::get(&mut self.session, flat.as_deref().unwrap_or(vrs), out);
+        self.give_back(flat);
+        self.status(fname, r)
+    }
+
+    /// FMI 3 set: an array's value reference takes its N values; a rejected call changes nothing.
+    pub fn set_fmi3<T: Scalar>(&mut self, fname: &str, vrs: &[u32], vals: &[T]) -> Status {
+        let flat = match self.fmi3_flat(fname, vrs, vals.len()) {
+            Ok(f) => f,
+            Err(s) => return s,
+        };
+        let phase = self.phase();
+        let r = T::set(
+            &mut self.session,
+            flat.as_deref().unwrap_or(vrs),
+            vals,
+            phase,
+        );
+        self.give_back(flat);
+        self.status(fname, r)
+    }
+
+    /// FMI 3 fmi3GetVariableDependencies of `vr`: `(element of the output, independent, element of it)`
+    /// (1-based elements, 0 for scalars); `None`: no information. Error for a variable that is no FMI 3 output.
+    pub fn fmi3_output_dependencies(
+        &mut self,
+        fname: &str,
+        vr: u32,
+    ) -> Result<Option<Vec<biped_cosim::cosim::vars::Fmi3Dependency>>, Status> {
+        let info = self.session.info();
+        match (info.fmi3_len(vr), info.var(vr)) {
+            (Some(_), Some(v)) if v.causality == Causality::Output => {
+                Ok(info.fmi3_dependencies(vr))
+            }
+            (Some(_), Some(v)) => Err(self.error(
+                fname,
+                format_args!(
+                    "{} (vr {vr}) is not an output: dependencies are declared for outputs only",
+                    v.array
+                        .as_ref()
+                        .map_or(v.name.as_str(), |a| a.name.as_str())
+                ),
+            )),
+            _ => Err(self.error(
+                fname,
+                format_args!("unknown value reference {vr} (no FMI 3 variable of this model)"),
+            )),
+        }
+    }
+
+    /// Get into the host's array of another type (FMI 2 `fmi2Boolean` is an int): converted through a buffer on
+    /// the stack, [`CONVERT_CHUNK`] values at a time (no allocation per call).
+    pub fn get_converted<T: Scalar, U>(
+        &mut self,
+        fname: &str,
+        vrs: &[u32],
+        out: &mut [U],
+        conv: impl Fn(T) -> U,
+    ) -> Status {
+        let mut tmp = [T::default(); CONVERT_CHUNK];
+        for (v, o) in vrs.chunks(CONVERT_CHUNK).zip(out.chunks_mut(CONVERT_CHUNK)) {
+            let s = self.get(fname, v, &mut tmp[..v.len()]);
+            if s != Status::Ok {
+                return s;
+            }
+            for (o, t) in o.iter_mut().zip(&tmp) {
+                *o = conv(*t);
+            }
+        }
+        Status::Ok
+    }
+
+    /// Set from the host's array of another type; all values are converted first (on the stack up to
+    /// [`CONVERT_CHUNK`] values), so a rejected call still changes nothing.
+    pub fn set_converted<T: Scalar, U>(
+        &mut self,
+        fname: &str,
+        vrs: &[u32],
+        vals: &[U],
+        conv: impl Fn(&U) -> T,
+    ) -> Status {
+        if vals.len() <= CONVERT_CHUNK {
+            let mut tmp = [T::default(); CONVERT_CHUNK];
+            for (t, v) in tmp.iter_mut().zip(vals) {
+                *t = conv(v);
+            }
+            self.set(fname, vrs, &tmp[..vals.len()])
+        } else {
+            let tmp: Vec<T> = vals.iter().map(conv).collect();
+            self.set(fname, vrs, &tmp)
+        }
     }
 
     /// Get/set of a type the models declare no variable of: Ok for zero value references, else Error.
@@ -879,16 +1059,112 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// Runs `f` on the instance behind `c` if the state machine allows `fname`, inside `catch_unwind`:
-/// a panic becomes Fatal with a log message and the instance only accepts being freed afterwards.
+/// Arrays in a logged call show this many elements, then "… (N more)".
+pub const LOG_LIST_MAX: usize = 8;
+
+/// `[a, b, c, … (N more)]`: the first [`LOG_LIST_MAX`] elements of `xs`.
+pub fn write_list<T: Display>(out: &mut String, xs: &[T]) {
+    use std::fmt::Write;
+    out.push('[');
+    for (i, x) in xs.iter().take(LOG_LIST_MAX).enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        let _ = write!(out, "{x}");
+    }
+    if xs.len() > LOG_LIST_MAX {
+        let _ = write!(out, ", … ({} more)", xs.len() - LOG_LIST_MAX);
+    }
+    out.push(']');
+}
+
+/// The arguments of a call as the logCalls message shows them: `fname(name = value, …)`. Built only when
+/// logCalls is enabled: the closures that fill it are not called otherwise.
+pub struct CallLog {
+    text: String,
+    args: usize,
+}
+
+impl CallLog {
+    fn sep(&mut self, name: &str) {
+        if self.args > 0 {
+            self.text.push_str(", ");
+        }
+        self.args += 1;
+        self.text.push_str(name);
+        self.text.push_str(" = ");
+    }
+    /// A scalar argument.
+    pub fn arg(&mut self, name: &str, value: impl Display) -> &mut Self {
+        use std::fmt::Write;
+        self.sep(name);
+        let _ = write!(self.text, "{value}");
+        self
+    }
+    /// An argument of any other type (pointers as addresses).
+    pub fn debug(&mut self, name: &str, value: impl std::fmt::Debug) -> &mut Self {
+        self.arg(name, format_args!("{value:?}"))
+    }
+    /// An array argument (`None`: NULL), truncated to [`LOG_LIST_MAX`] elements.
+    pub fn list<T: Display>(&mut self, name: &str, xs: Option<&[T]>) -> &mut Self {
+        self.sep(name);
+        match xs {
+            Some(xs) => write_list(&mut self.text, xs),
+            None => self.text.push_str("NULL"),
+        }
+        self
+    }
+    /// A string argument (`None`: NULL or not UTF-8).
+    pub fn string(&mut self, name: &str, s: Option<&str>) -> &mut Self {
+        match s {
+            Some(s) => self.arg(name, format_args!("{s:?}")),
+            None => self.arg(name, "NULL"),
+        }
+    }
+}
+
+impl Instance {
+    /// Whether logCalls messages reach the host.
+    pub fn calls_logged(&self) -> bool {
+        self.logging_on && self.categories[Category::Calls as usize]
+    }
+
+    /// logCalls: the values a get function returns (formatted only when logCalls is enabled).
+    pub fn log_returned<T: Display>(&self, fname: &str, status: Status, values: &[T]) {
+        if self.calls_logged() {
+            let mut m = format!("{fname} returned {status:?}, values = ");
+            write_list(&mut m, values);
+            self.log(Status::Ok, Category::Calls, &m);
+        }
+    }
+}
+
+/// [`with_call`] of a function whose only argument is the instance.
 ///
 /// # Safety
-/// `c` must be NULL or a pointer returned by this library's instantiate and not yet freed, not used
-/// concurrently by another thread (the FMI standard's contract for the importer).
+/// As for [`with_call`].
 pub unsafe fn with_instance(
     c: *mut c_void,
     fname: &str,
     mask: u32,
+    f: impl FnOnce(&mut Instance) -> Status,
+) -> i32 {
+    // SAFETY: per this function's contract.
+    unsafe { with_call(c, fname, mask, |_| {}, f) }
+}
+
+/// Runs `f` on the instance behind `c` if the state machine allows `fname`, inside `catch_unwind`:
+/// a panic becomes Fatal with a log message and the instance only accepts being freed afterwards. With logCalls
+/// enabled, the call is logged first with the arguments `args` writes (not called otherwise).
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by this library's instantiate and not yet freed, not used
+/// concurrently by another thread (the FMI standard's contract for the importer).
+pub unsafe fn with_call(
+    c: *mut c_void,
+    fname: &str,
+    mask: u32,
+    args: impl FnOnce(&mut CallLog),
     f: impl FnOnce(&mut Instance) -> Status,
 ) -> i32 {
     if c.is_null() {
@@ -901,10 +1177,16 @@ pub unsafe fn with_instance(
         return Status::Error as i32;
     }
     let r = catch_unwind(AssertUnwindSafe(|| {
-        inst.allowed(fname, mask)?;
-        if inst.logging_on && inst.categories[Category::Calls as usize] {
-            inst.log(Status::Ok, Category::Calls, fname);
+        if inst.calls_logged() {
+            let mut call = CallLog {
+                text: format!("{fname}("),
+                args: 0,
+            };
+            args(&mut call);
+            call.text.push(')');
+            inst.log(Status::Ok, Category::Calls, &call.text);
         }
+        inst.allowed(fname, mask)?;
         Ok::<Status, Status>(f(inst))
     }));
     match r {
@@ -937,12 +1219,17 @@ macro_rules! unsupported {
         #[no_mangle]
         pub unsafe extern "C" fn $fname(instance: *mut std::ffi::c_void, $($arg: $ty),*) -> i32 {
             const F: &str = stringify!($fname);
-            $(let _ = $arg;)*
-            // SAFETY: see `with_instance`; no argument is dereferenced.
+            // SAFETY: see `with_call`; no argument is dereferenced (pointers are logged as addresses).
             unsafe {
-                $crate::core::with_instance(instance, F, $crate::core::st::ALIVE, |inst| {
-                    inst.unsupported(F, $why)
-                })
+                $crate::core::with_call(
+                    instance,
+                    F,
+                    $crate::core::st::ALIVE,
+                    |_log| {
+                        $(_log.debug(stringify!($arg), $arg);)*
+                    },
+                    |inst| inst.unsupported(F, $why),
+                )
             }
         }
     )+};
@@ -962,16 +1249,23 @@ macro_rules! absent_type {
             $($arg: $ty),*
         ) -> i32 {
             const F: &str = stringify!($fname);
-            $(let _ = $arg;)*
-            // SAFETY: see `with_instance`; the value references are read as `nValueReferences` elements (FMI
-            // contract), the values are never touched.
+            // SAFETY: see `with_call`; the value references are read as `nValueReferences` elements (FMI
+            // contract), the values are never touched (logged as addresses).
             unsafe {
-                $crate::core::with_instance(instance, F, $mask, |inst| {
-                    match $crate::core::slice(valueReferences, nValueReferences) {
+                $crate::core::with_call(
+                    instance,
+                    F,
+                    $mask,
+                    |log| {
+                        log.list("valueReferences", $crate::core::slice(valueReferences, nValueReferences))
+                            .arg("nValueReferences", nValueReferences);
+                        $(log.debug(stringify!($arg), $arg);)*
+                    },
+                    |inst| match $crate::core::slice(valueReferences, nValueReferences) {
                         Some(vrs) => inst.no_variables_of_type(F, vrs, $type_name),
                         None => inst.error(F, $null),
-                    }
-                })
+                    },
+                )
             }
         }
     )+};

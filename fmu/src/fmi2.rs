@@ -76,13 +76,25 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     const F: &str = "fmi2SetDebugLogging";
     // SAFETY: `c` comes from fmi2Instantiate (FMI contract); see `with_instance`.
     unsafe {
-        core::with_instance(c, F, M_SET_DEBUG, |inst| {
-            // SAFETY: the host passes `nCategories` C strings (FMI contract); NULL is rejected.
-            match core::categories(categories, nCategories) {
-                Ok(names) => inst.set_debug_logging(F, loggingOn != 0, &names),
-                Err(e) => inst.error(F, e),
-            }
-        })
+        core::with_call(
+            c,
+            F,
+            M_SET_DEBUG,
+            |log| {
+                log.arg("loggingOn", loggingOn)
+                    .arg("nCategories", nCategories);
+                // SAFETY: the host passes `nCategories` C strings (FMI contract).
+                let names = core::categories(categories, nCategories).ok();
+                log.list("categories", names.as_deref());
+            },
+            |inst| {
+                // SAFETY: the host passes `nCategories` C strings (FMI contract); NULL is rejected.
+                match core::categories(categories, nCategories) {
+                    Ok(names) => inst.set_debug_logging(F, loggingOn != 0, &names),
+                    Err(e) => inst.error(F, e),
+                }
+            },
+        )
     }
 }
 
@@ -133,8 +145,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
-    _toleranceDefined: fmi2Boolean,
-    _tolerance: fmi2Real,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
     startTime: fmi2Real,
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
@@ -143,9 +155,19 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     let stop = (stopTimeDefined != 0).then_some(stopTime);
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(c, F, M_SETUP, |inst| {
-            inst.setup_experiment(F, startTime, stop)
-        })
+        core::with_call(
+            c,
+            F,
+            M_SETUP,
+            |log| {
+                log.arg("toleranceDefined", toleranceDefined)
+                    .arg("tolerance", tolerance)
+                    .arg("startTime", startTime)
+                    .arg("stopTimeDefined", stopTimeDefined)
+                    .arg("stopTime", stopTime);
+            },
+            |inst| inst.setup_experiment(F, startTime, stop),
+        )
     }
 }
 
@@ -182,7 +204,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// `c` as for [`core::with_instance`]; `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn get<T: Scalar, U>(
+unsafe fn get<T: Scalar, U: Copy + std::fmt::Display>(
     c: fmi2Component,
     fname: &str,
     vr: *const fmi2ValueReference,
@@ -190,22 +212,26 @@ unsafe fn get<T: Scalar, U>(
     value: *mut U,
     conv: impl Fn(T) -> U,
 ) -> fmi2Status {
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_call`.
     unsafe {
-        core::with_instance(c, fname, M_GET, |inst| {
-            // SAFETY: `nvr` value references and room for `nvr` values (FMI contract); NULL rejected.
-            let (Some(vrs), Some(out)) = (core::slice(vr, nvr), core::slice_mut(value, nvr)) else {
-                return inst.error(fname, "vr or value = NULL with nvr > 0");
-            };
-            let mut tmp = vec![T::default(); nvr];
-            let s = inst.get(fname, vrs, &mut tmp);
-            if s == Status::Ok {
-                for (o, t) in out.iter_mut().zip(tmp) {
-                    *o = conv(t);
-                }
-            }
-            s
-        })
+        core::with_call(
+            c,
+            fname,
+            M_GET,
+            |log| {
+                log.list("vr", core::slice(vr, nvr)).arg("nvr", nvr);
+            },
+            |inst| {
+                // SAFETY: `nvr` value references and room for `nvr` values (FMI contract); NULL rejected.
+                let (Some(vrs), Some(out)) = (core::slice(vr, nvr), core::slice_mut(value, nvr))
+                else {
+                    return inst.error(fname, "vr or value = NULL with nvr > 0");
+                };
+                let s = inst.get_converted(fname, vrs, out, &conv);
+                inst.log_returned(fname, s, out);
+                s
+            },
+        )
     }
 }
 
@@ -213,7 +239,7 @@ unsafe fn get<T: Scalar, U>(
 ///
 /// # Safety
 /// As for [`get`], with `value` read only.
-unsafe fn set<T: Scalar, U>(
+unsafe fn set<T: Scalar, U: Copy + std::fmt::Display>(
     c: fmi2Component,
     fname: &str,
     vr: *const fmi2ValueReference,
@@ -221,16 +247,26 @@ unsafe fn set<T: Scalar, U>(
     value: *const U,
     conv: impl Fn(&U) -> T,
 ) -> fmi2Status {
-    // SAFETY: see `with_instance`.
+    // SAFETY: see `with_call`.
     unsafe {
-        core::with_instance(c, fname, M_SET, |inst| {
-            // SAFETY: `nvr` value references and values (FMI contract); NULL rejected.
-            let (Some(vrs), Some(vals)) = (core::slice(vr, nvr), core::slice(value, nvr)) else {
-                return inst.error(fname, "vr or value = NULL with nvr > 0");
-            };
-            let vals: Vec<T> = vals.iter().map(conv).collect();
-            inst.set(fname, vrs, &vals)
-        })
+        core::with_call(
+            c,
+            fname,
+            M_SET,
+            |log| {
+                log.list("vr", core::slice(vr, nvr))
+                    .arg("nvr", nvr)
+                    .list("value", core::slice(value, nvr));
+            },
+            |inst| {
+                // SAFETY: `nvr` value references and values (FMI contract); NULL rejected.
+                let (Some(vrs), Some(vals)) = (core::slice(vr, nvr), core::slice(value, nvr))
+                else {
+                    return inst.error(fname, "vr or value = NULL with nvr > 0");
+                };
+                inst.set_converted(fname, vrs, vals, &conv)
+            },
+        )
     }
 }
 
@@ -273,9 +309,15 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     const F: &str = "fmi2GetFMUstate";
     // SAFETY: see `with_instance`; FMUstate is the host's fmi2FMUstate variable (FMI contract).
     unsafe {
-        core::with_instance(c, F, M_STATE, |inst| {
-            inst.get_fmu_state(F, StateSlot::new(FMUstate))
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUstate", FMUstate);
+            },
+            |inst| inst.get_fmu_state(F, StateSlot::new(FMUstate)),
+        )
     }
 }
 
@@ -284,9 +326,15 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     const F: &str = "fmi2SetFMUstate";
     // SAFETY: see `with_instance`; FMUstate was produced by this library (FMI contract), magic checked.
     unsafe {
-        core::with_instance(c, F, M_STATE, |inst| {
-            inst.set_fmu_state(F, core::saved(FMUstate).as_deref())
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUstate", FMUstate);
+            },
+            |inst| inst.set_fmu_state(F, core::saved(FMUstate).as_deref()),
+        )
     }
 }
 
@@ -298,9 +346,15 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     const F: &str = "fmi2FreeFMUstate";
     // SAFETY: see `with_instance`; FMUstate is the host's fmi2FMUstate variable (FMI contract).
     unsafe {
-        core::with_instance(c, F, M_STATE, |inst| {
-            inst.free_fmu_state(F, StateSlot::new(FMUstate))
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUstate", FMUstate);
+            },
+            |inst| inst.free_fmu_state(F, StateSlot::new(FMUstate)),
+        )
     }
 }
 
@@ -314,9 +368,21 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     // SAFETY: see `with_instance`; FMUstate produced by this library (magic checked), size is the host's
     // variable (FMI contract).
     unsafe {
-        core::with_instance(c, F, M_STATE, |inst| {
-            inst.serialized_size(F, core::saved(FMUstate).as_deref(), size.as_mut())
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUstate", FMUstate).debug("size", size);
+            },
+            |inst| {
+                let s = inst.serialized_size(F, core::saved(FMUstate).as_deref(), size.as_mut());
+                if let Some(n) = size.as_ref() {
+                    inst.log_returned(F, s, &[*n]);
+                }
+                s
+            },
+        )
     }
 }
 
@@ -331,10 +397,20 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     // SAFETY: see `with_instance`; FMUstate produced by this library (magic checked), `size` writable bytes
     // (FMI contract).
     unsafe {
-        core::with_instance(c, F, M_STATE, |inst| {
-            let buffer = core::slice_mut(serializedState as *mut u8, size);
-            inst.serialize_fmu_state(F, core::saved(FMUstate).as_deref(), buffer, size)
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUstate", FMUstate)
+                    .debug("serializedState", serializedState)
+                    .arg("size", size);
+            },
+            |inst| {
+                let buffer = core::slice_mut(serializedState as *mut u8, size);
+                inst.serialize_fmu_state(F, core::saved(FMUstate).as_deref(), buffer, size)
+            },
+        )
     }
 }
 
@@ -348,10 +424,20 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     const F: &str = "fmi2DeSerializeFMUstate";
     // SAFETY: see `with_instance`; `size` readable bytes and the host's fmi2FMUstate variable (FMI contract).
     unsafe {
-        core::with_instance(c, F, M_STATE, |inst| {
-            let bytes = core::slice(serializedState as *const u8, size);
-            inst.deserialize_fmu_state(F, bytes, StateSlot::new(FMUstate))
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("serializedState", serializedState)
+                    .arg("size", size)
+                    .debug("FMUstate", FMUstate);
+            },
+            |inst| {
+                let bytes = core::slice(serializedState as *const u8, size);
+                inst.deserialize_fmu_state(F, bytes, StateSlot::new(FMUstate))
+            },
+        )
     }
 }
 
@@ -362,12 +448,27 @@ pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
-    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     const F: &str = "fmi2DoStep";
     let (t, h) = (currentCommunicationPoint, communicationStepSize);
-    // SAFETY: see `with_instance`.
-    unsafe { core::with_instance(c, F, M_DO_STEP, |inst| inst.do_step(F, t, h)) }
+    // SAFETY: see `with_call`.
+    unsafe {
+        core::with_call(
+            c,
+            F,
+            M_DO_STEP,
+            |log| {
+                log.arg("currentCommunicationPoint", t)
+                    .arg("communicationStepSize", h)
+                    .arg(
+                        "noSetFMUStatePriorToCurrentPoint",
+                        noSetFMUStatePriorToCurrentPoint,
+                    );
+            },
+            |inst| inst.do_step(F, t, h),
+        )
+    }
 }
 
 #[no_mangle]
@@ -390,7 +491,7 @@ macro_rules! get_status {
             const F: &str = stringify!($fname);
             // SAFETY: see `with_instance`.
             unsafe {
-                core::with_instance(c, F, M_STATUS, |inst| {
+                core::with_call(c, F, M_STATUS, |log| { log.arg("s", s).debug("value", value); }, |inst| {
                     // SAFETY: value is the host's variable (FMI contract); NULL rejected.
                     let Some(out) = value.as_mut() else {
                         return inst.error(F, "value = NULL");
@@ -425,12 +526,20 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     const F: &str = "fmi2GetIntegerStatus";
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(c, F, M_STATUS, |inst| {
-            inst.error(
-                F,
-                format_args!("status kind {s}: no status of type fmi2Integer is defined"),
-            )
-        })
+        core::with_call(
+            c,
+            F,
+            M_STATUS,
+            |log| {
+                log.arg("s", s);
+            },
+            |inst| {
+                inst.error(
+                    F,
+                    format_args!("status kind {s}: no status of type fmi2Integer is defined"),
+                )
+            },
+        )
     }
 }
 

@@ -56,13 +56,25 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     const F: &str = "fmi3SetDebugLogging";
     // SAFETY: `instance` comes from fmi3InstantiateCoSimulation (FMI contract); see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, M_SET_DEBUG, |inst| {
-            // SAFETY: the host passes `nCategories` C strings (FMI contract); NULL is rejected.
-            match core::categories(categories, nCategories) {
-                Ok(names) => inst.set_debug_logging(F, loggingOn, &names),
-                Err(e) => inst.error(F, e),
-            }
-        })
+        core::with_call(
+            instance,
+            F,
+            M_SET_DEBUG,
+            |log| {
+                log.arg("loggingOn", loggingOn)
+                    .arg("nCategories", nCategories);
+                // SAFETY: the host passes `nCategories` C strings (FMI contract).
+                let names = core::categories(categories, nCategories).ok();
+                log.list("categories", names.as_deref());
+            },
+            |inst| {
+                // SAFETY: the host passes `nCategories` C strings (FMI contract); NULL is rejected.
+                match core::categories(categories, nCategories) {
+                    Ok(names) => inst.set_debug_logging(F, loggingOn, &names),
+                    Err(e) => inst.error(F, e),
+                }
+            },
+        )
     }
 }
 
@@ -152,8 +164,8 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
     instance: fmi3Instance,
-    _toleranceDefined: fmi3Boolean,
-    _tolerance: fmi3Float64,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
     startTime: fmi3Float64,
     stopTimeDefined: fmi3Boolean,
     stopTime: fmi3Float64,
@@ -162,12 +174,22 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     let stop = stopTimeDefined.then_some(stopTime);
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, M_ENTER_INIT, |inst| {
-            match inst.setup_experiment(F, startTime, stop) {
+        core::with_call(
+            instance,
+            F,
+            M_ENTER_INIT,
+            |log| {
+                log.arg("toleranceDefined", toleranceDefined)
+                    .arg("tolerance", tolerance)
+                    .arg("startTime", startTime)
+                    .arg("stopTimeDefined", stopTimeDefined)
+                    .arg("stopTime", stopTime);
+            },
+            |inst| match inst.setup_experiment(F, startTime, stop) {
                 Status::Ok => inst.enter_initialization(),
                 s => s,
-            }
-        })
+            },
+        )
     }
 }
 
@@ -205,25 +227,44 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     const F: &str = "fmi3UpdateDiscreteStates";
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, M_EVENT, |_| {
-            // The models have no events: nothing to update. Each output pointer is the host's variable (FMI
-            // contract); NULL ones are skipped.
-            for p in [
-                discreteStatesNeedUpdate,
-                terminateSimulation,
-                nominalsOfContinuousStatesChanged,
-                valuesOfContinuousStatesChanged,
-                nextEventTimeDefined,
-            ] {
-                if let Some(b) = p.as_mut() {
-                    *b = false;
+        core::with_call(
+            instance,
+            F,
+            M_EVENT,
+            |log| {
+                log.debug("discreteStatesNeedUpdate", discreteStatesNeedUpdate)
+                    .debug("terminateSimulation", terminateSimulation)
+                    .debug(
+                        "nominalsOfContinuousStatesChanged",
+                        nominalsOfContinuousStatesChanged,
+                    )
+                    .debug(
+                        "valuesOfContinuousStatesChanged",
+                        valuesOfContinuousStatesChanged,
+                    )
+                    .debug("nextEventTimeDefined", nextEventTimeDefined)
+                    .debug("nextEventTime", nextEventTime);
+            },
+            |_| {
+                // The models have no events: nothing to update. Each output pointer is the host's variable (FMI
+                // contract); NULL ones are skipped.
+                for p in [
+                    discreteStatesNeedUpdate,
+                    terminateSimulation,
+                    nominalsOfContinuousStatesChanged,
+                    valuesOfContinuousStatesChanged,
+                    nextEventTimeDefined,
+                ] {
+                    if let Some(b) = p.as_mut() {
+                        *b = false;
+                    }
                 }
-            }
-            if let Some(t) = nextEventTime.as_mut() {
-                *t = 0.0;
-            }
-            Status::Ok
-        })
+                if let Some(t) = nextEventTime.as_mut() {
+                    *t = 0.0;
+                }
+                Status::Ok
+            },
+        )
     }
 }
 
@@ -250,10 +291,10 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
 
 // ------------------------------------------------------------------ get / set
 
-/// Get or set of a declared type: `fname(allowed states, values array type, its conversion, core call)`. The
-/// counts must agree (scalar variables only).
+/// Get or set of a declared type: `fname(allowed states, values array type, its conversion, core call)`. An
+/// array's value reference stands for its N values (nValues counts the elements).
 macro_rules! get_set {
-    ($($fname:ident($mask:ident, $values:ty, $slice:ident, $call:ident);)+) => {$(
+    ($($fname:ident($mask:ident, $values:ty, $slice:ident, $call:ident, $input:literal);)+) => {$(
         #[no_mangle]
         pub unsafe extern "C" fn $fname(
             instance: fmi3Instance,
@@ -265,19 +306,25 @@ macro_rules! get_set {
             const F: &str = stringify!($fname);
             // SAFETY: see `with_instance`.
             unsafe {
-                core::with_instance(instance, F, $mask, |inst| {
-                    if nValues != nValueReferences {
-                        return inst.error(F, format_args!(
-                            "expected {nValueReferences} values (scalar variables only), got nValues = {nValues}"
-                        ));
+                core::with_call(instance, F, $mask, |log| {
+                    log.list("valueReferences", core::slice(valueReferences, nValueReferences))
+                        .arg("nValueReferences", nValueReferences);
+                    if $input {
+                        log.list("values", core::slice(values as *const _, nValues));
                     }
+                    log.arg("nValues", nValues);
+                }, |inst| {
                     // SAFETY: the host passes the arrays with the given lengths (FMI contract); NULL rejected.
                     let (Some(vrs), Some(values)) =
                         (core::slice(valueReferences, nValueReferences), core::$slice(values, nValues))
                     else {
                         return inst.error(F, "valueReferences or values = NULL with a non-zero count");
                     };
-                    inst.$call(F, vrs, values)
+                    let s = inst.$call(F, vrs, values);
+                    if !$input {
+                        inst.log_returned(F, s, values);
+                    }
+                    s
                 })
             }
         }
@@ -285,12 +332,12 @@ macro_rules! get_set {
 }
 
 get_set! {
-    fmi3GetFloat64(M_GET, *mut fmi3Float64, slice_mut, get);
-    fmi3GetInt32(M_GET, *mut fmi3Int32, slice_mut, get);
-    fmi3GetBoolean(M_GET, *mut fmi3Boolean, slice_mut, get);
-    fmi3SetFloat64(M_SET, *const fmi3Float64, slice, set);
-    fmi3SetInt32(M_SET, *const fmi3Int32, slice, set);
-    fmi3SetBoolean(M_SET, *const fmi3Boolean, slice, set);
+    fmi3GetFloat64(M_GET, *mut fmi3Float64, slice_mut, get_fmi3, false);
+    fmi3GetInt32(M_GET, *mut fmi3Int32, slice_mut, get_fmi3, false);
+    fmi3GetBoolean(M_GET, *mut fmi3Boolean, slice_mut, get_fmi3, false);
+    fmi3SetFloat64(M_SET, *const fmi3Float64, slice, set_fmi3, true);
+    fmi3SetInt32(M_SET, *const fmi3Int32, slice, set_fmi3, true);
+    fmi3SetBoolean(M_SET, *const fmi3Boolean, slice, set_fmi3, true);
 }
 
 core::absent_type! { "valueReferences = NULL with nValueReferences > 0";
@@ -337,18 +384,27 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
     const F: &str = "fmi3GetNumberOfVariableDependencies";
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, st::ALIVE, |inst| {
-            let d = match inst.output_dependencies(F, valueReference) {
-                Ok(d) => d,
-                Err(s) => return s,
-            };
-            // SAFETY: nDependencies is the host's variable (FMI contract); NULL rejected.
-            let Some(out) = nDependencies.as_mut() else {
-                return inst.error(F, "nDependencies = NULL");
-            };
-            *out = d.map_or(0, |d| d.len());
-            Status::Ok
-        })
+        core::with_call(
+            instance,
+            F,
+            st::ALIVE,
+            |log| {
+                log.arg("valueReference", valueReference)
+                    .debug("nDependencies", nDependencies);
+            },
+            |inst| {
+                let d = match inst.fmi3_output_dependencies(F, valueReference) {
+                    Ok(d) => d,
+                    Err(s) => return s,
+                };
+                // SAFETY: nDependencies is the host's variable (FMI contract); NULL rejected.
+                let Some(out) = nDependencies.as_mut() else {
+                    return inst.error(F, "nDependencies = NULL");
+                };
+                *out = d.map_or(0, |d| d.len());
+                Status::Ok
+            },
+        )
     }
 }
 
@@ -365,38 +421,47 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     const F: &str = "fmi3GetVariableDependencies";
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, st::ALIVE, |inst| {
-            let d = match inst.output_dependencies(F, dependent) {
-                Ok(d) => d.unwrap_or_default(),
-                Err(s) => return s,
-            };
-            if nDependencies != d.len() {
-                return inst.error(
-                    F,
-                    format_args!(
-                        "nDependencies = {nDependencies}, the output has {}",
-                        d.len()
-                    ),
-                );
-            }
-            // SAFETY: the host provides arrays of nDependencies elements (FMI contract); NULL rejected.
-            let (Some(ed), Some(ind), Some(ei), Some(k)) = (
-                core::slice_mut(elementIndicesOfDependent, nDependencies),
-                core::slice_mut(independents, nDependencies),
-                core::slice_mut(elementIndicesOfIndependents, nDependencies),
-                core::slice_mut(dependencyKinds, nDependencies),
-            ) else {
-                return inst.error(F, "an output array is NULL");
-            };
-            const FMI3_DEPENDENT: i32 = 5;
-            for (i, vr) in d.iter().enumerate() {
-                ed[i] = 0;
-                ind[i] = *vr;
-                ei[i] = 0;
-                k[i] = FMI3_DEPENDENT;
-            }
-            Status::Ok
-        })
+        core::with_call(
+            instance,
+            F,
+            st::ALIVE,
+            |log| {
+                log.arg("dependent", dependent)
+                    .arg("nDependencies", nDependencies);
+            },
+            |inst| {
+                let d = match inst.fmi3_output_dependencies(F, dependent) {
+                    Ok(d) => d.unwrap_or_default(),
+                    Err(s) => return s,
+                };
+                if nDependencies != d.len() {
+                    return inst.error(
+                        F,
+                        format_args!(
+                            "nDependencies = {nDependencies}, the output has {}",
+                            d.len()
+                        ),
+                    );
+                }
+                // SAFETY: the host provides arrays of nDependencies elements (FMI contract); NULL rejected.
+                let (Some(ed), Some(ind), Some(ei), Some(k)) = (
+                    core::slice_mut(elementIndicesOfDependent, nDependencies),
+                    core::slice_mut(independents, nDependencies),
+                    core::slice_mut(elementIndicesOfIndependents, nDependencies),
+                    core::slice_mut(dependencyKinds, nDependencies),
+                ) else {
+                    return inst.error(F, "an output array is NULL");
+                };
+                const FMI3_DEPENDENT: i32 = 5;
+                for (i, (element, vr, element_of_vr)) in d.iter().enumerate() {
+                    ed[i] = *element;
+                    ind[i] = *vr;
+                    ei[i] = *element_of_vr;
+                    k[i] = FMI3_DEPENDENT;
+                }
+                Status::Ok
+            },
+        )
     }
 }
 
@@ -410,9 +475,15 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     const F: &str = "fmi3GetFMUState";
     // SAFETY: see `with_instance`; FMUState is the host's fmi3FMUState variable (FMI contract).
     unsafe {
-        core::with_instance(instance, F, M_STATE, |inst| {
-            inst.get_fmu_state(F, StateSlot::new(FMUState))
-        })
+        core::with_call(
+            instance,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUState", FMUState);
+            },
+            |inst| inst.get_fmu_state(F, StateSlot::new(FMUState)),
+        )
     }
 }
 
@@ -424,9 +495,15 @@ pub unsafe extern "C" fn fmi3SetFMUState(
     const F: &str = "fmi3SetFMUState";
     // SAFETY: see `with_instance`; FMUState was produced by this library (FMI contract), magic checked.
     unsafe {
-        core::with_instance(instance, F, M_STATE, |inst| {
-            inst.set_fmu_state(F, core::saved(FMUState).as_deref())
-        })
+        core::with_call(
+            instance,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUState", FMUState);
+            },
+            |inst| inst.set_fmu_state(F, core::saved(FMUState).as_deref()),
+        )
     }
 }
 
@@ -438,9 +515,15 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     const F: &str = "fmi3FreeFMUState";
     // SAFETY: see `with_instance`; FMUState is the host's fmi3FMUState variable (FMI contract).
     unsafe {
-        core::with_instance(instance, F, M_STATE, |inst| {
-            inst.free_fmu_state(F, StateSlot::new(FMUState))
-        })
+        core::with_call(
+            instance,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUState", FMUState);
+            },
+            |inst| inst.free_fmu_state(F, StateSlot::new(FMUState)),
+        )
     }
 }
 
@@ -454,9 +537,21 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     // SAFETY: see `with_instance`; FMUState produced by this library (magic checked), size is the host's
     // variable (FMI contract).
     unsafe {
-        core::with_instance(instance, F, M_STATE, |inst| {
-            inst.serialized_size(F, core::saved(FMUState).as_deref(), size.as_mut())
-        })
+        core::with_call(
+            instance,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUState", FMUState).debug("size", size);
+            },
+            |inst| {
+                let s = inst.serialized_size(F, core::saved(FMUState).as_deref(), size.as_mut());
+                if let Some(n) = size.as_ref() {
+                    inst.log_returned(F, s, &[*n]);
+                }
+                s
+            },
+        )
     }
 }
 
@@ -471,10 +566,20 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     // SAFETY: see `with_instance`; FMUState produced by this library (magic checked), `size` writable bytes
     // (FMI contract).
     unsafe {
-        core::with_instance(instance, F, M_STATE, |inst| {
-            let buffer = core::slice_mut(serializedState, size);
-            inst.serialize_fmu_state(F, core::saved(FMUState).as_deref(), buffer, size)
-        })
+        core::with_call(
+            instance,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("FMUState", FMUState)
+                    .debug("serializedState", serializedState)
+                    .arg("size", size);
+            },
+            |inst| {
+                let buffer = core::slice_mut(serializedState, size);
+                inst.serialize_fmu_state(F, core::saved(FMUState).as_deref(), buffer, size)
+            },
+        )
     }
 }
 
@@ -488,10 +593,20 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     const F: &str = "fmi3DeserializeFMUState";
     // SAFETY: see `with_instance`; `size` readable bytes and the host's fmi3FMUState variable (FMI contract).
     unsafe {
-        core::with_instance(instance, F, M_STATE, |inst| {
-            let bytes = core::slice(serializedState, size);
-            inst.deserialize_fmu_state(F, bytes, StateSlot::new(FMUState))
-        })
+        core::with_call(
+            instance,
+            F,
+            M_STATE,
+            |log| {
+                log.debug("serializedState", serializedState)
+                    .arg("size", size)
+                    .debug("FMUState", FMUState);
+            },
+            |inst| {
+                let bytes = core::slice(serializedState, size);
+                inst.deserialize_fmu_state(F, bytes, StateSlot::new(FMUState))
+            },
+        )
     }
 }
 
@@ -537,7 +652,7 @@ pub unsafe extern "C" fn fmi3DoStep(
     instance: fmi3Instance,
     currentCommunicationPoint: fmi3Float64,
     communicationStepSize: fmi3Float64,
-    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
     eventHandlingNeeded: *mut fmi3Boolean,
     terminateSimulation: *mut fmi3Boolean,
     earlyReturn: *mut fmi3Boolean,
@@ -547,22 +662,35 @@ pub unsafe extern "C" fn fmi3DoStep(
     let (t, h) = (currentCommunicationPoint, communicationStepSize);
     // SAFETY: see `with_instance`.
     unsafe {
-        core::with_instance(instance, F, M_DO_STEP, |inst| {
-            // SAFETY: the four outputs are the host's variables (FMI contract); NULL rejected.
-            let (Some(ev), Some(term), Some(early), Some(lst)) = (
-                eventHandlingNeeded.as_mut(),
-                terminateSimulation.as_mut(),
-                earlyReturn.as_mut(),
-                lastSuccessfulTime.as_mut(),
-            ) else {
-                return inst.error(F, "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime = NULL");
-            };
-            *ev = false;
-            *term = false;
-            *early = false;
-            let s = inst.do_step(F, t, h);
-            *lst = inst.last_successful_time();
-            s
-        })
+        core::with_call(
+            instance,
+            F,
+            M_DO_STEP,
+            |log| {
+                log.arg("currentCommunicationPoint", t)
+                    .arg("communicationStepSize", h)
+                    .arg(
+                        "noSetFMUStatePriorToCurrentPoint",
+                        noSetFMUStatePriorToCurrentPoint,
+                    );
+            },
+            |inst| {
+                // SAFETY: the four outputs are the host's variables (FMI contract); NULL rejected.
+                let (Some(ev), Some(term), Some(early), Some(lst)) = (
+                    eventHandlingNeeded.as_mut(),
+                    terminateSimulation.as_mut(),
+                    earlyReturn.as_mut(),
+                    lastSuccessfulTime.as_mut(),
+                ) else {
+                    return inst.error(F, "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime = NULL");
+                };
+                *ev = false;
+                *term = false;
+                *early = false;
+                let s = inst.do_step(F, t, h);
+                *lst = inst.last_successful_time();
+                s
+            },
+        )
     }
 }

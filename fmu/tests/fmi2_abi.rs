@@ -703,3 +703,63 @@ fn hundred_instances_in_parallel_threads_match_one_alone() {
         );
     }
 }
+
+#[test]
+fn log_calls_gives_every_call_with_its_arguments_truncated_after_eight_values() {
+    let v = kubir_arm::vrs();
+    let f = Fmu::new(ModelKind::KubirArm);
+    f.init();
+    let base: Vec<u32> = [v.base_acc, v.base_omega, v.base_alpha]
+        .iter()
+        .flatten()
+        .copied()
+        .collect();
+    let vals: Vec<f64> = (0..9).map(|i| 0.125 * i as f64).collect();
+    // logCalls off (the default with loggingOn = false): nothing is logged, nothing is formatted
+    assert_eq!(f.set(&base, &vals), OK);
+    assert!(!contains(&f.log, "logCalls"), "{}", dump(&f.log));
+    // SAFETY: live instance, valid category strings.
+    unsafe {
+        let cats = [c"logCalls".as_ptr()];
+        assert_eq!(fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()), OK);
+    }
+    assert_eq!(f.set(&base, &vals), OK);
+    let vrs: Vec<String> = base.iter().take(8).map(u32::to_string).collect();
+    let expected = format!(
+        "0|logCalls|fmi2SetReal(vr = [{}, … (1 more)], nvr = 9, value = [0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, … (1 more)])",
+        vrs.join(", ")
+    );
+    assert!(contains(&f.log, &expected), "{expected}\n{}", dump(&f.log));
+    assert_eq!(f.step(0.0, 1e-3), OK);
+    assert!(
+        contains(
+            &f.log,
+            "0|logCalls|fmi2DoStep(currentCommunicationPoint = 0, communicationStepSize = 0.001, noSetFMUStatePriorToCurrentPoint = 1)"
+        ),
+        "{}",
+        dump(&f.log)
+    );
+    let q = f.get(&v.q);
+    let shown: Vec<String> = q.iter().map(f64::to_string).collect();
+    assert!(
+        contains(
+            &f.log,
+            &format!(
+                "0|logCalls|fmi2GetReal returned Ok, values = [{}]",
+                shown.join(", ")
+            )
+        ),
+        "{}",
+        dump(&f.log)
+    );
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2GetRealStatus(f.c, 2, &mut 0.0), OK);
+        assert_eq!(fmi2Terminate(f.c), OK);
+    }
+    assert!(contains(
+        &f.log,
+        "0|logCalls|fmi2GetRealStatus(s = 2, value = 0x"
+    ));
+    assert!(contains(&f.log, "0|logCalls|fmi2Terminate()"));
+}

@@ -73,16 +73,28 @@ impl Fmu {
         }
         (s, lst)
     }
-    fn get(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut out = vec![0.0; vrs.len()];
+    /// The values of FMI 3 value references denoting `n` values (an array counts its elements).
+    fn get_n(&self, vrs: &[u32], n: usize) -> Vec<f64> {
+        let mut out = vec![0.0; n];
         // SAFETY: live instance, arrays of matching length.
         let s =
             unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) };
         assert_eq!(s, OK, "{}", dump(&self.log));
         out
     }
+    /// The values of an array, addressed by its FMI 3 value reference (that of its first element).
+    fn array<const N: usize>(&self, elements: [u32; N]) -> Vec<f64> {
+        self.get_n(&[elements[0]], N)
+    }
     /// The independents of an output: its count, then the arrays of that length.
     fn dependencies(&self, vr: u32) -> Vec<u32> {
+        self.dependencies_with_elements(vr)
+            .into_iter()
+            .map(|(_, ind, _)| ind)
+            .collect()
+    }
+    /// `(element of the output, independent, element of the independent)` of each dependency.
+    fn dependencies_with_elements(&self, vr: u32) -> Vec<(usize, u32, usize)> {
         let mut n = 0usize;
         // SAFETY: live instance; output arrays sized from the count.
         unsafe {
@@ -105,7 +117,12 @@ impl Fmu {
                 ),
                 OK
             );
-            ind
+            assert!(k.iter().all(|k| *k == 5), "every dependency is 'dependent'");
+            e.into_iter()
+                .zip(ind)
+                .zip(ei)
+                .map(|((e, i), ei)| (e, i, ei))
+                .collect()
         }
     }
 }
@@ -127,7 +144,7 @@ fn life_cycle_and_outputs_match_fmi2_semantics() {
         assert_eq!(s, OK, "{}", dump(&f.log));
         assert!((lst - (k + 1) as f64 * 1e-3).abs() < 1e-12);
     }
-    assert!(f.get(&v.q).iter().all(|x| x.is_finite()));
+    assert!(f.array(v.q).iter().all(|x| x.is_finite()));
     // SAFETY: live instance.
     unsafe {
         assert_eq!(fmi3Terminate(f.c), OK);
@@ -208,9 +225,34 @@ fn misuse_wrong_token_counts_types_and_nan() {
         assert_eq!(
             fmi3GetFloat64(f.c, v.q.as_ptr(), 1, x.as_mut_ptr(), 2),
             ERROR,
-            "nValues != nValueReferences"
+            "nValues is not the length of the array q"
         );
-        assert!(contains(&f.log, "expected 1 values"));
+        assert!(
+            contains(
+                &f.log,
+                "nValues = 2, the 1 value references denote 5 values"
+            ),
+            "{}",
+            dump(&f.log)
+        );
+        assert_eq!(fmi3Reset(f.c), OK);
+        f.init();
+        assert_eq!(
+            fmi3GetFloat64(f.c, [v.q[1]].as_ptr(), 1, x.as_mut_ptr(), 1),
+            ERROR,
+            "an array element has no FMI 3 value reference"
+        );
+        assert!(
+            contains(
+                &f.log,
+                &format!(
+                    "value reference {} is no FMI 3 variable: it is element 2 of the array q (value reference {})",
+                    v.q[1], v.q[0]
+                )
+            ),
+            "{}",
+            dump(&f.log)
+        );
         assert_eq!(fmi3Reset(f.c), OK);
         f.init();
         let mut y = 0.0f32;
@@ -270,8 +312,32 @@ fn variable_dependencies_are_the_declared_ones() {
             OK
         );
         assert_eq!(n, 0, "joint angles have no direct feedthrough");
+        let ind = f.dependencies_with_elements(va.reaction_force[2]);
+        // the array q_set once per element, then the scalar inputs
+        let mut expected: Vec<(usize, u32, usize)> = (1..=5).map(|e| (0, va.q_set[0], e)).collect();
+        let scalars = va
+            .base_acc
+            .iter()
+            .chain(&va.base_omega)
+            .chain(&va.base_alpha);
+        expected.extend(scalars.map(|vr| (0, *vr, 0)));
+        expected.push((0, va.payload, 0));
+        assert_eq!(
+            ind, expected,
+            "the reaction wrench responds at once to every input"
+        );
+        // element 2 of joint_torque (the shoulder screw) depends on element 2 of q_set and on the payload
+        let ind = f.dependencies_with_elements(va.joint_torque[0]);
+        assert!(
+            ind.contains(&(2, va.q_set[0], 2)) && ind.contains(&(2, va.payload, 0)),
+            "{ind:?}"
+        );
+        assert!(
+            ind.contains(&(1, va.q_set[0], 1)) && !ind.contains(&(1, va.payload, 0)),
+            "{ind:?}"
+        );
         let ind = f.dependencies(va.reaction_force[2]);
-        let mut expected = va.q_set.to_vec();
+        let mut expected = vec![va.q_set[0]; 5];
         expected.extend(va.base_acc);
         expected.extend(va.base_omega);
         expected.extend(va.base_alpha);
@@ -312,13 +378,21 @@ fn arm_discards_with_last_successful_time_and_state_round_trip() {
         }
         // SAFETY: live instance.
         unsafe {
+            let mut q_set = f.array(v.q_set);
+            q_set[1] = 10.0;
             assert_eq!(
-                fmi3SetFloat64(f.c, [v.q_set[1]].as_ptr(), 1, [10.0].as_ptr(), 1),
-                OK
+                fmi3SetFloat64(f.c, [v.q_set[0]].as_ptr(), 1, q_set.as_ptr(), 5),
+                OK,
+                "the set-point range is checked by doStep"
             )
         };
         let (s, lst) = f.step(5.0 * h, h);
         assert_eq!(s, DISCARD, "{}", dump(&f.log));
+        assert!(
+            contains(&f.log, "joint 2") && contains(&f.log, "60"),
+            "the message names value and limit: {}",
+            dump(&f.log)
+        );
         assert!(lst >= 5.0 * h && lst < 6.0 * h, "{lst}");
     }
 
@@ -327,10 +401,13 @@ fn arm_discards_with_last_successful_time_and_state_round_trip() {
     a.init();
     // SAFETY: live instance; state pointers managed per the standard.
     unsafe {
+        let mut q_set = a.array(v.q_set);
+        q_set[1] = 0.5;
         assert_eq!(
-            fmi3SetFloat64(a.c, [v.q_set[1]].as_ptr(), 1, [0.5].as_ptr(), 1),
+            fmi3SetFloat64(a.c, [v.q_set[0]].as_ptr(), 1, q_set.as_ptr(), 5),
             OK
         );
+        assert_eq!(a.array(v.q_set), q_set, "an array set reads back");
         for k in 0..50 {
             assert_eq!(a.step(k as f64 * 1e-3, 1e-3).0, OK);
         }
@@ -344,7 +421,7 @@ fn arm_discards_with_last_successful_time_and_state_round_trip() {
             (50..150)
                 .flat_map(|k| {
                     assert_eq!(f.step(k as f64 * 1e-3, 1e-3).0, OK);
-                    f.get(&v.q)
+                    f.array(v.q)
                 })
                 .collect()
         };
@@ -363,5 +440,42 @@ fn arm_discards_with_last_successful_time_and_state_round_trip() {
             .all(|(x, y)| x.to_bits() == y.to_bits()));
         assert_eq!(fmi3FreeFMUState(a.c, &mut st), OK);
         assert_eq!(fmi3FreeFMUState(b.c, &mut st2), OK);
+    }
+}
+
+#[test]
+fn log_calls_gives_every_call_with_its_arguments_and_array_values() {
+    let v = biped_gait::vrs();
+    let f = Fmu::new(ModelKind::BipedGait, false);
+    // SAFETY: live instance, valid category strings.
+    unsafe {
+        let cats = [c"logCalls".as_ptr()];
+        assert_eq!(fmi3SetDebugLogging(f.c, true, 1, cats.as_ptr()), OK);
+    }
+    f.init();
+    assert!(
+        contains(
+            &f.log,
+            "0|logCalls|fmi3EnterInitializationMode(toleranceDefined = false, tolerance = 0, startTime = 0, stopTimeDefined = false, stopTime = 0)"
+        ),
+        "{}",
+        dump(&f.log)
+    );
+    assert_eq!(f.step(0.0, 1e-3).0, OK);
+    let q = f.array(v.q);
+    assert_eq!(q.len(), 14);
+    let shown: Vec<String> = q.iter().take(8).map(f64::to_string).collect();
+    for line in [
+        format!(
+            "0|logCalls|fmi3GetFloat64(valueReferences = [{}], nValueReferences = 1, nValues = 14)",
+            v.q[0]
+        ),
+        format!(
+            "0|logCalls|fmi3GetFloat64 returned Ok, values = [{}, … (6 more)]",
+            shown.join(", ")
+        ),
+        "0|logCalls|fmi3DoStep(currentCommunicationPoint = 0, communicationStepSize = 0.001, noSetFMUStatePriorToCurrentPoint = true)".to_string(),
+    ] {
+        assert!(contains(&f.log, &line), "{line}\n{}", dump(&f.log));
     }
 }

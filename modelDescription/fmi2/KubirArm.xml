@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{b7bc1113-ab9f-6ce0-a236-0432c0ca3fa3}" description="One KUBIR-2 arm of G.-W. Lim, &quot;Two Arms Design and Dynamic Analysis of Biped Walking Robot&quot;, M.S. thesis, Korea Maritime University, 2007: position servos through motor, reduction, ball screw and slider-crank (eq. 3.8), rigid-body dynamics on the moving shoulder, load torque (eq. 4.5), servo error (Table 5.5), gripper deflection (Table 5.3), shoulder reaction wrench." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KubirArm" guid="{662ad1b7-3450-ed0a-55fb-b6ac0d83b553}" description="One KUBIR-2 arm of G.-W. Lim, &quot;Two Arms Design and Dynamic Analysis of Biped Walking Robot&quot;, M.S. thesis, Korea Maritime University, 2007: position servos through motor, reduction, ball screw and slider-crank (eq. 3.8), rigid-body dynamics on the moving shoulder, load torque (eq. 4.5), servo error (Table 5.5), gripper deflection (Table 5.3), shoulder reaction wrench." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KubirArm" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -54,35 +54,35 @@
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[1]" valueReference="1" description="Initial angle of joint 1 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0[1]" valueReference="1" description="Initial angle of joint 1 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); range -90 .. 90 deg (data/kubir2.toml link[1].q_range_deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[2]" valueReference="2" description="Initial angle of joint 2 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); range -60 .. 60 deg (data/kubir2.toml link[2].q_range_deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[3]" valueReference="3" description="Initial angle of joint 3 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); range -15 .. 90 deg (data/kubir2.toml link[3].q_range_deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-0.2617993877991494" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[4]" valueReference="4" description="Initial angle of joint 4 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); range 40 .. 140 deg (data/kubir2.toml link[4].q_range_deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.6981317007977318" max="2.443460952792061" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); range -180 .. 180 deg (data/kubir2.toml link[5].q_range_deg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0[2]" valueReference="2" description="Initial angle of joint 2 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_set[1]" valueReference="6" description="Set-point of joint 1; range -90 .. 90 deg (data/kubir2.toml link[1].q_range_deg) (a doStep with a set-point beyond it is discarded)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_set[2]" valueReference="7" description="Set-point of joint 2; range -60 .. 60 deg (data/kubir2.toml link[2].q_range_deg) (a doStep with a set-point beyond it is discarded)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.0471975511965976" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_set[3]" valueReference="8" description="Set-point of joint 3; range -15 .. 90 deg (data/kubir2.toml link[3].q_range_deg) (a doStep with a set-point beyond it is discarded)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-0.2617993877991494" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_set[4]" valueReference="9" description="Set-point of joint 4; range 40 .. 140 deg (data/kubir2.toml link[4].q_range_deg) (a doStep with a set-point beyond it is discarded)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="0.6981317007977318" max="2.443460952792061" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_set[5]" valueReference="10" description="Set-point of joint 5; range -180 .. 180 deg (data/kubir2.toml link[5].q_range_deg) (a doStep with a set-point beyond it is discarded)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="q0[3]" valueReference="3" description="Initial angle of joint 3 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="q0[4]" valueReference="4" description="Initial angle of joint 4 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
-    </ScalarVariable>
-    <ScalarVariable name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_set[1]" valueReference="6" description="Set-point of joint 1" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_set[2]" valueReference="7" description="Set-point of joint 2" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_set[3]" valueReference="8" description="Set-point of joint 3" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_set[4]" valueReference="9" description="Set-point of joint 4" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
-    </ScalarVariable>
-    <ScalarVariable name="q_set[5]" valueReference="10" description="Set-point of joint 5" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="base.acc.x" valueReference="11" description="Linear acceleration of the shoulder (arm base, without gravity), x in the arm base frame (from BipedGait)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
@@ -174,14 +174,14 @@
     <ScalarVariable name="torque_ratio[5]" valueReference="40" description="Motor torque of joint 5 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.shoulder.stroke" valueReference="41" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="ballscrew.shoulder.stroke" valueReference="41" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8); range: the screw travel 0.14 .. 0.26 m of data/kubir2.toml (chosen; a step that would leave it is discarded)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="0.14" max="0.26"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.elbow.stroke" valueReference="42" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="ballscrew.elbow.stroke" valueReference="42" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8); range: the screw travel 0.095 .. 0.235 m of data/kubir2.toml (chosen; a step that would leave it is discarded)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="0.095" max="0.235"/>
     </ScalarVariable>
-    <ScalarVariable name="ballscrew.wrist.stroke" valueReference="43" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="ballscrew.wrist.stroke" valueReference="43" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8); range: the screw travel 0.07 .. 0.13 m of data/kubir2.toml (chosen; a step that would leave it is discarded)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm" min="0.07" max="0.13"/>
     </ScalarVariable>
     <ScalarVariable name="ballscrew.shoulder.force" valueReference="44" description="Axial force of the shoulder ball screw" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BipedGait" instantiationToken="{8e14af3d-b7e4-8a4a-6150-800c1c2d8e7f}" description="Biped gait of C.-B. Kim and W.-T. Kim, &quot;A study on the motion trajectory planning and dynamic simulation of biped walking robot&quot;, Inha University, from the ten walking parameters of its Table 1: trunk motion that keeps the ZMP on plan (eq. 3.5), leg and trunk joint motion and torques (eqs. 4.3-4.4) under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BipedGait" instantiationToken="{eb789357-c0fd-ebd3-a1cd-57c5e6b6167f}" description="Biped gait of C.-B. Kim and W.-T. Kim, &quot;A study on the motion trajectory planning and dynamic simulation of biped walking robot&quot;, Inha University, from the ten walking parameters of its Table 1: trunk motion that keeps the ZMP on plan (eq. 3.5), leg and trunk joint motion and torques (eqs. 4.3-4.4) under the arms' shoulder wrenches, actual ZMP and margin, ground reactions, shoulder motion for the arms." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BipedGait" canHandleVariableCommunicationStepSize="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -89,48 +89,15 @@
     <Float64 name="wrench_R.moment.x" valueReference="37" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), x in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
     <Float64 name="wrench_R.moment.y" valueReference="38" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), y in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
     <Float64 name="wrench_R.moment.z" valueReference="39" description="Moment the right arm exerts on the trunk at its shoulder (about the shoulder point), z in the shoulder frame (arm base frame: x forward, y left, z up with the trunk upright)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="q_L1" valueReference="40" description="Angle of joint L1 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L2" valueReference="41" description="Angle of joint L2 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L3" valueReference="42" description="Angle of joint L3 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L4" valueReference="43" description="Angle of joint L4 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L5" valueReference="44" description="Angle of joint L5 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_L6" valueReference="45" description="Angle of joint L6 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R1" valueReference="46" description="Angle of joint R1 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R2" valueReference="47" description="Angle of joint R2 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R3" valueReference="48" description="Angle of joint R3 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R4" valueReference="49" description="Angle of joint R4 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R5" valueReference="50" description="Angle of joint R5 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_R6" valueReference="51" description="Angle of joint R6 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_T1" valueReference="52" description="Angle of joint T1 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q_T2" valueReference="53" description="Angle of joint T2 (DH numbering of Kim &amp; Kim, Table 2)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="qd_L1" valueReference="54" description="Rate of joint L1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L2" valueReference="55" description="Rate of joint L2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L3" valueReference="56" description="Rate of joint L3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L4" valueReference="57" description="Rate of joint L4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L5" valueReference="58" description="Rate of joint L5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_L6" valueReference="59" description="Rate of joint L6" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R1" valueReference="60" description="Rate of joint R1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R2" valueReference="61" description="Rate of joint R2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R3" valueReference="62" description="Rate of joint R3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R4" valueReference="63" description="Rate of joint R4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R5" valueReference="64" description="Rate of joint R5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_R6" valueReference="65" description="Rate of joint R6" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_T1" valueReference="66" description="Rate of joint T1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd_T2" valueReference="67" description="Rate of joint T2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="tau_L1" valueReference="68" description="Torque of joint L1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L2" valueReference="69" description="Torque of joint L2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L3" valueReference="70" description="Torque of joint L3 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L4" valueReference="71" description="Torque of joint L4 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L5" valueReference="72" description="Torque of joint L5 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_L6" valueReference="73" description="Torque of joint L6 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R1" valueReference="74" description="Torque of joint R1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R2" valueReference="75" description="Torque of joint R2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R3" valueReference="76" description="Torque of joint R3 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R4" valueReference="77" description="Torque of joint R4 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R5" valueReference="78" description="Torque of joint R5 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_R6" valueReference="79" description="Torque of joint R6 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_T1" valueReference="80" description="Torque of joint T1 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tau_T2" valueReference="81" description="Torque of joint T2 (on link i from link i-1 about its axis)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="q" valueReference="40" description="Joint angles L1..L6, R1..R6, T1, T2 (DH numbering of Kim &amp; Kim, Table 2); no declared range: neither the paper nor data/biped.toml gives joint ranges (the trunk plan is refused beyond |T1|, |T2| = 1.2 rad on its 1 ms grid)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Dimension start="14"/>
+    </Float64>
+    <Float64 name="qd" valueReference="54" description="Joint rates L1..L6, R1..R6, T1, T2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+      <Dimension start="14"/>
+    </Float64>
+    <Float64 name="tau" valueReference="68" description="Joint torques L1..L6, R1..R6, T1, T2 (eqs. 4.3-4.4; on link i from link i-1 about its axis); no declared range: data/biped.toml gives no actuator ratings" causality="output" variability="continuous" initial="calculated" unit="N.m">
+      <Dimension start="14"/>
+    </Float64>
     <Float64 name="zmp.planned.x" valueReference="82" description="Planned ZMP, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="zmp.planned.y" valueReference="83" description="Planned ZMP, y in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="zmp.actual.x" valueReference="84" description="Actual ZMP with the shoulder wrenches, x in the inertial frame" causality="output" variability="continuous" initial="calculated" unit="m"/>
@@ -190,47 +157,8 @@
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="40" dependencies="" dependenciesKind=""/>
-    <Output valueReference="41" dependencies="" dependenciesKind=""/>
-    <Output valueReference="42" dependencies="" dependenciesKind=""/>
-    <Output valueReference="43" dependencies="" dependenciesKind=""/>
-    <Output valueReference="44" dependencies="" dependenciesKind=""/>
-    <Output valueReference="45" dependencies="" dependenciesKind=""/>
-    <Output valueReference="46" dependencies="" dependenciesKind=""/>
-    <Output valueReference="47" dependencies="" dependenciesKind=""/>
-    <Output valueReference="48" dependencies="" dependenciesKind=""/>
-    <Output valueReference="49" dependencies="" dependenciesKind=""/>
-    <Output valueReference="50" dependencies="" dependenciesKind=""/>
-    <Output valueReference="51" dependencies="" dependenciesKind=""/>
-    <Output valueReference="52" dependencies="" dependenciesKind=""/>
-    <Output valueReference="53" dependencies="" dependenciesKind=""/>
     <Output valueReference="54" dependencies="" dependenciesKind=""/>
-    <Output valueReference="55" dependencies="" dependenciesKind=""/>
-    <Output valueReference="56" dependencies="" dependenciesKind=""/>
-    <Output valueReference="57" dependencies="" dependenciesKind=""/>
-    <Output valueReference="58" dependencies="" dependenciesKind=""/>
-    <Output valueReference="59" dependencies="" dependenciesKind=""/>
-    <Output valueReference="60" dependencies="" dependenciesKind=""/>
-    <Output valueReference="61" dependencies="" dependenciesKind=""/>
-    <Output valueReference="62" dependencies="" dependenciesKind=""/>
-    <Output valueReference="63" dependencies="" dependenciesKind=""/>
-    <Output valueReference="64" dependencies="" dependenciesKind=""/>
-    <Output valueReference="65" dependencies="" dependenciesKind=""/>
-    <Output valueReference="66" dependencies="" dependenciesKind=""/>
-    <Output valueReference="67" dependencies="" dependenciesKind=""/>
     <Output valueReference="68" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="69" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="70" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="71" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="72" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="73" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="74" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="75" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="76" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="77" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="78" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="79" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="80" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="81" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="82" dependencies="" dependenciesKind=""/>
     <Output valueReference="83" dependencies="" dependenciesKind=""/>
     <Output valueReference="84" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -288,47 +216,8 @@
     <Output valueReference="136" dependencies="" dependenciesKind=""/>
     <Output valueReference="137" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="40"/>
-    <InitialUnknown valueReference="41"/>
-    <InitialUnknown valueReference="42"/>
-    <InitialUnknown valueReference="43"/>
-    <InitialUnknown valueReference="44"/>
-    <InitialUnknown valueReference="45"/>
-    <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="47"/>
-    <InitialUnknown valueReference="48"/>
-    <InitialUnknown valueReference="49"/>
-    <InitialUnknown valueReference="50"/>
-    <InitialUnknown valueReference="51"/>
-    <InitialUnknown valueReference="52"/>
-    <InitialUnknown valueReference="53"/>
     <InitialUnknown valueReference="54"/>
-    <InitialUnknown valueReference="55"/>
-    <InitialUnknown valueReference="56"/>
-    <InitialUnknown valueReference="57"/>
-    <InitialUnknown valueReference="58"/>
-    <InitialUnknown valueReference="59"/>
-    <InitialUnknown valueReference="60"/>
-    <InitialUnknown valueReference="61"/>
-    <InitialUnknown valueReference="62"/>
-    <InitialUnknown valueReference="63"/>
-    <InitialUnknown valueReference="64"/>
-    <InitialUnknown valueReference="65"/>
-    <InitialUnknown valueReference="66"/>
-    <InitialUnknown valueReference="67"/>
     <InitialUnknown valueReference="68"/>
-    <InitialUnknown valueReference="69"/>
-    <InitialUnknown valueReference="70"/>
-    <InitialUnknown valueReference="71"/>
-    <InitialUnknown valueReference="72"/>
-    <InitialUnknown valueReference="73"/>
-    <InitialUnknown valueReference="74"/>
-    <InitialUnknown valueReference="75"/>
-    <InitialUnknown valueReference="76"/>
-    <InitialUnknown valueReference="77"/>
-    <InitialUnknown valueReference="78"/>
-    <InitialUnknown valueReference="79"/>
-    <InitialUnknown valueReference="80"/>
-    <InitialUnknown valueReference="81"/>
     <InitialUnknown valueReference="82"/>
     <InitialUnknown valueReference="83"/>
     <InitialUnknown valueReference="84"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="KubirArm" instantiationToken="{b90669c0-1b80-3fbf-f01e-8ceb0e2bad40}" description="One KUBIR-2 arm of G.-W. Lim, &quot;Two Arms Design and Dynamic Analysis of Biped Walking Robot&quot;, M.S. thesis, Korea Maritime University, 2007: position servos through motor, reduction, ball screw and slider-crank (eq. 3.8), rigid-body dynamics on the moving shoulder, load torque (eq. 4.5), servo error (Table 5.5), gripper deflection (Table 5.3), shoulder reaction wrench." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="KubirArm" instantiationToken="{5ca95317-e604-1f58-fb7c-7148aa9dfa30}" description="One KUBIR-2 arm of G.-W. Lim, &quot;Two Arms Design and Dynamic Analysis of Biped Walking Robot&quot;, M.S. thesis, Korea Maritime University, 2007: position servos through motor, reduction, ball screw and slider-crank (eq. 3.8), rigid-body dynamics on the moving shoulder, load torque (eq. 4.5), servo error (Table 5.5), gripper deflection (Table 5.3), shoulder reaction wrench." author="biped-cosim contributors" version="0.1.0" copyright="Copyright (c) 2026 biped-cosim contributors" license="MIT OR Apache-2.0" generationTool="biped-cosim 0.1.0" generationDateAndTime="2026-12-21T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="KubirArm" canHandleVariableCommunicationStepSize="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -52,16 +52,12 @@
   <DefaultExperiment startTime="0" stopTime="2" tolerance="0.000001" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="q0[1]" valueReference="1" description="Initial angle of joint 1 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="q0[2]" valueReference="2" description="Initial angle of joint 2 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="q0[3]" valueReference="3" description="Initial angle of joint 3 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="q0[4]" valueReference="4" description="Initial angle of joint 4 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
-    <Float64 name="q0[5]" valueReference="5" description="Initial angle of joint 5 (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="q_set[1]" valueReference="6" description="Set-point of joint 1" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="q_set[2]" valueReference="7" description="Set-point of joint 2" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="q_set[3]" valueReference="8" description="Set-point of joint 3" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
-    <Float64 name="q_set[4]" valueReference="9" description="Set-point of joint 4" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
-    <Float64 name="q_set[5]" valueReference="10" description="Set-point of joint 5" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="q0" valueReference="1" description="Initial joint angles (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); per joint ranges [-90, 90], [-60, 60], [-15, 90], [40, 140], [-180, 180] deg (data/kubir2.toml link[*].q_range_deg)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0 0 0 1.5707963267948966 0">
+      <Dimension start="5"/>
+    </Float64>
+    <Float64 name="q_set" valueReference="6" description="Joint set-points; per joint ranges [-90, 90], [-60, 60], [-15, 90], [40, 140], [-180, 180] deg (data/kubir2.toml link[*].q_range_deg) (a doStep with a set-point beyond its range is discarded, the message names value and limit)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0 0 0 1.5707963267948966 0">
+      <Dimension start="5"/>
+    </Float64>
     <Float64 name="base.acc.x" valueReference="11" description="Linear acceleration of the shoulder (arm base, without gravity), x in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
     <Float64 name="base.acc.y" valueReference="12" description="Linear acceleration of the shoulder (arm base, without gravity), y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
     <Float64 name="base.acc.z" valueReference="13" description="Linear acceleration of the shoulder (arm base, without gravity), z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="m/s2" start="0"/>
@@ -72,29 +68,21 @@
     <Float64 name="base.alpha.y" valueReference="18" description="Angular acceleration of the arm base, y in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
     <Float64 name="base.alpha.z" valueReference="19" description="Angular acceleration of the arm base, z in the arm base frame (from BipedGait)" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0"/>
     <Float64 name="payload.mass" valueReference="20" description="Payload mass held at the gripper centre" causality="input" variability="continuous" unit="kg" min="0" max="50" start="0"/>
-    <Float64 name="q[1]" valueReference="21" description="Angle of joint 1" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[2]" valueReference="22" description="Angle of joint 2" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[3]" valueReference="23" description="Angle of joint 3" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[4]" valueReference="24" description="Angle of joint 4" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="q[5]" valueReference="25" description="Angle of joint 5" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="qd[1]" valueReference="26" description="Rate of joint 1" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[2]" valueReference="27" description="Rate of joint 2" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[3]" valueReference="28" description="Rate of joint 3" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[4]" valueReference="29" description="Rate of joint 4" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="qd[5]" valueReference="30" description="Rate of joint 5" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="joint_torque[1]" valueReference="31" description="Torque the drive applies at joint 1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[2]" valueReference="32" description="Torque the drive applies at joint 2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[3]" valueReference="33" description="Torque the drive applies at joint 3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[4]" valueReference="34" description="Torque the drive applies at joint 4" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="joint_torque[5]" valueReference="35" description="Torque the drive applies at joint 5" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="torque_ratio[1]" valueReference="36" description="Motor torque of joint 1 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[2]" valueReference="37" description="Motor torque of joint 2 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[3]" valueReference="38" description="Motor torque of joint 3 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[4]" valueReference="39" description="Motor torque of joint 4 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="torque_ratio[5]" valueReference="40" description="Motor torque of joint 5 over its rated continuous torque (screw joints: Table 4.1)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="ballscrew.shoulder.stroke" valueReference="41" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="ballscrew.elbow.stroke" valueReference="42" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="ballscrew.wrist.stroke" valueReference="43" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="q" valueReference="21" description="Joint angles (DH θ of Lim (2007), Table 3.1); no declared range: the servo error can carry a joint a little past a set-point at the end of its range [-90, 90], [-60, 60], [-15, 90], [40, 140], [-180, 180] deg (data/kubir2.toml link[*].q_range_deg)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Dimension start="5"/>
+    </Float64>
+    <Float64 name="qd" valueReference="26" description="Joint rates" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+      <Dimension start="5"/>
+    </Float64>
+    <Float64 name="joint_torque" valueReference="31" description="Torques the drives apply at the joints; no declared range: a drive may exceed its rated continuous torque (torque_ratio &gt; 1 is an overload, not an error)" causality="output" variability="continuous" initial="calculated" unit="N.m">
+      <Dimension start="5"/>
+    </Float64>
+    <Float64 name="torque_ratio" valueReference="36" description="Motor torque of each joint over its rated continuous torque (screw joints: Table 4.1; direct drives: data/kubir2.toml, chosen)" causality="output" variability="continuous" initial="calculated" unit="1">
+      <Dimension start="5"/>
+    </Float64>
+    <Float64 name="ballscrew.shoulder.stroke" valueReference="41" description="Ball-screw stroke of the shoulder slider-crank (eq. 3.8); range: the screw travel 0.14 .. 0.26 m of data/kubir2.toml (chosen; a step that would leave it is discarded)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm" min="0.14" max="0.26"/>
+    <Float64 name="ballscrew.elbow.stroke" valueReference="42" description="Ball-screw stroke of the elbow slider-crank (eq. 3.8); range: the screw travel 0.095 .. 0.235 m of data/kubir2.toml (chosen; a step that would leave it is discarded)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm" min="0.095" max="0.235"/>
+    <Float64 name="ballscrew.wrist.stroke" valueReference="43" description="Ball-screw stroke of the wrist slider-crank (eq. 3.8); range: the screw travel 0.07 .. 0.13 m of data/kubir2.toml (chosen; a step that would leave it is discarded)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm" min="0.07" max="0.13"/>
     <Float64 name="ballscrew.shoulder.force" valueReference="44" description="Axial force of the shoulder ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="ballscrew.elbow.force" valueReference="45" description="Axial force of the elbow ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="ballscrew.wrist.force" valueReference="46" description="Axial force of the wrist ball screw" causality="output" variability="continuous" initial="calculated" unit="N"/>
@@ -123,37 +111,21 @@
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="21" dependencies="" dependenciesKind=""/>
-    <Output valueReference="22" dependencies="" dependenciesKind=""/>
-    <Output valueReference="23" dependencies="" dependenciesKind=""/>
-    <Output valueReference="24" dependencies="" dependenciesKind=""/>
-    <Output valueReference="25" dependencies="" dependenciesKind=""/>
     <Output valueReference="26" dependencies="" dependenciesKind=""/>
-    <Output valueReference="27" dependencies="" dependenciesKind=""/>
-    <Output valueReference="28" dependencies="" dependenciesKind=""/>
-    <Output valueReference="29" dependencies="" dependenciesKind=""/>
-    <Output valueReference="30" dependencies="" dependenciesKind=""/>
-    <Output valueReference="31" dependencies="6" dependenciesKind="dependent"/>
-    <Output valueReference="32" dependencies="7 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="33" dependencies="8 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="34" dependencies="9 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="35" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="36" dependencies="6" dependenciesKind="dependent"/>
-    <Output valueReference="37" dependencies="7 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="38" dependencies="8 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="39" dependencies="9 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="40" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="31" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="36" dependencies="6 20" dependenciesKind="dependent dependent"/>
     <Output valueReference="41" dependencies="" dependenciesKind=""/>
     <Output valueReference="42" dependencies="" dependenciesKind=""/>
     <Output valueReference="43" dependencies="" dependenciesKind=""/>
-    <Output valueReference="44" dependencies="7 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="45" dependencies="8 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="46" dependencies="9 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="47" dependencies="7 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="48" dependencies="8 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="49" dependencies="9 20" dependenciesKind="dependent dependent"/>
-    <Output valueReference="50" dependencies="7" dependenciesKind="dependent"/>
-    <Output valueReference="51" dependencies="8" dependenciesKind="dependent"/>
-    <Output valueReference="52" dependencies="9" dependenciesKind="dependent"/>
+    <Output valueReference="44" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="45" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="46" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="47" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="48" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="49" dependencies="6 20" dependenciesKind="dependent dependent"/>
+    <Output valueReference="50" dependencies="6" dependenciesKind="dependent"/>
+    <Output valueReference="51" dependencies="6" dependenciesKind="dependent"/>
+    <Output valueReference="52" dependencies="6" dependenciesKind="dependent"/>
     <Output valueReference="53" dependencies="" dependenciesKind=""/>
     <Output valueReference="54" dependencies="" dependenciesKind=""/>
     <Output valueReference="55" dependencies="" dependenciesKind=""/>
@@ -163,32 +135,16 @@
     <Output valueReference="59" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="60" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="61" dependencies="11 12 13 20" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="62" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="63" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="64" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="65" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="66" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="67" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="62" dependencies="6 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="63" dependencies="6 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="64" dependencies="6 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="65" dependencies="6 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="66" dependencies="6 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="67" dependencies="6 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="21"/>
-    <InitialUnknown valueReference="22"/>
-    <InitialUnknown valueReference="23"/>
-    <InitialUnknown valueReference="24"/>
-    <InitialUnknown valueReference="25"/>
     <InitialUnknown valueReference="26"/>
-    <InitialUnknown valueReference="27"/>
-    <InitialUnknown valueReference="28"/>
-    <InitialUnknown valueReference="29"/>
-    <InitialUnknown valueReference="30"/>
     <InitialUnknown valueReference="31"/>
-    <InitialUnknown valueReference="32"/>
-    <InitialUnknown valueReference="33"/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
     <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="38"/>
-    <InitialUnknown valueReference="39"/>
-    <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
     <InitialUnknown valueReference="42"/>
     <InitialUnknown valueReference="43"/>

@@ -125,6 +125,19 @@ fn internal_steps(dt: f64, max_step: f64) -> ArmResult<usize> {
     Ok((steps - STEP_COUNT_SLACK * steps.max(1.0)).ceil().max(1.0) as usize)
 }
 
+/// The length of each of the `n` internal steps ([`internal_steps`]) over `dt`: `max_step` itself when `dt` is `n`
+/// of them within [`STEP_COUNT_SLACK`], so a communication step a few ulp off a multiple of `max_step` integrates
+/// exactly like the multiple (the time still advances by `dt`; the difference is below 1e-9 of the step), else
+/// `dt / n`.
+fn internal_step(dt: f64, n: usize, max_step: f64) -> f64 {
+    let whole = n as f64 * max_step;
+    if (dt - whole).abs() <= STEP_COUNT_SLACK * whole {
+        max_step
+    } else {
+        dt / n as f64
+    }
+}
+
 /// Step-size factor after a step with local error `err` (in tolerances) for an error estimate of order 3 in
 /// `h`: `0.9 err^(−1/3)`, kept within [0.2, 5].
 fn step_factor(err: f64) -> f64 {
@@ -454,7 +467,7 @@ impl ArmSim {
         set_strokes: &[f64; 3],
     ) -> ArmResult<(Vector5, Vector5)> {
         let n = internal_steps(dt, self.model.integration.max_step)?;
-        let h = dt / n as f64;
+        let h = internal_step(dt, n, self.model.integration.max_step);
         let f = |q: &Vector5, qd: &Vector5| -> ArmResult<Vector5> {
             let (tau, ..) = self.drive(q, qd, &inp.q_set, set_strokes)?;
             Ok(self.accel(q, qd, &tau, &inp.base))
@@ -605,7 +618,8 @@ impl ArmSim {
         Ok((q1, qd1, err))
     }
 
-    /// Fixed-step ETD2RK over `dt` from the current state: `n` steps of `dt / n` ([`internal_steps`]), the
+    /// Fixed-step ETD2RK over `dt` from the current state: `n` steps of `dt / n` ([`internal_steps`],
+    /// [`internal_step`]), the
     /// linearisation refreshed when the arm has moved more than `relinearize_q` from it, the payload more than
     /// `relinearize_payload`, or the step changed. Returns the end state.
     fn etd2(
@@ -616,7 +630,7 @@ impl ArmSim {
     ) -> ArmResult<(Vector5, Vector5)> {
         let integ = self.model.integration;
         let n = internal_steps(dt, integ.max_step)?;
-        let h = dt / n as f64;
+        let h = internal_step(dt, n, integ.max_step);
         let (mut q, mut qd) = (self.q, self.qd);
         for _ in 0..n {
             let stale = match &self.lin {

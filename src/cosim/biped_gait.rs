@@ -221,31 +221,33 @@ crate::declare_variables! {
         /// Joint angles [L1..L6, R1..R6, T1, T2].
         q: Reals<14> = {
             let names = joint_names();
-            Array::from_fn(|i| {
+            let a = Array::from_fn(|i| {
                 d.output(
                     &format!("q_{}", names[i]),
                     "rad",
                     &[],
                     &format!("Angle of joint {} (DH numbering of Kim & Kim, Table 2)", names[i]),
                 )
-            })
+            });
+            d.array("q", "Joint angles L1..L6, R1..R6, T1, T2 (DH numbering of Kim & Kim, Table 2); no declared range: neither the paper nor data/biped.toml gives joint ranges (the trunk plan is refused beyond |T1|, |T2| = 1.2 rad on its 1 ms grid)", a)
         },
         /// Joint rates.
         qd: Reals<14> = {
             let names = joint_names();
-            Array::from_fn(|i| {
+            let a = Array::from_fn(|i| {
                 d.output(
                     &format!("qd_{}", names[i]),
                     "rad/s",
                     &[],
                     &format!("Rate of joint {}", names[i]),
                 )
-            })
+            });
+            d.array("qd", "Joint rates L1..L6, R1..R6, T1, T2", a)
         },
         /// Joint torques.
         tau: Reals<14> = {
             let names = joint_names();
-            Array::from_fn(|i| {
+            let a = Array::from_fn(|i| {
                 d.output(
                     &format!("tau_{}", names[i]),
                     "N.m",
@@ -255,7 +257,8 @@ crate::declare_variables! {
                         names[i]
                     ),
                 )
-            })
+            });
+            d.array("tau", "Joint torques L1..L6, R1..R6, T1, T2 (eqs. 4.3-4.4; on link i from link i-1 about its axis); no declared range: data/biped.toml gives no actuator ratings", a)
         },
         /// Planned ZMP x y, inertial frame.
         zmp_planned: Reals<2> = Array::from_fn(|i| {
@@ -567,6 +570,9 @@ point's distance inside the sole area touching the ground (toe or heel line whil
 as <code>logStatusWarning</code> with its figures (the call still returns OK).</li>
 <li>Shoulder outputs, shoulder frame: acc = R<sup>T</sup>(r&#776; &minus; g) + (0, 0, &minus;|g|) (gravity tilt
 folded in for an arm that applies |g| along its own &minus;z), &omega;, &alpha;.</li>
+<li>Step length: any communication step size is accepted and costs the same: a doStep evaluates the solved walk at
+its end point (the model has no integrator state), so even h = 10<sup>9</sup> s returns at once (the robot then
+stands after a walk of <code>{n_steps}</code> steps, or walks on when continuous).</li>
 </ul>",
             continuous = v.continuous.name(),
             n_steps = v.n_steps.name(),

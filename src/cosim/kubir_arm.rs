@@ -22,7 +22,6 @@ use crate::arm::sim::{ArmInputs, ArmOutputs, ArmSim, LinearizationPoint};
 use crate::arm::{io as arm_io, ArmModel, Vector5};
 use crate::dynamics::BaseMotion;
 use nalgebra::Vector3;
-use std::f64::consts::PI;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -33,6 +32,50 @@ const N: usize = 5;
 const SCREW_JOINTS: [usize; 3] = [1, 2, 3];
 const SCREW_NAMES: [&str; 3] = ["shoulder", "elbow", "wrist"];
 const XYZ: [&str; 3] = ["x", "y", "z"];
+/// The repository's arm data (data/kubir2.toml, built in), parsed once: the declared ranges come from it.
+fn builtin_params() -> &'static crate::arm::params::ArmParams {
+    static P: std::sync::OnceLock<crate::arm::params::ArmParams> = std::sync::OnceLock::new();
+    P.get_or_init(|| {
+        arm_io::params_from_toml(DEFAULT_RESOURCE, "data/kubir2.toml")
+            .expect("the built-in arm data is valid (tests/arm_io.rs loads it)")
+    })
+}
+
+/// Joint range (deg) of joint `i` (0-based): `link[i].q_range_deg` of data/kubir2.toml (chosen there: the thesis
+/// sets its ranges empirically, sec. 4), declared as the min/max of `q0` and `q_set`.
+fn q_range_deg(i: usize) -> [f64; 2] {
+    builtin_params().link[i].q_range_deg
+}
+
+/// Screw travel (m) of ball screw `k` (shoulder, elbow, wrist): `screw[k].screw_range` of data/kubir2.toml
+/// (chosen there), declared as the min/max of the stroke outputs.
+fn screw_range(k: usize) -> [f64; 2] {
+    builtin_params().screw[k].screw_range
+}
+
+/// `-90 .. 90 deg (data/kubir2.toml link[1].q_range_deg)` of joint `i` (0-based).
+fn range_text(i: usize) -> String {
+    let [lo, hi] = q_range_deg(i);
+    format!(
+        "{lo} .. {hi} deg (data/kubir2.toml link[{}].q_range_deg)",
+        i + 1
+    )
+}
+
+/// The ranges of all joints, for the description of an array.
+fn all_ranges_text() -> String {
+    let r: Vec<String> = (0..N)
+        .map(|i| {
+            let [lo, hi] = q_range_deg(i);
+            format!("[{lo}, {hi}]")
+        })
+        .collect();
+    format!(
+        "{} deg (data/kubir2.toml link[*].q_range_deg)",
+        r.join(", ")
+    )
+}
+
 /// Start posture: the load-test posture of Lim (2007) ch. 5 (data/kubir2.toml) (arm stretched forward), in rad.
 const Q_START: [f64; N] = [0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0];
 /// The structural model the compliance is computed from (shipped only through its result).
@@ -87,25 +130,34 @@ crate::declare_variables! {
     /// The variables of KubirArm, in value-reference order.
     pub struct ArmVars / ArmVrs (d) {
         /// Initial joint angles (DH θ of Table 3.1).
-        q0: Reals<N> = Array::from_fn(|i| {
-            d.param(
-                &format!("q0[{}]", i + 1),
-                "rad",
-                Q_START[i],
-                (Some(-PI), Some(PI)),
-                &format!("Initial angle of joint {} (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5)", i + 1),
-            )
-        }),
+        q0: Reals<N> = {
+            let a = Array::from_fn(|i| {
+                let [lo, hi] = q_range_deg(i);
+                d.param(
+                    &format!("q0[{}]", i + 1),
+                    "rad",
+                    Q_START[i],
+                    (Some(lo.to_radians()), Some(hi.to_radians())),
+                    &format!("Initial angle of joint {} (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); range {}", i + 1, range_text(i)),
+                )
+            });
+            d.array("q0", &format!("Initial joint angles (DH θ of Lim (2007), Table 3.1; default: the load-test posture of its ch. 5); per joint ranges {}", all_ranges_text()), a)
+        },
         /// Joint set-points.
-        q_set: Reals<N> = Array::from_fn(|i| {
-            d.input(
-                &format!("q_set[{}]", i + 1),
-                "rad",
-                Q_START[i],
-                (None, None),
-                &format!("Set-point of joint {}", i + 1),
-            )
-        }),
+        q_set: Reals<N> = {
+            let a = Array::from_fn(|i| {
+                let [lo, hi] = q_range_deg(i);
+                let h = d.input(
+                    &format!("q_set[{}]", i + 1),
+                    "rad",
+                    Q_START[i],
+                    (None, None),
+                    &format!("Set-point of joint {}; range {} (a doStep with a set-point beyond it is discarded)", i + 1, range_text(i)),
+                );
+                d.range_at_step(h, lo.to_radians(), hi.to_radians())
+            });
+            d.array("q_set", &format!("Joint set-points; per joint ranges {} (a doStep with a set-point beyond its range is discarded, the message names value and limit)", all_ranges_text()), a)
+        },
         /// Linear acceleration of the arm base (without gravity), arm base frame.
         base_acc: Reals<3> = Array::from_fn(|i| {
             d.input(
@@ -151,52 +203,66 @@ crate::declare_variables! {
             "Payload mass held at the gripper centre",
         ),
         /// Joint angles.
-        q: Reals<N> = Array::from_fn(|i| {
-            d.output(
-                &format!("q[{}]", i + 1),
-                "rad",
-                &[],
-                &format!("Angle of joint {}", i + 1),
-            )
-        }),
+        q: Reals<N> = {
+            let a = Array::from_fn(|i| {
+                d.output(
+                    &format!("q[{}]", i + 1),
+                    "rad",
+                    &[],
+                    &format!("Angle of joint {}", i + 1),
+                )
+            });
+            d.array("q", &format!("Joint angles (DH θ of Lim (2007), Table 3.1); no declared range: the servo error can carry a joint a little past a set-point at the end of its range {}", all_ranges_text()), a)
+        },
         /// Joint rates.
-        qd: Reals<N> = Array::from_fn(|i| {
-            d.output(
-                &format!("qd[{}]", i + 1),
-                "rad/s",
-                &[],
-                &format!("Rate of joint {}", i + 1),
-            )
-        }),
+        qd: Reals<N> = {
+            let a = Array::from_fn(|i| {
+                d.output(
+                    &format!("qd[{}]", i + 1),
+                    "rad/s",
+                    &[],
+                    &format!("Rate of joint {}", i + 1),
+                )
+            });
+            d.array("qd", "Joint rates", a)
+        },
         /// Torque each drive applies at its joint.
-        joint_torque: Reals<N> = Array::from_fn(|i| {
-            d.output(
-                &format!("joint_torque[{}]", i + 1),
-                "N.m",
-                &drive_deps(&q_set, &payload, i),
-                &format!("Torque the drive applies at joint {}", i + 1),
-            )
-        }),
+        joint_torque: Reals<N> = {
+            let a = Array::from_fn(|i| {
+                d.output(
+                    &format!("joint_torque[{}]", i + 1),
+                    "N.m",
+                    &drive_deps(&q_set, &payload, i),
+                    &format!("Torque the drive applies at joint {}", i + 1),
+                )
+            });
+            d.array("joint_torque", "Torques the drives apply at the joints; no declared range: a drive may exceed its rated continuous torque (torque_ratio > 1 is an overload, not an error)", a)
+        },
         /// Motor torque of each joint over its rated continuous torque.
-        torque_ratio: Reals<N> = Array::from_fn(|i| {
-            d.output(
-                &format!("torque_ratio[{}]", i + 1),
-                "1",
-                &drive_deps(&q_set, &payload, i),
-                &format!("Motor torque of joint {} over its rated continuous torque (screw joints: Table 4.1)", i + 1),
-            )
-        }),
+        torque_ratio: Reals<N> = {
+            let a = Array::from_fn(|i| {
+                d.output(
+                    &format!("torque_ratio[{}]", i + 1),
+                    "1",
+                    &drive_deps(&q_set, &payload, i),
+                    &format!("Motor torque of joint {} over its rated continuous torque (screw joints: Table 4.1)", i + 1),
+                )
+            });
+            d.array("torque_ratio", "Motor torque of each joint over its rated continuous torque (screw joints: Table 4.1; direct drives: data/kubir2.toml, chosen)", a)
+        },
         /// Ball-screw strokes [shoulder, elbow, wrist].
         stroke: Reals<3> = Array::from_fn(|k| {
+            let [lo, hi] = screw_range(k);
             let h = d.output(
                 &format!("ballscrew.{}.stroke", SCREW_NAMES[k]),
                 "m",
                 &[],
                 &format!(
-                    "Ball-screw stroke of the {} slider-crank (eq. 3.8)",
+                    "Ball-screw stroke of the {} slider-crank (eq. 3.8); range: the screw travel {lo} .. {hi} m of data/kubir2.toml (chosen; a step that would leave it is discarded)",
                     SCREW_NAMES[k]
                 ),
             );
+            let h = d.range(h, lo, hi);
             d.display(h, "mm")
         }),
         /// Axial ball-screw forces.
@@ -334,6 +400,8 @@ pub struct KubirArm {
     compliance: nalgebra::Matrix3<f64>,
     resource_hash: u64,
     values: Values,
+    /// Internal steps of the last successful doStep and their length (for logEvents).
+    last_step: (u64, f64),
     /// `start_at_rest`: the equilibrium is found again at the first doStep with the inputs the master has
     /// transferred by then (masters such as ecos and libcosim connect values only after initialisation).
     settle_at_first_step: bool,
@@ -394,6 +462,7 @@ impl Model for KubirArm {
             info,
             model,
             sim: None,
+            last_step: (0, 0.0),
             settle_at_first_step: false,
             compliance,
             resource_hash: fnv1a(&hashed),
@@ -410,6 +479,8 @@ impl Model for KubirArm {
     }
 
     fn equations() -> String {
+        let max_steps = crate::arm::sim::MAX_INTERNAL_STEPS;
+        let longest = max_steps as f64 * 1e-3;
         format!("<p>The servo-driven arm of <code>biped_cosim::arm::sim</code> after Lim (2007) (reference 1; equation
 and table numbers are the thesis's):</p>
 <ul>
@@ -431,6 +502,12 @@ starts without a catch transient; false: at <code>q0</code> with zero servo erro
 <li>Deflection &delta; = C m<sub>payload</sub> (g &minus; a<sub>base</sub>), C the translational gripper
 compliance computed by the fea crate at packaging (<code>resources/{COMPLIANCE_FILE}</code>, load-test
 posture, calibrated to Table 5.3).</li>
+<li>Step length: a doStep is integrated in n = ceil(h / max_step) equal internal steps (<code>servo.max_step</code>
+of <code>resources/{DATA_FILE}</code>, 1 ms as shipped), where h / max_step within a relative 10<sup>-9</sup> of a
+whole number counts as that number, so a step a few ulp off 1 ms (as masters that accumulate their time send)
+takes one internal step like an exact one. The limit: at most {max_steps} internal steps per doStep ({longest} s
+at 1 ms); a longer step is discarded at once (Discard, the state left at the step's start) with a message naming
+the limit, e.g. h = 10<sup>9</sup> s. With <code>logEvents</code> on, each doStep logs its internal step count.</li>
 </ul>")
     }
 
@@ -537,8 +614,11 @@ impl CosimModel for KubirArm {
                 reason: Box::new(e),
             })?;
         }
+        let accepted = sim.stats().accepted;
         match sim.step(h, &inp) {
             Ok(o) => {
+                let n = sim.stats().accepted - accepted;
+                self.last_step = (n, h / n.max(1) as f64);
                 self.write_outputs(&o, &inp);
                 Ok(StepOutcome::Completed)
             }
@@ -619,5 +699,10 @@ impl CosimModel for KubirArm {
     }
     fn resource_hash(&self) -> u64 {
         self.resource_hash
+    }
+    fn step_diagnostics(&self) -> Option<String> {
+        // (the fixed-step RK4 counts no accepted steps: nothing to report)
+        let (n, dt) = self.last_step;
+        (n > 0).then(|| format!("{n} internal steps of {dt} s"))
     }
 }

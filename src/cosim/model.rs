@@ -83,6 +83,11 @@ pub trait CosimModel: Send {
     fn take_warnings(&mut self) -> Vec<String> {
         Vec::new()
     }
+    /// What the last successful step did inside (e.g. its internal step count), for the FMU's `logEvents`;
+    /// called only when that category is logged.
+    fn step_diagnostics(&self) -> Option<String> {
+        None
+    }
 }
 
 /// A data file of `resources/`: its name and the default contents packaging ships.
@@ -185,20 +190,28 @@ impl Session {
     }
 
     fn check(&self, vr: u32, ty: VarType) -> Result<usize, CosimError> {
+        match self.model.info().slot(vr) {
+            Some((actual, index)) if actual == ty => Ok(index),
+            _ => Err(self.not_of_type(vr, ty)),
+        }
+    }
+
+    /// The error for a value reference that is unknown or not of type `ty`.
+    #[cold]
+    fn not_of_type(&self, vr: u32, ty: VarType) -> CosimError {
         let info = self.model.info();
-        let (actual, index) = info.slot(vr).ok_or(CosimError::UnknownValueReference {
-            vr,
-            max: info.max_vr(),
-        })?;
-        if actual != ty {
-            return Err(CosimError::WrongType {
+        match info.slot(vr) {
+            None => CosimError::UnknownValueReference {
+                vr,
+                max: info.max_vr(),
+            },
+            Some((actual, _)) => CosimError::WrongType {
                 vr,
                 name: info.variables[vr as usize].name.clone(),
                 actual: actual.name(),
                 requested: ty.name(),
-            });
+            },
         }
-        Ok(index)
     }
 
     fn check_settable(&self, vr: u32, phase: SetPhase) -> Result<(), CosimError> {
@@ -229,15 +242,16 @@ impl Session {
         }
     }
 
-    /// Reads reals (recomputing direct-feedthrough outputs first when inputs changed).
+    /// Reads reals (recomputing direct-feedthrough outputs first when inputs changed). The declarations and
+    /// values are looked up once per call, not per value (hosts such as FMPy read every output at every step).
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CosimError> {
         self.refresh();
+        let (info, reals) = (self.model.info(), &self.model.values().reals);
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let i = self.check(*vr, VarType::Real)?;
-            *o = if *vr == 0 {
-                self.time
-            } else {
-                self.model.values().reals[i]
+            *o = match info.slot(*vr) {
+                Some((VarType::Real, _)) if *vr == 0 => self.time,
+                Some((VarType::Real, i)) => reals[i],
+                _ => return Err(self.not_of_type(*vr, VarType::Real)),
             };
         }
         Ok(())
@@ -246,9 +260,12 @@ impl Session {
     /// Reads integers.
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CosimError> {
         self.refresh();
+        let (info, ints) = (self.model.info(), &self.model.values().ints);
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let i = self.check(*vr, VarType::Integer)?;
-            *o = self.model.values().ints[i];
+            *o = match info.slot(*vr) {
+                Some((VarType::Integer, i)) => ints[i],
+                _ => return Err(self.not_of_type(*vr, VarType::Integer)),
+            };
         }
         Ok(())
     }
@@ -256,9 +273,12 @@ impl Session {
     /// Reads booleans.
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), CosimError> {
         self.refresh();
+        let (info, bools) = (self.model.info(), &self.model.values().bools);
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let i = self.check(*vr, VarType::Boolean)?;
-            *o = self.model.values().bools[i];
+            *o = match info.slot(*vr) {
+                Some((VarType::Boolean, i)) => bools[i],
+                _ => return Err(self.not_of_type(*vr, VarType::Boolean)),
+            };
         }
         Ok(())
     }
@@ -281,7 +301,9 @@ impl Session {
                     value: *val,
                 });
             }
-            check_range(v, *val)?;
+            if !v.range_checked_at_step {
+                check_range(v, *val)?;
+            }
         }
         for (vr, val) in vrs.iter().zip(vals) {
             let i = self.check(*vr, VarType::Real)?;

@@ -823,12 +823,16 @@ fn to_xml<T: Serialize>(doc: &T) -> Result<String, CosimError> {
 }
 
 /// The variables of a component that become connectors: everything but the independent time.
-fn connector_vars(info: &ModelInfo) -> impl Iterator<Item = &Variable> {
-    info.variables.iter().filter(|v| {
+/// The connectors of a component: its inputs, outputs and parameters. SSP 1.0 connectors are scalars (arrays
+/// came with SSP 2.0, which none of the masters we test with reads), so the FMI 3 variant leaves out the elements
+/// of the FMI 3 arrays (joint angles, rates, torques, set-points), which have no FMI 3 name of their own; no
+/// connection or parameter of the system uses them.
+fn connector_vars(info: &ModelInfo, version: FmiVersion) -> impl Iterator<Item = &Variable> {
+    info.variables.iter().filter(move |v| {
         matches!(
             v.causality,
             Causality::Input | Causality::Output | Causality::Parameter
-        )
+        ) && !(version == FmiVersion::Fmi3 && v.array.is_some())
     })
 }
 
@@ -899,7 +903,7 @@ impl SystemSpec {
                     c.info.description
                 ),
                 connectors: XConnectors {
-                    connectors: connector_vars(&c.info)
+                    connectors: connector_vars(&c.info, version)
                         .map(|v| {
                             if let Some(u) = v.unit {
                                 if v.ty == VarType::Real && !used.contains(&u) {

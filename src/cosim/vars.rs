@@ -125,6 +125,26 @@ pub struct Variable {
     pub depends_on: Option<Vec<u32>>,
     /// Index into the value vector of its type (filled by [`ModelInfo::new`]).
     pub index: usize,
+    /// FMI 3: the array variable this one is an element of (FMI 2 declares every element as a scalar).
+    pub array: Option<ArrayPart>,
+    /// The declared min/max is checked where the model uses the value (a doStep with a value beyond it is
+    /// discarded with a message naming value and limit), not when it is set.
+    pub range_checked_at_step: bool,
+}
+
+/// One dependency of an FMI 3 output (fmi3GetVariableDependencies): element of the output, independent variable,
+/// element of the independent (elements 1-based, 0 for a scalar).
+pub type Fmi3Dependency = (usize, u32, usize);
+
+/// Membership of a variable in an FMI 3 array: the array's name and description, this element's 0-based
+/// position and the array's length. The elements of an array have consecutive value references; the array's
+/// FMI 3 value reference is that of its first element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayPart {
+    pub name: String,
+    pub description: String,
+    pub element: usize,
+    pub len: usize,
 }
 
 /// One display unit of a unit.
@@ -244,6 +264,9 @@ pub struct ModelInfo {
     lookup: Vec<(VarType, usize)>,
     /// Number of variables of each type: Real, Integer, Boolean.
     pub counts: [usize; 3],
+    /// FMI 3 length of each value reference: 1 for a scalar, N for the first element of an array, 0 for the
+    /// other elements of an array (they have no FMI 3 value reference).
+    fmi3_len: Vec<u32>,
 }
 
 impl ModelInfo {
@@ -278,6 +301,14 @@ impl ModelInfo {
             counts[k] += 1;
             lookup.push((v.ty, v.index));
         }
+        let fmi3_len = variables
+            .iter()
+            .map(|v| match &v.array {
+                None => 1,
+                Some(a) if a.element == 0 => a.len as u32,
+                Some(_) => 0,
+            })
+            .collect();
         ModelInfo {
             model_name,
             description,
@@ -289,7 +320,45 @@ impl ModelInfo {
             resource_file,
             lookup,
             counts,
+            fmi3_len,
         }
+    }
+
+    /// FMI 3: the number of values of value reference `vr` (1 for a scalar, N for an array); `None` for an
+    /// unknown value reference or an array element after the first (no FMI 3 variable).
+    pub fn fmi3_len(&self, vr: u32) -> Option<usize> {
+        match self.fmi3_len.get(vr as usize) {
+            None | Some(0) => None,
+            Some(n) => Some(*n as usize),
+        }
+    }
+
+    /// FMI 3: the variable of value reference `vr` and its element index (1-based, 0 for a scalar), i.e. the
+    /// array a flat element belongs to.
+    pub fn fmi3_element(&self, vr: u32) -> (u32, usize) {
+        match self.var(vr).and_then(|v| v.array.as_ref()) {
+            Some(a) => (vr - a.element as u32, a.element + 1),
+            None => (vr, 0),
+        }
+    }
+
+    /// FMI 3 fmi3GetVariableDependencies of output `vr` (an FMI 3 value reference): `(element of the output,
+    /// independent variable, element of it)` (elements 1-based, 0 for a scalar); `None`: no dependency
+    /// information.
+    pub fn fmi3_dependencies(&self, vr: u32) -> Option<Vec<Fmi3Dependency>> {
+        let n = self.fmi3_len(vr)?;
+        let first = self.var(vr)?;
+        first.depends_on.as_ref()?;
+        let mut out = Vec::new();
+        for e in 0..n {
+            let v = self.var(vr + e as u32)?;
+            let element = if v.array.is_some() { e + 1 } else { 0 };
+            for d in v.depends_on.iter().flatten() {
+                let (ind, ie) = self.fmi3_element(*d);
+                out.push((element, ind, ie));
+            }
+        }
+        Some(out)
     }
 
     /// The variable of a value reference.
@@ -610,6 +679,8 @@ impl Declare {
             start: None,
             depends_on: None,
             index: 0,
+            array: None,
+            range_checked_at_step: false,
         });
         debug_assert_eq!(vr, 0);
         d
@@ -689,6 +760,8 @@ impl Declare {
             start: None,
             depends_on: None,
             index: 0,
+            array: None,
+            range_checked_at_step: false,
         }
     }
 
@@ -800,6 +873,64 @@ impl Declare {
     pub fn output_bool(&mut self, name: &str, depends_on: &[u32], desc: &str) -> Bool {
         let v = Self::discrete_output(VarType::Boolean, name, depends_on, desc);
         self.boolean(v)
+    }
+
+    /// Declares the handles of `a` (just declared, consecutive value references, of one type, causality,
+    /// variability and unit) as the elements of the FMI 3 array `name`; FMI 2 keeps them as the scalars they
+    /// are. Returns the handles.
+    ///
+    /// # Panics
+    /// If the elements are not consecutive or differ in type, causality, variability or unit (a contract
+    /// violation of the model's declaration).
+    pub fn array<H: Scalar, const N: usize>(
+        &mut self,
+        name: &str,
+        description: &str,
+        a: Array<H, N>,
+    ) -> Array<H, N> {
+        let first = a.vr(0) as usize;
+        for i in 0..N {
+            assert_eq!(
+                a.vr(i) as usize,
+                first + i,
+                "array {name}: elements must be consecutive"
+            );
+            let (v0, v) = (&self.vars[first], &self.vars[first + i]);
+            assert!(
+                v.ty == v0.ty
+                    && v.causality == v0.causality
+                    && v.variability == v0.variability
+                    && v.unit == v0.unit,
+                "array {name}: {} differs from {} in type, causality, variability or unit",
+                v.name,
+                v0.name
+            );
+        }
+        for i in 0..N {
+            self.vars[first + i].array = Some(ArrayPart {
+                name: name.into(),
+                description: description.into(),
+                element: i,
+                len: N,
+            });
+        }
+        a
+    }
+
+    /// Declares that the range of a declared input is checked where the model uses it (see
+    /// [`Variable::range_checked_at_step`]), and sets it; returns the handle.
+    pub fn range_at_step<H: Scalar>(&mut self, handle: H, min: f64, max: f64) -> H {
+        let v = &mut self.vars[handle.vr() as usize];
+        (v.min, v.max) = (Some(min), Some(max));
+        v.range_checked_at_step = true;
+        handle
+    }
+
+    /// Sets the range of a declared variable (an output's physical bounds); returns the handle.
+    pub fn range<H: Scalar>(&mut self, handle: H, min: f64, max: f64) -> H {
+        let v = &mut self.vars[handle.vr() as usize];
+        (v.min, v.max) = (Some(min), Some(max));
+        handle
     }
 
     /// Sets the display unit of a declared variable (mm for deflections); returns the handle.

@@ -582,6 +582,15 @@ struct Fmi3Var {
     nominal: Option<f64>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
+    /// The length of an array variable (`<Dimension start="N"/>`).
+    #[serde(rename = "Dimension", skip_serializing_if = "Option::is_none")]
+    dimension: Option<XDimension>,
+}
+
+#[derive(Serialize)]
+struct XDimension {
+    #[serde(rename = "@start")]
+    start: usize,
 }
 
 #[derive(Serialize)]
@@ -602,42 +611,71 @@ struct Fmi3Unknown {
     dependencies_kind: Option<String>,
 }
 
+/// The start value of a variable as FMI 3 writes it (`None`: no start attribute).
+fn fmi3_start(v: &Variable) -> Option<String> {
+    if !has_start(v) {
+        return None;
+    }
+    match v.ty {
+        VarType::Real => v.start.map(|x| x.to_string()),
+        VarType::Integer => v.start.map(|x| (x as i64).to_string()),
+        VarType::Boolean => bool_start(v).map(str::to_string),
+    }
+}
+
+/// The FMI 3 variables: the scalars, and each array (its elements, consecutive from its value reference) as one
+/// variable with a `Dimension`, the elements' start values as a list and the envelope of their ranges (FMI 3
+/// declares one min/max for all elements; the description gives each element's).
+fn fmi3_vars(info: &ModelInfo) -> impl Iterator<Item = (&Variable, &[Variable])> {
+    info.variables.iter().filter_map(|v| {
+        let n = info.fmi3_len(v.vr)?;
+        Some((v, &info.variables[v.vr as usize..v.vr as usize + n]))
+    })
+}
+
 fn fmi3(info: &ModelInfo, token: String, date: Option<String>) -> Fmi3Description {
-    let vars = info
-        .variables
-        .iter()
-        .map(|v| {
-            let start = if has_start(v) {
-                match v.ty {
-                    VarType::Real => v.start.map(|x| x.to_string()),
-                    VarType::Integer => v.start.map(|x| (x as i64).to_string()),
-                    VarType::Boolean => bool_start(v).map(str::to_string),
-                }
-            } else {
-                None
+    let vars = fmi3_vars(info)
+        .map(|(v, elements)| {
+            let (name, description, dimension) = match &v.array {
+                None => (v.name.clone(), v.description.clone(), None),
+                Some(a) => (
+                    a.name.clone(),
+                    a.description.clone(),
+                    Some(XDimension { start: a.len }),
+                ),
+            };
+            let starts: Option<Vec<String>> = elements.iter().map(fmi3_start).collect();
+            let envelope = |f: fn(&Variable) -> Option<f64>, pick: fn(f64, f64) -> f64| {
+                elements
+                    .iter()
+                    .map(f)
+                    .collect::<Option<Vec<f64>>>()
+                    .and_then(|x| x.into_iter().reduce(pick))
             };
             let real = v.ty == VarType::Real;
+            let ranged = v.ty != VarType::Boolean;
             let var = Fmi3Var {
-                name: v.name.clone(),
+                name,
                 vr: v.vr,
-                description: v.description.clone(),
+                description,
                 causality: v.causality.as_str(),
                 variability: v.variability.as_str(),
                 initial: v.initial.map(Initial::as_str),
                 unit: if real { v.unit } else { None },
                 display_unit: if real { v.display_unit } else { None },
-                min: if v.ty == VarType::Boolean {
-                    None
+                min: if ranged {
+                    envelope(|e| e.min, f64::min)
                 } else {
-                    v.min
+                    None
                 },
-                max: if v.ty == VarType::Boolean {
-                    None
+                max: if ranged {
+                    envelope(|e| e.max, f64::max)
                 } else {
-                    v.max
+                    None
                 },
                 nominal: if real { v.nominal } else { None },
-                start,
+                start: starts.map(|s| s.join(" ")),
+                dimension,
             };
             match v.ty {
                 VarType::Real => Fmi3Variable::Float64(var),
@@ -646,12 +684,22 @@ fn fmi3(info: &ModelInfo, token: String, date: Option<String>) -> Fmi3Descriptio
             }
         })
         .collect();
-    let outputs = info
-        .variables
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| {
-            let (dependencies, dependencies_kind) = deps(v, |vr| vr);
+    let outputs = fmi3_vars(info)
+        .filter(|(v, _)| v.causality == Causality::Output)
+        .map(|(v, _)| {
+            // The dependencies of every element, on whole variables (an array once).
+            let (dependencies, dependencies_kind) = match info.fmi3_dependencies(v.vr) {
+                None => (None, None),
+                Some(d) => {
+                    let mut on: Vec<u32> = d.iter().map(|(_, ind, _)| *ind).collect();
+                    on.sort_unstable();
+                    on.dedup();
+                    (
+                        Some(on.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")),
+                        Some(on.iter().map(|_| "dependent").collect::<Vec<_>>().join(" ")),
+                    )
+                }
+            };
             Fmi3Unknown {
                 vr: v.vr,
                 dependencies,
@@ -660,6 +708,7 @@ fn fmi3(info: &ModelInfo, token: String, date: Option<String>) -> Fmi3Descriptio
         })
         .collect();
     let initial = initial_unknowns(info)
+        .filter(|v| info.fmi3_len(v.vr).is_some())
         .map(|v| Fmi3Unknown {
             vr: v.vr,
             dependencies: None,

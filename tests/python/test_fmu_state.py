@@ -44,14 +44,25 @@ def amplitude(name):
     raise AssertionError(f"no input schedule for {name}")
 
 
+def size(v):
+    """The number of values of a variable (an FMI 3 array: its elements)."""
+    return math.prod(v.shape) if v.shape else 1
+
+
 def schedule(inputs, k):
-    """Input values held over step k: start value + amplitude * a sine of the step, a different phase per input."""
+    """Input values held over step k: start value + amplitude * a sine of the step, a different phase per input
+    value (an FMI 3 array has one value per element, in the order of the FMI 2 scalars)."""
     vals = []
-    for i, v in enumerate(inputs):
-        start = float(v.start) if v.start is not None else 0.0
-        if v.name == "payload.mass":
-            start = 2.0
-        vals.append(start + amplitude(v.name) * math.sin(0.013 * k + 0.7 * i))
+    for v in inputs:
+        if v.start is None:
+            starts = [0.0] * size(v)
+        elif isinstance(v.start, (list, tuple)):
+            starts = list(v.start)
+        else:
+            starts = str(v.start).split()
+        for s in starts:
+            start = 2.0 if v.name == "payload.mass" else float(s)
+            vals.append(start + amplitude(v.name) * math.sin(0.013 * k + 0.7 * len(vals)))
     return vals
 
 
@@ -66,8 +77,9 @@ class Run:
         self.fmu = cls(guid=token, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
                        instanceName=name)
         self.inputs = [v for v in md.modelVariables if v.causality == "input"]
-        self.outputs = [v.valueReference for v in md.modelVariables
-                        if v.causality == "output" and v.type in ("Real", "Float64")]
+        real_outputs = [v for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Float64")]
+        self.outputs = [v.valueReference for v in real_outputs]
+        self.n_values = sum(size(v) for v in real_outputs)
         assert self.outputs
         self.fmu.instantiate()
 
@@ -88,8 +100,11 @@ class Run:
             self.fmu.setFloat64(vrs, vals)
 
     def read(self):
-        get = self.fmu.getReal if self.version == "fmi2" else self.fmu.getFloat64
-        return [float(x).hex() for x in get(self.outputs)]
+        if self.version == "fmi2":
+            values = self.fmu.getReal(self.outputs)
+        else:
+            values = self.fmu.getFloat64(self.outputs, nValues=self.n_values)
+        return [float(x).hex() for x in values]
 
     def step(self, k):
         self.set_inputs(k)

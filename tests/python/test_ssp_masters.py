@@ -134,6 +134,10 @@ def gait_alone(ssps, tmp_path_factory):
 # transient much faster than the walk), and the rest of the run.
 C = 2.0
 SETTLE = 0.1
+# FMI 2 names of the elements of the FMI 3 arrays, without the index: q_L1 .. tau_T2 of the gait, q[1] .. of an arm
+ARRAY_ELEMENTS = {f"{v}_{j}" for v in ("q", "qd", "tau") for j in
+                  [f"L{i}" for i in range(1, 7)] + [f"R{i}" for i in range(1, 7)] + ["T1", "T2"]} | {
+    "q0", "q_set", "q", "qd", "joint_torque", "torque_ratio"}
 
 
 def tolerances(names, y, ref, free, h=H):
@@ -169,7 +173,14 @@ def check_against(names, y, ref, free):
 def test_master_agrees_with_the_reference_within_the_coupling_error(runs, gait_alone, run):
     names, y = runs[run]
     rnames, ref = runs["reference"]
-    assert names == rnames
+    if run.endswith("fmi3"):
+        # the FMI 3 SSP has no connectors for the elements of the FMI 3 arrays (joint angles, rates, torques,
+        # set-points: SSP 1.0 connectors are scalars), so its run records every other column of the reference
+        missing = [n for n in rnames if n not in names]
+        assert missing and all(n.split(".", 1)[1].split("[")[0] in ARRAY_ELEMENTS for n in missing), missing
+        ref = ref[:, [rnames.index(n) for n in names]]
+    else:
+        assert names == rnames
     assert abs(y[-1, 0] - ref[-1, 0]) < 1e-9, (y[-1, 0], ref[-1, 0])
     assert len(y) >= len(ref) - 1  # libcosim has no row at t = 0
     assert np.all(np.isfinite(y))
@@ -182,9 +193,9 @@ def test_master_agrees_with_the_reference_within_the_coupling_error(runs, gait_a
     for arm in ("left", "right"):
         fz = y[:, names.index(f"{arm}.shoulder.force.z")]
         assert np.median(fz) < -5 * 9.8 * 0.5, f"{arm} arm does not pull the shoulder down: median {np.median(fz)} N"
-    # and the gait feels it: its torques differ from the gait alone
-    j = names.index("gait.tau_L3")
-    assert np.max(np.abs(y[:, j] - np.interp(y[:, 0], gait_alone["time"], gait_alone["tau_L3"]))) > 1.0
+    # and the gait feels it: its ground reaction differs from the gait alone's
+    j = names.index("gait.grf_L.z")
+    assert np.max(np.abs(y[:, j] - np.interp(y[:, 0], gait_alone["time"], gait_alone["grf_L.z"]))) > 1.0
 
 
 def test_the_two_masters_agree_with_each_other(runs, gait_alone):
