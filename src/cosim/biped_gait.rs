@@ -583,16 +583,23 @@ stands after a walk of <code>{n_steps}</code> steps, or walks on when continuous
         )
     }
 
-    fn example() -> String {
+    fn example(version: super::FmiVersion) -> String {
         let v = Self::vars();
+        // FMI 3: the joint torques are the array tau (14 values, L1..L6, R1..R6, T1, T2)
+        let (tau, tau_last) = match version {
+            super::FmiVersion::Fmi2 => (
+                v.tau.name(2).to_string(),
+                format!("res['{}'][-1]", v.tau.name(2)),
+            ),
+            super::FmiVersion::Fmi3 => ("tau".to_string(), "res['tau'][-1, 2]".to_string()),
+        };
         format!(
-            "import numpy as np\nfrom fmpy import simulate_fmu\nres = simulate_fmu('BipedGait.fmu', stop_time=3.4, output_interval=1e-3,\n                   start_values={{'{s_x}': 0.3, '{n_steps}': 4, '{payload}': 10.0}},\n                   output=['{hip_x}', '{zmp_x}', '{tau}', '{acc}'])\nprint(res['{zmp_x}'][-1])",
+            "import numpy as np\nfrom fmpy import simulate_fmu\nres = simulate_fmu('BipedGait.fmu', stop_time=3.4, output_interval=1e-3,\n                   start_values={{'{s_x}': 0.3, '{n_steps}': 4, '{payload}': 10.0}},\n                   output=['{hip_x}', '{zmp_x}', '{tau}', '{acc}'])\nprint(res['{zmp_x}'][-1], {tau_last})",
             s_x = v.walk.name(0),
             n_steps = v.n_steps.name(),
             payload = v.payload.name(),
             hip_x = v.hip.name(0),
             zmp_x = v.zmp_actual.name(0),
-            tau = v.tau.name(2),
             acc = v.shoulder[0].name(0),
         )
     }

@@ -511,17 +511,33 @@ the limit, e.g. h = 10<sup>9</sup> s. With <code>logEvents</code> on, each doSte
 </ul>")
     }
 
-    fn example() -> String {
+    fn example(version: super::FmiVersion) -> String {
         let v = Self::vars();
-        format!(
-            "import numpy as np\nfrom fmpy import simulate_fmu\nsig = np.array([(0.0, 0.0, 0.0), (2.0, 0.3, 2.0)],\n               dtype=[('time', float), ('{q_set}', float), ('{payload}', float)])\nres = simulate_fmu('KubirArm.fmu', stop_time=2.0, output_interval=1e-3, input=sig,\n                   output=['{q}', '{servo}', '{grip}', '{force}'])\nprint(res['{q}'][-1])",
-            q_set = v.q_set.name(1),
-            payload = v.payload.name(),
-            q = v.q.name(1),
-            servo = v.servo_error.name(0),
-            grip = v.grip_total.name(2),
-            force = v.reaction_force.name(2),
-        )
+        match version {
+            super::FmiVersion::Fmi2 => format!(
+                "import numpy as np\nfrom fmpy import simulate_fmu\nsig = np.array([(0.0, 0.0, 0.0), (2.0, 0.3, 2.0)],\n               dtype=[('time', float), ('{q_set}', float), ('{payload}', float)])\nres = simulate_fmu('KubirArm.fmu', stop_time=2.0, output_interval=1e-3, input=sig,\n                   output=['{q}', '{servo}', '{grip}', '{force}'])\nprint(res['{q}'][-1])",
+                q_set = v.q_set.name(1),
+                payload = v.payload.name(),
+                q = v.q.name(1),
+                servo = v.servo_error.name(0),
+                grip = v.grip_total.name(2),
+                force = v.reaction_force.name(2),
+            ),
+            // FMI 3: q_set and q are arrays of 5; FMPy's input table cannot mix an array input with scalar
+            // inputs, so the set-points are start values here and the payload the input signal.
+            super::FmiVersion::Fmi3 => format!(
+                "import numpy as np\nfrom fmpy import simulate_fmu\nsig = np.array([(0.0, 0.0), (2.0, 2.0)], dtype=[('time', float), ('{payload}', float)])\nres = simulate_fmu('KubirArm.fmu', stop_time=2.0, output_interval=1e-3, input=sig,\n                   start_values={{'q_set': {q_set:?}}},\n                   output=['q', '{servo}', '{grip}', '{force}'])\nprint(res['q'][-1, 1])  # joint 2",
+                q_set = {
+                    let mut q = Q_START;
+                    q[1] = 0.3;
+                    q
+                },
+                payload = v.payload.name(),
+                servo = v.servo_error.name(0),
+                grip = v.grip_total.name(2),
+                force = v.reaction_force.name(2),
+            ),
+        }
     }
 }
 

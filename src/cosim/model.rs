@@ -120,8 +120,8 @@ pub trait Model: CosimModel + Sized + 'static {
     /// The equations and notes of `documentation/index.html` (HTML).
     fn equations() -> String;
 
-    /// A Python example (FMPy) for `documentation/index.html`.
-    fn example() -> String;
+    /// A Python example (FMPy) for `documentation/index.html` of the FMU of `version` (FMI 3 names its arrays).
+    fn example(version: super::FmiVersion) -> String;
 
     /// Every file of `resources/`: (name, contents). Default: [`Model::RESOURCE`] alone.
     fn resources() -> Result<Vec<(String, String)>, CosimError> {

@@ -117,7 +117,7 @@ impl Model for Oscillator {
         )
     }
 
-    fn example() -> String {
+    fn example(_version: super::FmiVersion) -> String {
         let v = Self::vars();
         format!(
             "from fmpy import simulate_fmu\nres = simulate_fmu('Oscillator.fmu', stop_time=5.0, output_interval=1e-3,\n                   start_values={{'{k}': 400.0, '{c}': 1.0}}, output=['{x}', '{v}'])\nprint(res['{x}'][-1])",

@@ -65,7 +65,7 @@ trait Registered: Sync {
         resource_dir: &Path,
     ) -> Result<Box<dyn CosimModel>, CosimError>;
     fn equations(&self) -> String;
-    fn example(&self) -> String;
+    fn example(&self, version: super::FmiVersion) -> String;
     fn references(&self) -> &'static [&'static str];
 }
 
@@ -93,8 +93,8 @@ impl<M: Model> Registered for Entry<M> {
     fn equations(&self) -> String {
         M::equations()
     }
-    fn example(&self) -> String {
-        M::example()
+    fn example(&self, version: super::FmiVersion) -> String {
+        M::example(version)
     }
     fn references(&self) -> &'static [&'static str] {
         M::REFERENCES
@@ -194,8 +194,8 @@ impl ModelKind {
     }
 
     /// The FMPy example of the documentation.
-    pub fn example(self) -> String {
-        self.0.example()
+    pub fn example(self, version: super::FmiVersion) -> String {
+        self.0.example(version)
     }
 
     /// The papers the model follows (full citations).
