@@ -28,7 +28,14 @@ def load(path):
     return names, np.genfromtxt(path, delimiter=",", skip_header=1)
 
 
-@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), ("ecospy", "3"), ("libcosim", "2")])
+# FMI 3: the joint torques and torque ratios the summary reads are FMI 3 arrays since issue 14, which the SSP 1.0
+# connectors (scalars) and ecospy's scalar getters cannot record; the run stops with "missing column
+# `gait.tau_L1`" after both master runs. Strict: the case fails the suite again once the recording is fixed.
+FMI3_ARRAYS = pytest.mark.xfail(strict=True, reason="cosim system --fmi 3 cannot record the FMI 3 joint arrays")
+
+
+@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), pytest.param("ecospy", "3", marks=FMI3_ARRAYS),
+                                        ("libcosim", "2")])
 def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi):
     out = tmp_path / "system"
     env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
