@@ -17,10 +17,11 @@ pub struct Args {
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
-    /// Co-simulation master: ecospy (FMI 2 and 3) or libcosim (FMI 2).
+    /// Co-simulation master: ecospy or libcosim.
     #[arg(long, default_value = "ecospy", value_parser = ["ecospy", "libcosim"])]
     pub master: String,
-    /// FMI standard of the FMUs in the SSP: 2 or 3 (libcosim: 2 only).
+    /// FMI standard of the FMUs in the SSP: 2 (3 is refused: no master here reads the FMI 3 arrays the summary
+    /// records; ecospy 0.7.2 gets an array with nValues = 1, libcosim 0.0.6 runs FMI 2 only).
     #[arg(long, default_value = "2", value_parser = ["2", "3"])]
     pub fmi: String,
     /// Python interpreter with the master installed (default: $BIPED_COSIM_PYTHON, then the repository's .venv).

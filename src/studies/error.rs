@@ -79,6 +79,14 @@ pub enum StudyError {
         "libcosim runs FMI 2 FMUs only (libcosim 0.0.6 crashes on FMI 3 FMUs): use --fmi 2 or --master ecospy"
     )]
     MasterRefusesFmi3,
+    /// A master that cannot read the FMI 3 arrays the system summary records.
+    #[error(
+        "cosim system --fmi 3 needs the FMI 3 arrays {arrays}, which ecospy 0.7.2 cannot read: its getters and \
+         CSV writer get an array by its value reference with nValues = 1, and FMI 3 counts nValues in elements \
+         (the FMU refuses the call with an error); SSP 1.0 connectors are scalars, so no element can be named \
+         either: use --fmi 2"
+    )]
+    MasterCannotReadFmi3Arrays { arrays: String },
     /// The master's driver could not be started.
     #[error("cannot start {python}")]
     MasterStart {

@@ -2,6 +2,9 @@
 //! holding a payload, written as an SSP 1.0 system (`crate::cosim::ssp`) and run by an existing co-simulation
 //! master (ecospy or libcosim, through the driver `scripts/cosim_system.py`, embedded here), twice: with the
 //! payload (compensated by the trunk plan) and without it (the trunk plan balancing the empty arms).
+//! FMI 2 only: [`SystemRun::check`] refuses FMI 3 before anything runs, because the summary records the joint
+//! torques and arm torque ratios that FMI 3 declares as arrays, and neither master reads them (ecospy 0.7.2 gets
+//! an array with nValues = 1, which the FMU refuses; libcosim 0.0.6 runs FMI 2 only).
 //!
 //! [`run`] works in a directory the caller provides and returns a [`SystemStudy`]: the figures
 //! ([`SystemSummary`], `summary.json`: ZMP margins overall, during the walk and standing after it, the largest
@@ -12,8 +15,10 @@
 use super::replan::{self, Replan};
 use super::StudyError;
 use crate::cosim::package;
+use crate::cosim::registry::ModelKind;
 use crate::cosim::ssp::{self, Scenario, SystemSpec};
 use crate::cosim::system::Scheme;
+use crate::cosim::vars::ModelInfo;
 use crate::cosim::{biped_gait, kubir_arm, FmiVersion};
 use crate::gait::contact::{ContactSummary, FootContact};
 use crate::io::csv::{self, Cell, NumTable, Table};
@@ -132,10 +137,16 @@ pub struct SystemRun {
 }
 
 impl SystemRun {
-    /// Checks what can be checked before anything runs: the master/FMI pair and both scenarios.
+    /// Checks what can be checked before anything runs: the master/FMI pair (FMI 2: see the module doc) and both
+    /// scenarios.
     pub fn check(&self) -> Result<SystemSpec, StudyError> {
         if self.master == "libcosim" && self.version == FmiVersion::Fmi3 {
             return Err(StudyError::MasterRefusesFmi3);
+        }
+        if self.version == FmiVersion::Fmi3 {
+            return Err(StudyError::MasterCannotReadFmi3Arrays {
+                arrays: fmi3_recorded_arrays(),
+            });
         }
         self.without().check()?;
         Ok(self.scenario.check()?)
@@ -418,6 +429,31 @@ fn margin_col() -> String {
 /// Column of the k-th gait torque (legs, then trunk, in the order of [`LEG_JOINTS`], [`TRUNK_JOINTS`]).
 fn tau_col(k: usize) -> String {
     format!("{}.{}", ssp::GAIT, biped_gait::vars().tau.name(k))
+}
+
+/// The FMI 3 arrays the summary records (`gait.tau[14]`, `left.torque_ratio[5]`, ...), named as the FMI 3
+/// modelDescription names them (the array its element handle belongs to).
+fn fmi3_recorded_arrays() -> String {
+    let array = |info: &ModelInfo, vr: u32| {
+        info.variables[vr as usize]
+            .array
+            .as_ref()
+            .map(|a| format!("{}[{}]", a.name, a.len))
+            .unwrap_or_else(|| info.variables[vr as usize].name.to_string())
+    };
+    let (gait, arm) = (ModelKind::BipedGait.info(), ModelKind::KubirArm.info());
+    let mut out = vec![format!(
+        "{}.{}",
+        ssp::GAIT,
+        array(&gait, biped_gait::vars().tau.vr(0))
+    )];
+    for side in ssp::ARMS {
+        out.push(format!(
+            "{side}.{}",
+            array(&arm, kubir_arm::vars().torque_ratio.vr(0))
+        ));
+    }
+    out.join(", ")
 }
 
 /// Column of the motor-torque ratio of joint `i` (1-based) of `arm`.

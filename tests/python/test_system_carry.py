@@ -1,5 +1,6 @@
 """The walking biped that carries: data/walks/carry.toml with 10 kg in two KubirArm arms, as the SSP of
-`biped-cosim cosim system --config`, in ecos (FMI 2 and FMI 3) and libcosim (FMI 2).
+`biped-cosim cosim system --config`, in ecos and libcosim (FMI 2; FMI 3 is refused up front: ecospy 0.7.2
+cannot read the FMI 3 arrays the summary records, which the last test shows).
 
 Asserted from the masters' own result tables (independently of the summary, which is checked against them):
 - the system stands from the first step on: the actual ZMP inside the support polygon with >= 10 mm margin,
@@ -28,14 +29,8 @@ def load(path):
     return names, np.genfromtxt(path, delimiter=",", skip_header=1)
 
 
-# FMI 3: the joint torques and torque ratios the summary reads are FMI 3 arrays since issue 14, which the SSP 1.0
-# connectors (scalars) and ecospy's scalar getters cannot record; the run stops with "missing column
-# `gait.tau_L1`" after both master runs. Strict: the case fails the suite again once the recording is fixed.
-FMI3_ARRAYS = pytest.mark.xfail(strict=True, reason="cosim system --fmi 3 cannot record the FMI 3 joint arrays")
-
-
-@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), pytest.param("ecospy", "3", marks=FMI3_ARRAYS),
-                                        ("libcosim", "2")])
+# FMI 3 is refused up front (test_cosim_system_refuses_fmi3_arrays_ecospy_cannot_read below).
+@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), ("libcosim", "2")])
 def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi):
     out = tmp_path / "system"
     env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
@@ -77,3 +72,51 @@ def test_carry_walk_stands_in_existing_masters(cli, root, tmp_path, master, fmi)
         assert speed.max() < 1e-3, f"{arm} gripper {speed.max() * 1e3:.3f} mm/s over the first 10 ms"
     c = s["contact"]
     assert c["feasible"] and c["friction_required_max"] <= 0.5 and c["cop_margin_min_m"] >= 0.010, c
+
+
+ECOSPY_GET_ARRAY = """
+import sys
+from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+EcosLib.set_log_level("debug")
+ss = EcosSimulationStructure()
+ss.add_model("arm", sys.argv[1])
+with EcosSimulation(structure=ss, step_size=1e-3) as sim:
+    assert sim.init()
+    sim.step(1)
+    print("value", sim.get_real("arm::" + sys.argv[2]), flush=True)
+    for ident in sys.argv[3:]:
+        try:
+            sim.get_real("arm::" + ident)
+            print("found", ident, flush=True)
+        except Exception as e:
+            print("not found", ident, e, flush=True)
+    sim.terminate()
+"""
+
+
+def test_cosim_system_refuses_fmi3_arrays_ecospy_cannot_read(cli, root, tmp_path):
+    """`cosim system --fmi 3` stops before anything runs, naming the arrays and ecospy's limit, and the limit is
+    ecospy's own: asked for an FMI 3 array (KubirArm torque_ratio) it calls fmi3GetFloat64 with nValues = 1,
+    which the FMU refuses (nValues counts the 5 elements), and it knows no element name. Once an ecospy reads
+    the arrays, this test fails and the refusal must give way to the recording."""
+    env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
+    r = subprocess.run([str(cli), "cosim", "system", "--out", str(tmp_path / "o"), "--master", "ecospy", "--fmi", "3",
+                        "--config", str(root / "data" / "walks" / "carry.toml")],
+                       capture_output=True, text=True, env=env, timeout=60)
+    assert r.returncode == 1, r.stderr
+    for w in ["gait.tau[14]", "left.torque_ratio[5]", "right.torque_ratio[5]", "ecospy 0.7.2", "nValues = 1",
+              "use --fmi 2"]:
+        assert w in r.stderr, (w, r.stderr)
+    assert not (tmp_path / "o").exists()
+    r = subprocess.run([str(cli), "fmu", "--out", str(tmp_path / "fmus")], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    arm = tmp_path / "fmus" / "fmi3" / "KubirArm.fmu"
+    with zipfile.ZipFile(arm) as z:
+        assert '<Float64 name="torque_ratio"' in z.read("modelDescription.xml").decode()
+    r = subprocess.run([sys.executable, "-c", ECOSPY_GET_ARRAY, str(arm), "torque_ratio", "torque_ratio[1]",
+                        "torque_ratio[0]"], capture_output=True, text=True, timeout=120)
+    log = r.stdout + r.stderr
+    assert r.returncode == 0, log
+    assert "fmi3GetFloat64: nValues = 1, the 1 value references denote 5 values" in log, log
+    assert "not found torque_ratio[1]" in log and "not found torque_ratio[0]" in log, log

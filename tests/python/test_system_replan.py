@@ -22,14 +22,10 @@ def load(path):
     return names, np.genfromtxt(path, delimiter=",", skip_header=1)
 
 
-# FMI 3: the joint torques and torque ratios the summary reads are FMI 3 arrays since issue 14, which the SSP 1.0
-# connectors (scalars) and ecospy's scalar getters cannot record (see test_system_carry.py).
-FMI3_ARRAYS = pytest.mark.xfail(strict=True, reason="cosim system --fmi 3 cannot record the FMI 3 joint arrays")
-
-
 @pytest.mark.parametrize("experiment", [1, 3])
-@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), pytest.param("ecospy", "3", marks=FMI3_ARRAYS),
-                                        ("libcosim", "2")])
+# FMI 3 is refused up front: ecospy 0.7.2 cannot read the FMI 3 arrays the summary records (tested in
+# test_system_carry.py).
+@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), ("libcosim", "2")])
 def test_replanned_experiment_follows_its_plan_in_existing_masters(cli, tmp_path, master, fmi, experiment):
     out = tmp_path / "system"
     env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
