@@ -23,7 +23,9 @@ def load(path):
 
 
 @pytest.mark.parametrize("experiment", [1, 3])
-@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), ("ecospy", "3"), ("libcosim", "2")])
+# FMI 3 is refused up front: ecospy 0.7.2 cannot read the FMI 3 arrays the summary records (tested in
+# test_system_carry.py).
+@pytest.mark.parametrize("master,fmi", [("ecospy", "2"), ("libcosim", "2")])
 def test_replanned_experiment_follows_its_plan_in_existing_masters(cli, tmp_path, master, fmi, experiment):
     out = tmp_path / "system"
     env = dict(os.environ, BIPED_COSIM_PYTHON=sys.executable)
