@@ -207,3 +207,45 @@ fn solid_model_of_table5_2_agrees_with_the_beam_hex_model() {
     assert!(e.contains("elbow_root"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn fig5_2_draws_the_outer_faces_coloured_up_to_the_largest_displacement() {
+    let s = deflection::study(&geometry(), &fixture()).unwrap();
+    let u = &s.solution_10kg.u;
+    let fig = deflection::deformed_figure("t", &s.model, u);
+    // the colour bar ends at the largest translation (mm), which is at least the gripper's deflection
+    let umax = u
+        .iter()
+        .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+        .fold(0.0, f64::max);
+    let (bar, _) = fig.colorbar.as_ref().unwrap();
+    assert!(
+        (bar.range.1 - 1e3 * umax).abs() <= 1e-9 * bar.range.1,
+        "{bar:?} vs {umax} m"
+    );
+    assert!(bar.range.1 >= s.fem_mm[9] - 1e-9);
+    // both views draw the same faces: every outer face of the hex housings (6 per isolated hex, fewer where
+    // hexes share a face), each once
+    let filled = |k: usize| {
+        fig.panels[k]
+            .0
+            .series
+            .iter()
+            .filter(|x| x.fill.is_some())
+            .count()
+    };
+    let hexes = s
+        .model
+        .elements
+        .iter()
+        .filter(|e| matches!(e, fea::model::Element::Solid { .. }))
+        .count();
+    assert_eq!(filled(0), filled(1));
+    assert!(
+        filled(0) > 0 && filled(0) <= 6 * hexes,
+        "{} faces of {hexes} hexes",
+        filled(0)
+    );
+    let names: Vec<String> = s.files().unwrap().into_iter().map(|(n, _)| n).collect();
+    assert!(names.iter().any(|n| n == "fig5_2.png") && names.iter().any(|n| n == "fig5_2.svg"));
+}

@@ -67,7 +67,7 @@ pub fn run(a: Args) -> CliResult {
             ..Default::default()
         };
         let cmp = deflection::solid_comparison(&geo, &mesh, 360, &opts)?;
-        files.extend(cmp.files());
+        files.extend(cmp.files()?);
         summary += &cmp.summary();
     }
     publish_staged(&a.out, &files)?;

@@ -12,7 +12,8 @@
 //! Table 5.3 (its least-squares slope through the origin); [`calibrate_link_wall`] re-runs that step.
 //!
 //! [`study`] returns a [`DeflectionStudy`]: its figures ([`DeflectionFigures`]) and, by
-//! [`DeflectionStudy::files`], `deflection.csv`, `fig5_3.svg` / `.png`, `kubir2_10kg.vtu` and `summary.txt`.
+//! [`DeflectionStudy::files`], `deflection.csv`, `fig5_3.svg` / `.png`, `fig5_2.svg` / `.png` (the deformed
+//! model, [`deformed_figure`]), `kubir2_10kg.vtu` and `summary.txt`.
 
 use super::{Files, StudyError};
 use crate::arm::io::{self as aio, DisplacementTables, SERVO_CORRECTION};
@@ -302,10 +303,19 @@ impl DeflectionStudy {
         }
     }
 
-    /// The files: `deflection.csv`, `fig5_3.svg`, `fig5_3.png`, `kubir2_10kg.vtu`, `summary.txt`.
+    /// The files: `deflection.csv`, `fig5_3.svg` / `.png`, `fig5_2.svg` / `.png` (the deformed model at
+    /// 10 kg, [`deformed_figure`]), `kubir2_10kg.vtu`, `summary.txt`.
     pub fn files(&self) -> Result<Files, StudyError> {
         let mut files: Files = vec![("deflection.csv".into(), self.csv().into_bytes())];
         files.extend(self.figure().files("fig5_3")?);
+        files.extend(
+            deformed_figure(
+                "Beam/hex model of the KUBIR-2 arm at 10 kg",
+                &self.model,
+                &self.solution_10kg.u,
+            )
+            .files("fig5_2")?,
+        );
         files.extend([
             (
                 "kubir2_10kg.vtu".into(),
@@ -517,16 +527,26 @@ pub fn solid_comparison(
 }
 
 impl SolidComparison {
-    /// `deflection_solid.csv`, `summary_solid.txt`, `kubir2_solid_10kg.vtu`.
-    pub fn files(&self) -> Files {
-        vec![
+    /// `deflection_solid.csv`, `summary_solid.txt`, `fig5_2_solid.svg` / `.png` (the deformed solid model at
+    /// 10 kg, [`deformed_figure`]), `kubir2_solid_10kg.vtu`.
+    pub fn files(&self) -> Result<Files, StudyError> {
+        let mut files = vec![
             ("deflection_solid.csv".into(), self.csv().into_bytes()),
             ("summary_solid.txt".into(), self.summary().into_bytes()),
             (
                 "kubir2_solid_10kg.vtu".into(),
                 fea::io::vtu::vtu(&self.model, Some(&self.solution_10kg)).into_bytes(),
             ),
-        ]
+        ];
+        files.extend(
+            deformed_figure(
+                "Solid model of the KUBIR-2 arm at 10 kg",
+                &self.model,
+                &self.solution_10kg.u,
+            )
+            .files("fig5_2_solid")?,
+        );
+        Ok(files)
     }
 
     /// Relative difference solid / beam-hex − 1 of the gripper deflection.
@@ -582,4 +602,132 @@ impl SolidComparison {
         }
         o
     }
+}
+
+/// The deformed structure, coloured by the magnitude of its displacement (the view of Lim 2007, Fig. 5.2): the
+/// outer faces of the solid elements (their corner nodes) and the beams, displaced by `u` magnified so that the
+/// largest displacement shows as about a tenth of the structure's size, in side (x–z) and top (x–y) views, drawn
+/// far to near. The colour of a face is the mean |u| of its corners (mm, scale on the colour bar).
+pub fn deformed_figure(title: &str, model: &Model, u: &[[f64; 6]]) -> Figure {
+    use crate::io::plot::{viridis, ColorBar};
+    use fea::model::Element;
+    use fea::solid::SolidKind;
+    use std::collections::HashMap;
+    const TET: [&[usize]; 4] = [&[0, 2, 1], &[0, 1, 3], &[1, 2, 3], &[0, 3, 2]];
+    const HEX: [&[usize]; 6] = [
+        &[0, 3, 2, 1],
+        &[4, 5, 6, 7],
+        &[0, 1, 5, 4],
+        &[1, 2, 6, 5],
+        &[2, 3, 7, 6],
+        &[3, 0, 4, 7],
+    ];
+    // outer faces: those of one element only
+    let mut faces: HashMap<Vec<usize>, (usize, Vec<usize>)> = HashMap::new();
+    let mut beams = Vec::new();
+    for e in &model.elements {
+        match e {
+            Element::Solid { kind, nodes, .. } => {
+                let local: &[&[usize]] = match kind {
+                    SolidKind::Tet10 => &TET,
+                    SolidKind::Hex20 => &HEX,
+                };
+                for f in local {
+                    let face: Vec<usize> = f.iter().map(|&i| nodes[i]).collect();
+                    let mut key = face.clone();
+                    key.sort_unstable();
+                    faces.entry(key).or_insert((0, face)).0 += 1;
+                }
+            }
+            Element::Beam { nodes, .. } => beams.push(*nodes),
+        }
+    }
+    let outer: Vec<Vec<usize>> = faces
+        .into_values()
+        .filter(|(n, _)| *n == 1)
+        .map(|(_, f)| f)
+        .collect();
+    let used: Vec<usize> = outer
+        .iter()
+        .flatten()
+        .copied()
+        .chain(beams.iter().flatten().copied())
+        .collect();
+    let mag = |i: usize| Vector3::new(u[i][0], u[i][1], u[i][2]).norm();
+    let umax = used.iter().map(|&i| mag(i)).fold(0.0, f64::max);
+    let (lo, hi) = used.iter().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), &i| (lo.inf(&model.nodes[i]), hi.sup(&model.nodes[i])),
+    );
+    let size = (hi - lo).max();
+    // a round magnification: 1, 2 or 5 × 10^k
+    let scale = if umax > 0.0 && size.is_finite() {
+        let raw = 0.1 * size / umax;
+        let p = 10f64.powf(raw.log10().floor());
+        [5.0, 2.0, 1.0]
+            .iter()
+            .map(|m| m * p)
+            .find(|s| *s <= raw)
+            .unwrap_or(p)
+    } else {
+        1.0
+    };
+    let at = |i: usize| model.nodes[i] + scale * Vector3::new(u[i][0], u[i][1], u[i][2]);
+    let colour = |f: &[usize]| {
+        let m = f.iter().map(|&i| mag(i)).sum::<f64>() / f.len() as f64;
+        viridis(if umax > 0.0 { m / umax } else { 0.0 })
+    };
+    // the axes (horizontal, vertical, depth) of a view, and the sign of the depth axis towards the viewer
+    let view = |name: &str, ylabel: &str, axes: [usize; 3], towards: f64| {
+        let mut drawn: Vec<(f64, Series)> = outer
+            .iter()
+            .map(|f| {
+                let pts: Vec<Vector3<f64>> = f.iter().map(|&i| at(i)).collect();
+                let depth =
+                    towards * pts.iter().map(|p| p[axes[2]]).sum::<f64>() / pts.len() as f64;
+                let mut xy: Vec<(f64, f64)> =
+                    pts.iter().map(|p| (p[axes[0]], p[axes[1]])).collect();
+                xy.push(xy[0]);
+                (depth, Series::rgb("", xy, colour(f)).width(1).filled(1.0))
+            })
+            .collect();
+        // far to near
+        drawn.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut c = Chart::new(name, "x [m]", ylabel).legend(Legend::None);
+        c.equal_aspect = true;
+        c.series = drawn.into_iter().map(|(_, s)| s).collect();
+        for b in &beams {
+            let xy = b
+                .iter()
+                .map(|&i| (at(i)[axes[0]], at(i)[axes[1]]))
+                .collect();
+            c.series.push(Series::rgb("", xy, colour(b)).width(3));
+        }
+        c
+    };
+    let mut fig = Figure::grid(
+        &format!("{title}: deformed ×{scale} (cf. Lim 2007, Fig. 5.2)"),
+        vec![
+            // side view from −y, top view from +z
+            view("side view", "z [m]", [0, 2, 1], -1.0),
+            view("top view", "y [m]", [0, 1, 2], 1.0),
+        ],
+        1,
+        1000,
+        900,
+    );
+    for (_, area) in fig.panels.iter_mut() {
+        area[2] = 0.84;
+    }
+    fig.colorbar = Some((
+        ColorBar {
+            label: "displacement |u| [mm]".into(),
+            range: (0.0, umax * 1e3),
+        },
+        [0.85, 0.1, 1.0, 0.9],
+    ));
+    fig
 }

@@ -601,7 +601,7 @@ fn deflection(out: &Path, thesis_residual: f64, md: &mut Vec<String>) -> Result<
             rms(&e54)
         ),
         String::new(),
-        "![Fig 5.3](deflection/fig5_3.svg)".into(),
+        "![Fig 5.3](deflection/fig5_3.svg) ![Fig 5.2](deflection/fig5_2.svg)".into(),
         String::new(),
     ]);
     Ok(lib_rms)
