@@ -236,11 +236,11 @@ def step_or_status(fmu, t, h):
 
 @pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("model", MODELS)
-def test_a_step_of_1e9_s_returns_at_once_refused_with_the_limit_or_evaluated(fmus, capsys, version, model):
+def test_a_step_of_1e9_s_returns_at_once_refused_with_the_limit_or_evaluated(fmus, capsys, unzip, version, model):
     """KubirArm integrates in internal steps of at most 1 ms and takes at most 10^6 of them in one doStep: h = 1e9 s
     is discarded at once with the limit in the message and the instance stays usable; BipedGait evaluates its solved
     walk at the end point, so any h completes. (Termination, not speed: a hang would never get here.)"""
-    fmu, vrs, _ = slave(fmus, version, model)
+    fmu, vrs, _ = slave(fmus, version, model, unzip)
     fmu.instantiate()
     init(fmu, version)
     assert step_or_status(fmu, 0.0, 1e-3) == "ok"
@@ -266,7 +266,7 @@ def test_a_step_of_1e9_s_returns_at_once_refused_with_the_limit_or_evaluated(fmu
 
 
 @pytest.mark.parametrize("version", VERSIONS)
-def test_steps_a_few_ulp_off_1_ms_take_the_internal_steps_of_exact_ones(fmus, capsys, version):
+def test_steps_a_few_ulp_off_1_ms_take_the_internal_steps_of_exact_ones(fmus, capsys, unzip, version):
     """A master that accumulates its time (t += h, h = (t + 1 ms) - t) sends steps a few ulp off 1 ms: KubirArm
     takes one internal step for each, as for an exact 1 ms (logEvents reports the count), and its outputs agree
     with an exact run within 1e-12 relative."""
@@ -277,7 +277,7 @@ def test_steps_a_few_ulp_off_1_ms_take_the_internal_steps_of_exact_ones(fmus, ca
     payload = vrs_of(md)["payload.mass"]
 
     def run(accumulate):
-        fmu, _, _ = slave(fmus, version, "KubirArm")
+        fmu, _, _ = slave(fmus, version, "KubirArm", unzip)
         fmu.instantiate()
         fmu.setDebugLogging(True, ["logEvents"])
         init(fmu, version)
