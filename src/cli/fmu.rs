@@ -94,6 +94,12 @@ pub fn run(a: Args) -> CliResult {
     }
     let Some(out) = a.out else { return Ok(()) };
     let lib = system::fmi_library(a.lib.as_deref())?;
+    if a.lib.is_none() && !biped_cosim::cosim::package::is_portable_build(&lib) {
+        eprintln!(
+            "fmu: note: packaging the host build {}, which needs this machine's glibc or newer; scripts/build_fmu.sh builds the glibc 2.28 library the shipped FMUs carry (README, Portability)",
+            lib.display()
+        );
+    }
     let models = if a.models.is_empty() {
         ModelKind::ALL.to_vec()
     } else {

@@ -43,6 +43,12 @@ pub fn run(a: Args) -> CliResult {
     let mut scenario = a.scenario.scenario()?;
     let spec = scenario.check()?;
     let lib = system::fmi_library(a.lib.as_deref())?;
+    if a.lib.is_none() && !biped_cosim::cosim::package::is_portable_build(&lib) {
+        eprintln!(
+            "ssp: note: packaging the host build {}, which needs this machine's glibc or newer; scripts/build_fmu.sh builds the glibc 2.28 library the shipped FMUs carry (README, Portability)",
+            lib.display()
+        );
+    }
     if a.replan > 0 {
         let scheme = if a.coupling == "jacobi" {
             Scheme::Jacobi

@@ -46,6 +46,12 @@ pub fn default_cdylib(profile_dir: &Path) -> PathBuf {
     }
 }
 
+/// Whether `lib` is the glibc 2.28 build of [`default_cdylib`] (under `target/<PORTABLE_TRIPLE>/`), judged by
+/// its path.
+pub fn is_portable_build(lib: &Path) -> bool {
+    lib.components().any(|c| c.as_os_str() == PORTABLE_TRIPLE)
+}
+
 /// The license texts in `documentation/licenses/` of every FMU, beside `license.txt` ([`license_summary`]).
 pub const LICENSE_TEXTS: [(&str, &str); 2] = [
     ("LICENSE-MIT.txt", include_str!("../../LICENSE-MIT")),
