@@ -4,7 +4,6 @@
 //! tests compare an FMU run against).
 use super::CliResult;
 use biped_cosim::cosim::{package, reference, ModelKind};
-use biped_cosim::studies::system;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
@@ -93,13 +92,7 @@ pub fn run(a: Args) -> CliResult {
         println!("wrote {} ({} samples)", csv.display(), traj.rows.len());
     }
     let Some(out) = a.out else { return Ok(()) };
-    let lib = system::fmi_library(a.lib.as_deref())?;
-    if a.lib.is_none() && !biped_cosim::cosim::package::is_portable_build(&lib) {
-        eprintln!(
-            "fmu: note: packaging the host build {}, which needs this machine's glibc or newer; scripts/build_fmu.sh builds the glibc 2.28 library the shipped FMUs carry (README, Portability)",
-            lib.display()
-        );
-    }
+    let lib = super::shipped_library("fmu", a.lib.as_deref())?;
     let models = if a.models.is_empty() {
         ModelKind::ALL.to_vec()
     } else {

@@ -23,6 +23,23 @@ pub type CliError = Box<dyn std::error::Error + Send + Sync + 'static>;
 /// Result of a subcommand.
 pub type CliResult = Result<(), CliError>;
 
+/// The FMI library `command` packages into FMUs that may leave this machine: `explicit`, or this build's
+/// ([`biped_cosim::studies::system::fmi_library`]); a note on stderr when that is the host build rather than the
+/// glibc 2.28 one.
+fn shipped_library(
+    command: &str,
+    explicit: Option<&std::path::Path>,
+) -> Result<std::path::PathBuf, CliError> {
+    let lib = biped_cosim::studies::system::fmi_library(explicit)?;
+    if explicit.is_none() && !biped_cosim::cosim::package::is_portable_build(&lib) {
+        eprintln!(
+            "{command}: note: packaging the host build {}, which needs this machine's glibc or newer; scripts/build_fmu.sh builds the glibc 2.28 library the shipped FMUs carry (README, Portability)",
+            lib.display()
+        );
+    }
+    Ok(lib)
+}
+
 #[derive(Parser, Debug)]
 #[command(
     name = "biped-cosim",

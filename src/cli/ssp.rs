@@ -42,13 +42,7 @@ pub fn run(a: Args) -> CliResult {
     // Check the scenario before looking for the library, so a bad value is reported first.
     let mut scenario = a.scenario.scenario()?;
     let spec = scenario.check()?;
-    let lib = system::fmi_library(a.lib.as_deref())?;
-    if a.lib.is_none() && !biped_cosim::cosim::package::is_portable_build(&lib) {
-        eprintln!(
-            "ssp: note: packaging the host build {}, which needs this machine's glibc or newer; scripts/build_fmu.sh builds the glibc 2.28 library the shipped FMUs carry (README, Portability)",
-            lib.display()
-        );
-    }
+    let lib = super::shipped_library("ssp", a.lib.as_deref())?;
     if a.replan > 0 {
         let scheme = if a.coupling == "jacobi" {
             Scheme::Jacobi
