@@ -197,12 +197,12 @@ impl std::ops::Add for SpatialInertia {
 pub struct LinkWrench<const N: usize> {
     /// Joint axes $S_j$.
     axes: [Motion; N],
-    /// Velocity of link k and of the parent of joint j ($v_{j-1}$; the base for j = 1).
+    /// Velocity of link k, and of the base.
     v: [Motion; N],
-    v_parent: [Motion; N],
-    /// Accelerations of link k and of the parent of joint j at $\ddot q = 0$.
+    base_v: Motion,
+    /// Acceleration of link k at $\ddot q = 0$, and of the base.
     a0: [Motion; N],
-    a0_parent: [Motion; N],
+    base_a: Motion,
     /// Inertias of the links and composite inertias $I^C_j = \sum_{k\ge j} I_k$.
     inertia: [SpatialInertia; N],
     composite: [SpatialInertia; N],
@@ -266,18 +266,6 @@ impl<const N: usize> ChainDynamics<N> {
             }),
         }
     }
-
-    /// [`PreparedChain::link_wrench`] of this chain (prepares it for one pass).
-    pub fn link_wrench(
-        &self,
-        base_pose: &Pose,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        base_v: &Motion,
-        base_a: &Motion,
-    ) -> LinkWrench<N> {
-        self.prepare().link_wrench(base_pose, q, qd, base_v, base_a)
-    }
 }
 
 impl<const N: usize> PreparedChain<N> {
@@ -295,9 +283,9 @@ impl<const N: usize> PreparedChain<N> {
         let mut lw = LinkWrench {
             axes: [Motion::ZERO; N],
             v: [Motion::ZERO; N],
-            v_parent: [Motion::ZERO; N],
+            base_v: *base_v,
             a0: [Motion::ZERO; N],
-            a0_parent: [Motion::ZERO; N],
+            base_a: *base_a,
             inertia: [SpatialInertia::default(); N],
             composite: [SpatialInertia::default(); N],
             momentum: [Wrench::ZERO; N],
@@ -308,8 +296,6 @@ impl<const N: usize> PreparedChain<N> {
         let mut o = base_pose.translation.vector;
         for j in 0..N {
             let s = Motion::revolute_axis(&r.column(2).into_owned(), &o);
-            lw.v_parent[j] = vk;
-            lw.a0_parent[j] = ak;
             ak = ak + vk.cross(&s) * qd[j];
             vk = vk + s * qd[j];
             lw.axes[j] = s;
@@ -333,6 +319,16 @@ impl<const N: usize> PreparedChain<N> {
 }
 
 impl<const N: usize> LinkWrench<N> {
+    /// Velocity of the parent of joint j ($v_{j-1}$; the base for j = 1, index 0).
+    #[inline]
+    fn v_parent(&self, j: usize) -> &Motion {
+        if j == 0 {
+            &self.base_v
+        } else {
+            &self.v[j - 1]
+        }
+    }
+
     /// Newton–Euler force of link k at acceleration `a`.
     #[inline(always)]
     fn force(&self, k: usize, a: &Motion) -> Wrench {
@@ -361,15 +357,14 @@ impl<const N: usize> LinkWrench<N> {
     /// $\partial W/\partial q_j$ and $\partial W/\partial\dot q_j$ (j = 1..N at index j−1) at joint
     /// accelerations `qdd`.
     pub fn state_derivatives(&self, qdd: &SVector<f64, N>) -> ([Wrench; N], [Wrench; N]) {
-        // accelerations of the links and of the joints' parents at q̈
+        // accelerations of the links at q̈ (a joint's parent: the link before it, or the base)
         let mut a = self.a0;
-        let mut a_parent = self.a0_parent;
         let mut acc = Motion::ZERO;
         for j in 0..N {
-            a_parent[j] = a_parent[j] + acc;
             acc = acc + self.axes[j] * qdd[j];
             a[j] = a[j] + acc;
         }
+        let a_parent = |j: usize| if j == 0 { self.base_a } else { a[j - 1] };
         // composite forces F_j = Σ_{k≥j} f_k and momenta Σ_{k≥j} I_k v_k
         let mut f_comp = [Wrench::ZERO; N];
         let mut p_comp = [Wrench::ZERO; N];
@@ -384,11 +379,11 @@ impl<const N: usize> LinkWrench<N> {
         let mut d_qd = [Wrench::ZERO; N];
         for j in 0..N {
             let s = &self.axes[j];
-            let vp = &self.v_parent[j];
+            let vp = self.v_parent(j);
             let u = s.cross(vp);
             let ic = &self.composite[j];
             // covariant turn of the subtree, minus the parts tied to the proximal motion
-            let mut dq = s.cross_force(&f_comp[j]) - ic.apply(&s.cross(&a_parent[j]));
+            let mut dq = s.cross_force(&f_comp[j]) - ic.apply(&s.cross(&a_parent(j)));
             let mut dqd = s.cross_force(&p_comp[j]) - ic.apply(&(u * 2.0));
             for k in (j..N).filter(|&k| self.massive[k]) {
                 let ik = &self.inertia[k];
@@ -439,7 +434,7 @@ mod tests {
         q: &SVector<f64, 5>,
         qd: &SVector<f64, 5>,
     ) -> LinkWrench<5> {
-        d.link_wrench(
+        d.prepare().link_wrench(
             &b.pose,
             q,
             qd,
