@@ -9,7 +9,7 @@
 //! vector in Matrix Market format (MTX_PATH and MTX_PATH with `.rhs.mtx`) and the tip's uy equations
 //! (`.tip.txt`), for `scripts/bench_fea.py`.
 use fea::analysis::{solve, Options};
-use fea::generate::{cantilever, GenElement, Generate, Shape};
+use fea::generate::{cantilever, GenElement, Generate};
 use fea::material::Material;
 use fea::solver::SolverKind;
 use nalgebra::Vector3;
@@ -44,15 +44,7 @@ fn main() {
         _ => SolverKind::Auto,
     };
     let g = if mesh.starts_with("tube") {
-        Generate {
-            shape: Shape::Tube {
-                length: 0.8,
-                d: 0.06,
-                t: 0.006,
-            },
-            element: el,
-            divisions: div,
-        }
+        Generate::tube(0.8, 0.06, 0.006, el, div)
     } else {
         Generate::bar(1.0, 0.1, 0.1, el, div)
     };

@@ -17,7 +17,7 @@
 //! - sparse Cholesky (faer) on the coarsest level.
 use crate::assembly::DofMap;
 use crate::error::{FeaError, Result};
-use crate::solver::{spmv, DirectSolver};
+use crate::solver::{dot, inverse_diagonal, spmv, DirectSolver};
 use faer::linalg::solvers::SolveCore;
 use faer::{Conj, MatMut};
 use nalgebra::Vector3;
@@ -158,24 +158,6 @@ pub fn spgemm(a: &Csr, b: &Csr) -> Csr {
 
 fn transpose(a: &Csr) -> Csr {
     a.transpose_view().to_csr()
-}
-
-fn inverse_diagonal(a: &Csr) -> Vec<f64> {
-    a.outer_iterator()
-        .enumerate()
-        .map(|(i, row)| match row.get(i) {
-            Some(&d) if d > 0.0 => 1.0 / d,
-            _ => 1.0,
-        })
-        .collect()
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.par_iter()
-        .zip(b)
-        .with_min_len(4096)
-        .map(|(x, y)| x * y)
-        .sum()
 }
 
 /// Power-iteration estimate of λmax(D⁻¹A) (15 steps; Rayleigh quotient, a lower bound).

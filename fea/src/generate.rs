@@ -190,6 +190,16 @@ pub fn add_solid(
 }
 
 impl Generate {
+    /// A round tube of outer diameter `d` and wall `t`, `length` along x from x = 0, of `element`s with
+    /// `divisions` [along, around, through the wall].
+    pub fn tube(length: f64, d: f64, t: f64, element: GenElement, divisions: [usize; 3]) -> Self {
+        Generate {
+            shape: Shape::Tube { length, d, t },
+            element,
+            divisions,
+        }
+    }
+
     /// A bar `length` (x) × `width` (y) × `height` (z) from x = 0, of `element`s with `divisions` [x, y, z].
     pub fn bar(
         length: f64,

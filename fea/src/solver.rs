@@ -109,7 +109,8 @@ pub fn spmv(k: &CsMatI<f64, u32>, x: &[f64], y: &mut [f64]) {
         });
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+/// Dot product, on both cores for long vectors.
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.par_iter()
         .zip(b)
         .with_min_len(4096)
@@ -118,7 +119,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Inverse of the diagonal of `k`; 1 where the diagonal entry is missing or not positive.
-fn inverse_diagonal(k: &CsMatI<f64, u32>) -> Vec<f64> {
+pub(crate) fn inverse_diagonal(k: &CsMatI<f64, u32>) -> Vec<f64> {
     let mut diag = vec![1.0; k.rows()];
     for (i, row) in k.outer_iterator().enumerate() {
         if let Some(d) = row.get(i) {

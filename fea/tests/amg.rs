@@ -3,21 +3,13 @@
 use fea::amg::{pcg_amg, Amg, AmgParams};
 use fea::analysis::{solve, Options};
 use fea::assembly::Assembly;
-use fea::generate::{cantilever, GenElement, Generate, Shape};
+use fea::generate::{cantilever, GenElement, Generate};
 use fea::material::Material;
 use fea::solver::SolverKind;
 use nalgebra::Vector3;
 
 fn tube(el: GenElement, div: [usize; 3]) -> fea::model::Model {
-    let g = Generate {
-        shape: Shape::Tube {
-            length: 0.8,
-            d: 0.06,
-            t: 0.006,
-        },
-        element: el,
-        divisions: div,
-    };
+    let g = Generate::tube(0.8, 0.06, 0.006, el, div);
     cantilever(
         &g,
         "al",
