@@ -104,6 +104,28 @@ fn solved_walk_evaluation(c: &mut Criterion) {
         moment: Vector3::new(0.0, 14.0, 0.0),
     }; 2];
     let mut t = 0.0;
+    // what BipedGait's ExitInitializationMode runs for its default walk: 4 steps of experiment 1 from standing
+    // to standing (0.5 s each side), no payload
+    let steps =
+        biped_cosim::cosim::biped_gait::step_pattern(&e.params, robot.geometry.hip_width, 4);
+    let walk = GaitPlan::sequence(
+        &robot,
+        &e.params,
+        &steps,
+        Side::Left,
+        0.5,
+        ZmpDesign::default(),
+    )
+    .unwrap();
+    c.bench_function("solve_default_walk_4_steps", |b| {
+        b.iter(|| {
+            black_box(
+                SolvedGait::solve(&robot, walk.clone(), 1e-3, 0.0, Vector3::zeros())
+                    .unwrap()
+                    .trunk_residual,
+            )
+        })
+    });
     c.bench_function("solved_walk_at", |b| {
         b.iter(|| {
             t += 1e-3;

@@ -27,7 +27,7 @@
 use super::error::Result;
 use super::plan::{Boundary, FrameState, GaitPlan};
 use super::robot::BipedRobot;
-use super::{known_at, sample_with, simulate, trunk, GaitSample};
+use super::{known_at, sample_with, solve_stages_1_to_3, trunk, GaitSample};
 use crate::dynamics::Wrench;
 use crate::kinematics::Pose;
 use nalgebra::{Matrix3, Point3, Vector2, Vector3};
@@ -185,19 +185,15 @@ impl SolvedGait {
         inertia_each: &Matrix3<f64>,
     ) -> Result<Self> {
         let planning = robot.with_shoulder_bodies(0.5 * expected_mass, offset, inertia_each)?;
-        let result = simulate(&planning, plan, dt)?;
-        let trunk = result
-            .samples
+        // stages 1–3 only: the trunk states are all that is kept (stage 4 runs at every `at`)
+        let solved = solve_stages_1_to_3(&planning, &plan, dt, false)?;
+        let sol = &solved.sol;
+        let trunk = sol
+            .states
             .iter()
-            .map(|s| {
-                (
-                    Vector2::new(s.q[12], s.q[13]),
-                    Vector2::new(s.qd[12], s.qd[13]),
-                    Vector2::new(s.qdd[12], s.qdd[13]),
-                )
-            })
+            .zip(&sol.accelerations)
+            .map(|(x, a)| (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]), *a))
             .collect();
-        let plan = result.plan;
         let cycle = (plan.boundary == Boundary::Periodic).then(|| {
             let (a, b) = (plan.at(0.0).left.pose, plan.at(plan.duration()).left.pose);
             b * a.inverse()
@@ -205,13 +201,13 @@ impl SolvedGait {
         Ok(Self {
             robot: robot.clone(),
             planning,
-            gravity: result.gravity,
-            h: result.dt,
+            gravity: solved.gravity,
+            h: solved.h,
             trunk,
             cycle,
             plan,
-            trunk_residual: result.trunk_residual,
-            trunk_iterations: result.trunk_iterations,
+            trunk_residual: solved.sol.boundary_residual,
+            trunk_iterations: solved.sol.iterations,
         })
     }
 

@@ -13,7 +13,7 @@
 use super::error::{GaitError, Result};
 use super::plan::FrameState;
 use super::robot::{Leg, Side};
-use crate::dynamics::ChainMotion;
+use crate::dynamics::{BodyMotion, ChainMotion};
 use crate::kinematics::Pose;
 use nalgebra::{Matrix3, Point3, Rotation3, SMatrix, SVector, Vector3, Vector6};
 
@@ -93,6 +93,48 @@ pub fn leg_state(
     side: Side,
     time: f64,
 ) -> Result<LegState> {
+    let mut out = LegState::placeholder();
+    leg_state_into(leg, foot, hip, side, time, &mut out)?;
+    Ok(out)
+}
+
+impl LegState {
+    /// A state to be overwritten by [`leg_state_into`] (zero joint state, every frame at the origin).
+    pub fn placeholder() -> Self {
+        let body = BodyMotion {
+            rotation: Matrix3::identity(),
+            origin: Point3::origin(),
+            v_origin: Vector3::zeros(),
+            a_origin: Vector3::zeros(),
+            com: Point3::origin(),
+            v_com: Vector3::zeros(),
+            a_com: Vector3::zeros(),
+            w: Vector3::zeros(),
+            dw: Vector3::zeros(),
+        };
+        LegState {
+            q: SVector::zeros(),
+            qd: SVector::zeros(),
+            qdd: SVector::zeros(),
+            motion: ChainMotion {
+                frames: [Pose::identity(); 6],
+                base: body,
+                links: [body; 6],
+            },
+        }
+    }
+}
+
+/// [`leg_state`] written into `out` (the state is 2.4 kB: built in place rather than moved through
+/// `Result`s; `out` is unchanged on error).
+pub fn leg_state_into(
+    leg: &Leg,
+    foot: &FrameState,
+    hip: &FrameState,
+    side: Side,
+    time: f64,
+    out: &mut LegState,
+) -> Result<()> {
     let l0 = foot.then(&leg.foot_to_l0);
     let l6 = hip.then(&leg.hip_to_l6);
     let target = l0.pose.inverse() * l6.pose;
@@ -122,14 +164,30 @@ pub fn leg_state(
         l6.w.z - l0.w.z,
     );
     let qd = lu.solve(&rhs_v).expect("non-singular leg Jacobian");
-    // one set of joint transforms serves the Jacobian and both forward passes
-    let m0 = d.motion_with_frames(&l0.pose, frames, &qd, &SVector::zeros(), &base);
-    let b6 = &m0.links[5];
-    let da = l6.a - b6.a_origin;
-    let ddw = l6.dw - b6.dw;
+    // {L6}'s acceleration at q̈ = 0: the recursion of `ChainDynamics::motion_with_frames` (the same operations
+    // in the same order, so the same bits) for the last frame only, without the bodies' motions
+    let (mut w, mut dw, mut a_o) = (base.w, base.dw, base.a);
+    let mut prev = l0.pose.translation.vector;
+    let mut z = l0.pose.rotation * Vector3::z();
+    for i in 0..6 {
+        let wz = z * qd[i];
+        let w_new = w + wz;
+        dw += z * 0.0 + w.cross(&wz);
+        w = w_new;
+        let o = frames[i].translation.vector;
+        let r = o - prev;
+        a_o += dw.cross(&r) + w.cross(&w.cross(&r));
+        prev = o;
+        z = frames[i].rotation * Vector3::z();
+    }
+    let da = l6.a - a_o;
+    let ddw = l6.dw - dw;
     let qdd = lu
         .solve(&Vector6::new(da.x, da.y, da.z, ddw.x, ddw.y, ddw.z))
         .expect("non-singular leg Jacobian");
-    let motion = d.motion_with_frames(&l0.pose, frames, &qd, &qdd, &base);
-    Ok(LegState { q, qd, qdd, motion })
+    out.q = q;
+    out.qd = qd;
+    out.qdd = qdd;
+    out.motion = d.motion_with_frames(&l0.pose, frames, &qd, &qdd, &base);
+    Ok(())
 }

@@ -1,4 +1,4 @@
-//! Seed 000 (Kim & Kim): biped gait from ten walking parameters, the trunk motion that keeps the ZMP on plan,
+//! Kim & Kim, "A study on the motion trajectory planning and dynamic simulation of biped walking robot": biped gait from ten walking parameters, the trunk motion that keeps the ZMP on plan,
 //! and the joint torques — the four stages of the paper's algorithm (sec. 5):
 //!
 //! 1. [`plan`]: base-frame trajectories of both feet and the hip, eqs. (2.4)–(2.10), contact state, desired ZMP;
@@ -106,63 +106,115 @@ pub const CONTINUATION_STEPS: usize = 10;
 /// Longest shooting segment of the trunk boundary-value problem (s).
 pub const SHOOTING_SPAN: f64 = 0.1;
 
+/// Stages 1–2 at one instant: both legs' joint states, the trunk's context and the plan's instant.
+#[derive(Clone, Debug)]
 pub(crate) struct Known {
     legs: [LegState; 2],
     ctx: TrunkContext,
     inst: plan::Instant,
+    /// Whether `legs` and `ctx` hold stages 1–2 of `inst` (not a placeholder's).
+    filled: bool,
 }
 
+impl Known {
+    /// A value to be overwritten by [`Known::fill`] (the plan at its start).
+    fn placeholder(plan: &GaitPlan) -> Self {
+        let inst = plan.at(0.0);
+        Known {
+            legs: [LegState::placeholder(); 2],
+            ctx: TrunkContext {
+                t: 0.0,
+                hip: inst.hip,
+                known: Wrench::ZERO,
+                mass: (0.0, Vector3::zeros()),
+                zmp: (0.0, 0.0),
+            },
+            inst,
+            filled: false,
+        }
+    }
+
+    /// Stages 1–2 at time `t`, written in place (the legs' states are 2.4 kB each: built where they stay
+    /// instead of being moved through return values). When feet and hip are where and as they were at the
+    /// instant this value holds (standing), the legs and the known wrench are those of that instant: the same
+    /// function of the same inputs, kept rather than computed again.
+    fn fill(
+        &mut self,
+        robot: &BipedRobot,
+        plan: &GaitPlan,
+        gravity: &Vector3<f64>,
+        t: f64,
+    ) -> Result<()> {
+        let inst = plan.at(t);
+        let same = self.filled
+            && inst.left == self.inst.left
+            && inst.right == self.inst.right
+            && inst.hip == self.inst.hip;
+        self.inst = inst;
+        let inst = &self.inst;
+        let zmp = match &plan.zmp_correction {
+            None => (inst.zmp.0.v, inst.zmp.1.v),
+            Some(c) => match c.at(t) {
+                // no offset: the desired ZMP itself, bit for bit
+                (0.0, 0.0) => (inst.zmp.0.v, inst.zmp.1.v),
+                (dx, dy) => (inst.zmp.0.v + dx, inst.zmp.1.v + dy),
+            },
+        };
+        if same {
+            self.ctx.t = t;
+            self.ctx.zmp = zmp;
+            return Ok(());
+        }
+        self.filled = false;
+        let [l, r] = &mut self.legs;
+        ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l)?;
+        ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)?;
+        let hip_m =
+            crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
+        let known = robot
+            .left
+            .dynamics
+            .total_inertial_wrench(&l.motion, gravity)
+            + robot
+                .right
+                .dynamics
+                .total_inertial_wrench(&r.motion, gravity)
+            + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
+        // mass and first moment of legs and hip, for re-weighing under another gravity
+        let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
+        for (leg, m) in [(&robot.left, &l.motion), (&robot.right, &r.motion)] {
+            for k in 0..=6 {
+                let b = if k == 0 {
+                    &leg.dynamics.base_body
+                } else {
+                    &leg.dynamics.bodies[k - 1]
+                };
+                mass.0 += b.mass;
+                mass.1 += b.mass * m.body(k).com.coords;
+            }
+        }
+        self.ctx = TrunkContext {
+            t,
+            hip: inst.hip,
+            known,
+            mass,
+            zmp,
+        };
+        self.filled = true;
+        Ok(())
+    }
+}
+
+/// [`Known`] at time `t` (stages 1–2 at one instant).
 pub(crate) fn known_at(
     robot: &BipedRobot,
     plan: &GaitPlan,
     gravity: &Vector3<f64>,
     t: f64,
 ) -> Result<Known> {
-    let inst = plan.at(t);
-    let l = ik::leg_state(&robot.left, &inst.left, &inst.hip, Side::Left, t)?;
-    let r = ik::leg_state(&robot.right, &inst.right, &inst.hip, Side::Right, t)?;
-    let hip_m =
-        crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-    let known = robot
-        .left
-        .dynamics
-        .total_inertial_wrench(&l.motion, gravity)
-        + robot
-            .right
-            .dynamics
-            .total_inertial_wrench(&r.motion, gravity)
-        + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
-    // mass and first moment of legs and hip, for re-weighing under another gravity
-    let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
-    for (leg, m) in [(&robot.left, &l.motion), (&robot.right, &r.motion)] {
-        for k in 0..=6 {
-            let b = if k == 0 {
-                &leg.dynamics.base_body
-            } else {
-                &leg.dynamics.bodies[k - 1]
-            };
-            mass.0 += b.mass;
-            mass.1 += b.mass * m.body(k).com.coords;
-        }
-    }
-    Ok(Known {
-        legs: [l, r],
-        ctx: TrunkContext {
-            t,
-            hip: inst.hip,
-            known,
-            mass,
-            zmp: match &plan.zmp_correction {
-                None => (inst.zmp.0.v, inst.zmp.1.v),
-                Some(c) => match c.at(t) {
-                    // no offset: the desired ZMP itself, bit for bit
-                    (0.0, 0.0) => (inst.zmp.0.v, inst.zmp.1.v),
-                    (dx, dy) => (inst.zmp.0.v + dx, inst.zmp.1.v + dy),
-                },
-            },
-        },
-        inst,
-    })
+    let mut k = Known::placeholder(plan);
+    k.fill(robot, plan, gravity, t)?;
+    Ok(k)
 }
 
 /// Gravitational acceleration for slope angle `g_theta` (walking uphill along +x).
@@ -200,8 +252,27 @@ pub fn distribute(
     ((fl, wl * mo), (fr, wr * mo))
 }
 
-/// Runs the four stages for `plan` at sample spacing `dt` (s).
-pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResult> {
+/// Stages 1–3 of a walk on its sample grid.
+pub(crate) struct TrunkSolved {
+    /// Sample spacing (s).
+    pub(crate) h: f64,
+    /// Gravitational acceleration (m/s²), world frame.
+    pub(crate) gravity: Vector3<f64>,
+    /// The trunk solution at every sample.
+    pub(crate) sol: trunk::TrunkSolution,
+    /// Stages 1–2 at every sample when kept (else empty).
+    grid: Vec<Known>,
+}
+
+/// Stages 1–3 for `plan` at sample spacing `dt` (s): the plan and leg IK on the half-sample grid (the trunk
+/// needs the context of every point), the trunk BVP, and the trunk angles checked against [`TRUNK_LIMIT`].
+/// With `keep`, stages 1–2 of the samples are kept for stage 4.
+pub(crate) fn solve_stages_1_to_3(
+    robot: &BipedRobot,
+    plan: &GaitPlan,
+    dt: f64,
+    keep: bool,
+) -> Result<TrunkSolved> {
     error::check_positive("dt", dt, 0.1)?;
     let duration = plan.duration();
     let n = ((duration / dt).round() as usize).max(2);
@@ -214,18 +285,14 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     }
     let h = duration / n as f64;
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
-    // stages 1–2 on the half-sample grid: the trunk needs the context of every point, stage 4 the leg motions
-    // of the samples (6 kB each); those are kept up to KEEP_SAMPLES (60 MB) and evaluated again beyond, where
-    // memory matters more than the third more time it costs
-    const KEEP_SAMPLES: usize = 10_000;
-    let keep = n < KEEP_SAMPLES;
     let mut ctx: Vec<TrunkContext> = Vec::with_capacity(2 * n + 1);
     let mut grid = Vec::with_capacity(if keep { n + 1 } else { 0 });
+    let mut scratch = Known::placeholder(plan);
     for k in 0..=2 * n {
-        let known = known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?;
-        ctx.push(known.ctx);
+        scratch.fill(robot, plan, &gravity, 0.5 * h * k as f64)?;
+        ctx.push(scratch.ctx);
         if keep && k % 2 == 0 {
-            grid.push(known);
+            grid.push(scratch.clone());
         }
     }
     // stage 3
@@ -249,26 +316,50 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         Boundary::RestToRest => TrunkBoundary::RestToRest,
     };
     let sol = solve_trunk(robot, &ctx, &gravity, h, &seg_starts, n, boundary)?;
-    // stage 4
-    let mut samples = Vec::with_capacity(n + 1);
     for (i, x) in sol.states.iter().enumerate() {
-        let again;
-        let k = if keep {
-            &grid[i]
-        } else {
-            again = known_at(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
-            &again
-        };
-        let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
-        for a in qt.iter() {
+        for a in [x[0], x[1]] {
             if a.abs() > TRUNK_LIMIT {
                 return Err(GaitError::TrunkRange {
-                    angle: *a,
-                    time: k.ctx.t,
+                    angle: a,
+                    time: 0.5 * h * (2 * i) as f64,
                     limit: TRUNK_LIMIT,
                 });
             }
         }
+    }
+    Ok(TrunkSolved {
+        h,
+        gravity,
+        sol,
+        grid,
+    })
+}
+
+/// Runs the four stages for `plan` at sample spacing `dt` (s).
+pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResult> {
+    // stage 4 needs the leg motions of the samples (6 kB each); those are kept up to KEEP_SAMPLES (60 MB) and
+    // evaluated again beyond, where memory matters more than the third more time it costs
+    const KEEP_SAMPLES: usize = 10_000;
+    error::check_positive("dt", dt, 0.1)?;
+    let keep = ((plan.duration() / dt).round() as usize).max(2) < KEEP_SAMPLES;
+    let TrunkSolved {
+        h,
+        gravity,
+        sol,
+        grid,
+    } = solve_stages_1_to_3(robot, &plan, dt, keep)?;
+    // stage 4
+    let mut samples = Vec::with_capacity(sol.states.len());
+    let mut again = (!keep).then(|| Known::placeholder(&plan));
+    for (i, x) in sol.states.iter().enumerate() {
+        let k = match again.as_mut() {
+            None => &grid[i],
+            Some(a) => {
+                a.fill(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
+                a
+            }
+        };
+        let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
         let qddt = sol.accelerations[i];
         samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt));
     }

@@ -12,7 +12,9 @@
 //!
 //! The ODE is integrated by classical RK4 on the sampling grid; the boundary-value problem is solved by multiple
 //! shooting (one shooting segment per walking segment, split to at most 0.1 s, since the trunk equation is
-//! unstable forward in time) with a damped Newton method. The Jacobian of each segment's flow is the exact
+//! unstable forward in time) with a damped Newton method, started from the same problem solved on a grid about
+//! ten times coarser and finished by chord steps with that grid's factorised Jacobian ([`solve_bvp`]); the
+//! shooting Jacobian of a walk from standing to standing is factorised as the band matrix it is. The Jacobian of each segment's flow is the exact
 //! derivative of the discrete RK4 map: the variational equation $\dot\Phi = A\Phi$ is stepped with the same
 //! stages as the state, with $A = \partial f/\partial x$ at every stage state. $A$'s lower rows
 //! $\partial\ddot q_T/\partial x = -K_1^{-1}\,\partial(\text{residual})/\partial x$ come from the exact
@@ -261,11 +263,28 @@ fn flow(
     i0: usize,
     i1: usize,
     x0: TrunkState,
+    phi: Option<&mut Matrix4<f64>>,
+    rec: Option<Record<'_>>,
+) -> Result<TrunkState> {
+    flow_with(m, frames, |_| h, i0, i1, x0, phi, rec)
+}
+
+/// [`flow`] with step `i` of length `step(i)` (s); `frames[2i+1]` is then the middle of step i.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn flow_with(
+    m: &TrunkModel,
+    frames: &[TrunkFrame],
+    step: impl Fn(usize) -> f64,
+    i0: usize,
+    i1: usize,
+    x0: TrunkState,
     mut phi: Option<&mut Matrix4<f64>>,
     mut rec: Option<Record<'_>>,
 ) -> Result<TrunkState> {
     let mut x = x0;
     for i in i0..i1 {
+        let h = step(i);
         let (f0, fm, f1) = (&frames[2 * i], &frames[2 * i + 1], &frames[2 * i + 2]);
         let p = phi.as_deref().copied();
         let (k1, a1) = deriv(m, f0, &x, p.as_ref())?;
@@ -376,6 +395,8 @@ struct Shooting<'a> {
     model: TrunkModel,
     frames: Vec<TrunkFrame>,
     h: f64,
+    /// Step lengths of a non-uniform grid (s; `None`: every step `h`).
+    steps: Option<Vec<f64>>,
     starts: &'a [usize],
     ends: Vec<usize>,
     n: usize,
@@ -420,16 +441,29 @@ impl Shooting<'_> {
                 states: &mut out.states[i0..=i1],
                 qdd: &mut out.qdd[i0..i1],
             };
-            let end = flow(
-                &self.model,
-                &self.frames,
-                self.h,
-                i0,
-                i1,
-                self.block(x, k),
-                jac.is_some().then_some(&mut phi),
-                Some(rec),
-            )?;
+            let (x0, phi_arg) = (self.block(x, k), jac.is_some().then_some(&mut phi));
+            let end = match &self.steps {
+                None => flow(
+                    &self.model,
+                    &self.frames,
+                    self.h,
+                    i0,
+                    i1,
+                    x0,
+                    phi_arg,
+                    Some(rec),
+                ),
+                Some(hs) => flow_with(
+                    &self.model,
+                    &self.frames,
+                    |i| hs[i],
+                    i0,
+                    i1,
+                    x0,
+                    phi_arg,
+                    Some(rec),
+                ),
+            }?;
             let next = self.block(x, k + 1);
             for c in 0..4 {
                 out.r[4 * k + c] = end[c] - next[c];
@@ -464,9 +498,281 @@ impl Shooting<'_> {
     }
 }
 
+/// Longest step of the coarse grid for the initial guess of the trunk BVP, in samples (see [`solve_bvp`]).
+const COARSE_STEP: usize = 10;
+
+/// A chord step (the coarse grid's factorised Jacobian reused on the sample grid) is kept while it divides
+/// the residual norm by at least this; otherwise Newton with the sample grid's own Jacobian takes over.
+const CHORD_CONTRACTION: f64 = 0.1;
+
+/// The coarse grid: every shooting segment `[a, b)` (samples) cut into ⌈(b − a)/COARSE_STEP⌉ steps of whole
+/// samples. Returns the grid's sample indices (last `n`) and the indices of the segment starts in it; `None`
+/// when it would not be at least three times coarser than the sample grid.
+fn coarse_grid(starts: &[usize], n: usize) -> Option<(Vec<usize>, Vec<usize>)> {
+    let mut grid = Vec::new();
+    let mut coarse_starts = Vec::with_capacity(starts.len());
+    for (k, &a) in starts.iter().enumerate() {
+        let b = starts.get(k + 1).copied().unwrap_or(n);
+        let m = (b - a).div_ceil(COARSE_STEP);
+        coarse_starts.push(grid.len());
+        grid.extend((0..m).map(|p| a + (b - a) * p / m));
+    }
+    grid.push(n);
+    (3 * (grid.len() - 1) <= n).then_some((grid, coarse_starts))
+}
+
+/// Band widths above which the shooting Jacobian is factorised as a dense matrix.
+const MAX_BAND: usize = 24;
+
+/// LU factorisation with partial pivoting of a shooting Jacobian. With its rows ordered by their first
+/// non-zero column, the Jacobian of a walk from standing to standing is a band matrix (each segment's rows
+/// touch its own node and the next, the boundary rows the first and the last node), factorised in
+/// O(n·b²) as LINPACK's `dgbfa` does (Dongarra et al., *LINPACK Users' Guide*, SIAM 1979, ch. 2); a periodic
+/// walk's corner block makes it dense, factorised by nalgebra's LU.
+enum Factor {
+    Dense(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>),
+    Band(BandLu),
+}
+
+/// A band LU: the row-ordered matrix with L's multipliers below the diagonal and U on and above it.
+struct BandLu {
+    a: DMatrix<f64>,
+    /// Row p of the band matrix is row `order[p]` of the Jacobian.
+    order: Vec<usize>,
+    /// Row exchanged with row k at elimination step k.
+    pivots: Vec<usize>,
+    /// Lower band width, and upper band width of U (the matrix's plus the lower one, from the exchanges).
+    lower: usize,
+    upper: usize,
+}
+
+impl Factor {
+    /// Factorises `j`; `None` when a pivot is exactly zero (singular).
+    fn new(j: DMatrix<f64>) -> Option<Factor> {
+        let n = j.nrows();
+        let first: Vec<usize> = (0..n)
+            .map(|i| (0..n).find(|&c| j[(i, c)] != 0.0).unwrap_or(n))
+            .collect();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| first[i]);
+        let (mut lower, mut upper) = (0, 0);
+        for (p, &i) in order.iter().enumerate() {
+            if first[i] == n {
+                return None;
+            }
+            lower = lower.max(p.saturating_sub(first[i]));
+            let last = (0..n).rev().find(|&c| j[(i, c)] != 0.0).unwrap_or(0);
+            upper = upper.max(last.saturating_sub(p));
+        }
+        if lower + upper > MAX_BAND {
+            let lu = j.lu();
+            return lu.is_invertible().then_some(Factor::Dense(lu));
+        }
+        let mut a = j.select_rows(&order);
+        let upper = upper + lower;
+        let mut pivots = vec![0; n];
+        for k in 0..n {
+            let last_row = (k + lower).min(n - 1);
+            let last_col = (k + upper).min(n - 1);
+            let p = (k..=last_row)
+                .max_by(|&x, &y| a[(x, k)].abs().total_cmp(&a[(y, k)].abs()))
+                .expect("non-empty pivot range");
+            let d = a[(p, k)];
+            if d == 0.0 || !d.is_finite() {
+                return None;
+            }
+            pivots[k] = p;
+            if p != k {
+                for c in k..=last_col {
+                    a.swap((p, c), (k, c));
+                }
+            }
+            for i in k + 1..=last_row {
+                let l = a[(i, k)] / d;
+                a[(i, k)] = l;
+                if l != 0.0 {
+                    for c in k + 1..=last_col {
+                        a[(i, c)] -= l * a[(k, c)];
+                    }
+                }
+            }
+        }
+        Some(Factor::Band(BandLu {
+            a,
+            order,
+            pivots,
+            lower,
+            upper,
+        }))
+    }
+
+    /// The solution of `J x = b`.
+    fn solve(&self, b: &DVector<f64>) -> Option<DVector<f64>> {
+        let f = match self {
+            Factor::Dense(lu) => return lu.solve(b),
+            Factor::Band(f) => f,
+        };
+        let n = b.len();
+        let a = &f.a;
+        let mut y = DVector::from_iterator(n, f.order.iter().map(|&i| b[i]));
+        for k in 0..n {
+            y.swap_rows(k, f.pivots[k]);
+            let yk = y[k];
+            for i in k + 1..=(k + f.lower).min(n - 1) {
+                y[i] -= a[(i, k)] * yk;
+            }
+        }
+        for k in (0..n).rev() {
+            let mut v = y[k];
+            for c in k + 1..=(k + f.upper).min(n - 1) {
+                v -= a[(k, c)] * y[c];
+            }
+            y[k] = v / a[(k, k)];
+        }
+        Some(y)
+    }
+}
+
+/// The outcome of Newton's method on one set of shooting equations.
+struct Converged {
+    x: DVector<f64>,
+    shot: Shot,
+    iterations: usize,
+    /// The last factorised Jacobian (`None` if the start point already met the tolerance).
+    lu: Option<Factor>,
+}
+
+impl Shooting<'_> {
+    #[allow(clippy::too_many_arguments)]
+    fn new<'a>(
+        model: TrunkModel,
+        frames: Vec<TrunkFrame>,
+        h: f64,
+        starts: &'a [usize],
+        n: usize,
+        boundary: TrunkBoundary,
+    ) -> Shooting<'a> {
+        let mut ends: Vec<usize> = starts[1..].to_vec();
+        ends.push(n);
+        let blocks = match boundary {
+            TrunkBoundary::Periodic => starts.len(),
+            TrunkBoundary::RestToRest => starts.len() + 1,
+        };
+        Shooting {
+            model,
+            frames,
+            h,
+            steps: None,
+            starts,
+            ends,
+            n,
+            boundary,
+            dim: 4 * blocks,
+        }
+    }
+
+    /// Damped Newton from `x` (the Jacobian of every iterate; near the solution the trial points without it).
+    fn newton(&self, mut x: DVector<f64>) -> Result<Converged> {
+        let mut cur = self.new_shot();
+        let mut trial = self.new_shot();
+        self.eval(&x, true, &mut cur)?;
+        let mut iterations = 0;
+        let mut last_lu = None;
+        while cur.r.norm() > TOLERANCE {
+            let rn = cur.r.norm();
+            if iterations == MAX_ITERATIONS {
+                return Err(GaitError::TrunkNoConvergence {
+                    residual: rn,
+                    iterations,
+                });
+            }
+            iterations += 1;
+            if cur.jac.is_none() {
+                self.eval(&x, true, &mut cur)?;
+            }
+            let singular = || GaitError::TrunkNoConvergence {
+                residual: rn,
+                iterations,
+            };
+            let lu =
+                Factor::new(cur.jac.take().expect("Jacobian evaluated")).ok_or_else(singular)?;
+            let dx = lu.solve(&(-&cur.r)).ok_or_else(singular)?;
+            last_lu = Some(lu);
+            // damped Newton: halve the step until the residual decreases
+            let mut lambda = 1.0;
+            loop {
+                let xt = &x + lambda * &dx;
+                match self.eval(&xt, rn >= PLAIN_TRIAL_BELOW, &mut trial) {
+                    Ok(()) if trial.r.norm() < rn => {
+                        x = xt;
+                        std::mem::swap(&mut cur, &mut trial);
+                        break;
+                    }
+                    _ if lambda > 1e-4 => lambda *= 0.5,
+                    _ => {
+                        return Err(GaitError::TrunkNoConvergence {
+                            residual: rn,
+                            iterations,
+                        })
+                    }
+                }
+            }
+        }
+        Ok(Converged {
+            x,
+            shot: cur,
+            iterations,
+            lu: last_lu,
+        })
+    }
+
+    /// Chord iterations from `x` with the factorised Jacobian `lu` of a neighbouring problem: residuals only,
+    /// while each step divides the residual by [`CHORD_CONTRACTION`]. `None` when the chord does not converge
+    /// so (the caller then runs [`Shooting::newton`]).
+    fn chord(&self, mut x: DVector<f64>, lu: &Factor) -> Option<Converged> {
+        let mut cur = self.new_shot();
+        let mut trial = self.new_shot();
+        self.eval(&x, false, &mut cur).ok()?;
+        let mut iterations = 0;
+        while cur.r.norm() > TOLERANCE {
+            let rn = cur.r.norm();
+            if iterations == MAX_ITERATIONS {
+                return None;
+            }
+            iterations += 1;
+            let xt = &x + lu.solve(&(-&cur.r))?;
+            self.eval(&xt, false, &mut trial).ok()?;
+            // a NaN residual fails the test too
+            if trial.r.norm().partial_cmp(&(CHORD_CONTRACTION * rn))
+                != Some(std::cmp::Ordering::Less)
+            {
+                return None;
+            }
+            x = xt;
+            std::mem::swap(&mut cur, &mut trial);
+        }
+        Some(Converged {
+            x,
+            shot: cur,
+            iterations,
+            lu: None,
+        })
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 /// Solves the trunk BVP on the sample grid with shooting segments starting at `seg_starts` (sample indices,
 /// first 0) and the last sample `n`.
+///
+/// Without an initial guess, the same shooting equations are first solved by Newton from rest on a coarse
+/// grid of whole samples, each segment cut into steps of at most 10 samples ([`coarse_grid`]; at 1 ms, 7 steps
+/// of 9–10 ms for the 67 ms segments of the experiments); its nodes are the initial guess on the sample grid and its last factorised
+/// Jacobian serves the chord method there (Newton's iteration with a fixed matrix: Kelley, *Iterative Methods
+/// for Linear and Nonlinear Equations*, SIAM 1995, ch. 5): the two grids' flows differ by the RK4 error only, so each chord step
+/// gains several digits with residual evaluations alone, at a few percent of the cost of a Jacobian on the sample grid. If
+/// the coarse solve fails or the chord stops contracting, Newton runs on the sample grid from rest, as
+/// without the coarse grid. Either way the iteration stops at the same tolerance on the sample grid's
+/// residual, so the solution is that of the sample grid.
 pub fn solve_bvp(
     trunk: &ChainDynamics<2>,
     ctx: &[TrunkContext],
@@ -483,87 +789,61 @@ pub fn solve_bvp(
         "shooting needs segments from sample 0 and 2n+1 contexts (got {s} segments, {} contexts, n = {n})",
         ctx.len()
     );
-    let mut ends: Vec<usize> = seg_starts[1..].to_vec();
-    ends.push(n);
-    let blocks = match boundary {
-        TrunkBoundary::Periodic => s,
-        TrunkBoundary::RestToRest => s + 1,
-    };
-    let dim = 4 * blocks;
     let model = TrunkModel::new(trunk);
-    let frames = ctx[..=2 * n]
+    let frames: Vec<TrunkFrame> = ctx[..=2 * n]
         .iter()
         .map(|c| TrunkFrame::new(&model, c, g))
         .collect();
-    let shooting = Shooting {
-        model,
-        frames,
-        h,
-        starts: seg_starts,
-        ends,
-        n,
-        boundary,
-        dim,
+    let coarse_at = match initial {
+        None => coarse_grid(seg_starts, n),
+        Some(_) => None,
     };
-    let mut x = match initial {
-        Some(x0) => {
-            assert_eq!(
-                x0.len(),
-                dim,
-                "initial guess has {} values, expected {dim}",
-                x0.len()
-            );
-            x0.clone()
+    let coarse = coarse_at.as_ref().and_then(|(grid, starts)| {
+        // sample j of the coarse grid is sample grid[j]; the middle of its step, half-sample grid[j] + grid[j+1]
+        let mut frames_c = Vec::with_capacity(2 * grid.len() - 1);
+        for w in grid.windows(2) {
+            frames_c.push(frames[2 * w[0]]);
+            frames_c.push(frames[w[0] + w[1]]);
         }
-        None => DVector::<f64>::zeros(dim),
+        frames_c.push(frames[2 * n]);
+        let mut sh = Shooting::new(model.clone(), frames_c, h, starts, grid.len() - 1, boundary);
+        sh.steps = Some(grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect());
+        sh.newton(DVector::zeros(sh.dim)).ok()
+    });
+    let shooting = Shooting::new(model, frames, h, seg_starts, n, boundary);
+    let dim = shooting.dim;
+    let chord = coarse.and_then(|c| {
+        let lu = c.lu.as_ref()?;
+        let mut f = shooting.chord(c.x.clone(), lu)?;
+        f.iterations += c.iterations;
+        Some(f)
+    });
+    let Converged {
+        x,
+        shot,
+        iterations,
+        ..
+    } = match chord {
+        Some(c) => c,
+        None => {
+            let x = match initial {
+                Some(x0) => {
+                    assert_eq!(
+                        x0.len(),
+                        dim,
+                        "initial guess has {} values, expected {dim}",
+                        x0.len()
+                    );
+                    x0.clone()
+                }
+                None => DVector::<f64>::zeros(dim),
+            };
+            shooting.newton(x)?
+        }
     };
-    let mut cur = shooting.new_shot();
-    let mut trial = shooting.new_shot();
-    shooting.eval(&x, true, &mut cur)?;
-    let mut iterations = 0;
-    while cur.r.norm() > TOLERANCE {
-        let rn = cur.r.norm();
-        if iterations == MAX_ITERATIONS {
-            return Err(GaitError::TrunkNoConvergence {
-                residual: rn,
-                iterations,
-            });
-        }
-        iterations += 1;
-        if cur.jac.is_none() {
-            shooting.eval(&x, true, &mut cur)?;
-        }
-        let jm = cur.jac.take().expect("Jacobian evaluated");
-        let dx = jm
-            .lu()
-            .solve(&(-&cur.r))
-            .ok_or(GaitError::TrunkNoConvergence {
-                residual: rn,
-                iterations,
-            })?;
-        // damped Newton: halve the step until the residual decreases
-        let mut lambda = 1.0;
-        loop {
-            let xt = &x + lambda * &dx;
-            match shooting.eval(&xt, rn >= PLAIN_TRIAL_BELOW, &mut trial) {
-                Ok(()) if trial.r.norm() < rn => {
-                    x = xt;
-                    std::mem::swap(&mut cur, &mut trial);
-                    break;
-                }
-                _ if lambda > 1e-4 => lambda *= 0.5,
-                _ => {
-                    return Err(GaitError::TrunkNoConvergence {
-                        residual: rn,
-                        iterations,
-                    })
-                }
-            }
-        }
-    }
     let Shot {
         states, mut qdd, ..
-    } = cur;
+    } = shot;
     qdd[n] = accel(&shooting.model, &shooting.frames[2 * n], &states[n], None)?;
     let boundary_residual = match boundary {
         TrunkBoundary::Periodic => (states[n] - states[0]).norm(),
