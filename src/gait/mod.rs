@@ -1,5 +1,5 @@
-//! Kim & Kim, "A study on the motion trajectory planning and dynamic simulation of biped walking robot": biped gait from ten walking parameters, the trunk motion that keeps the ZMP on plan,
-//! and the joint torques — the four stages of the paper's algorithm (sec. 5):
+//! Kim & Kim, "A study on the motion trajectory planning and dynamic simulation of biped walking robot": biped
+//! gait from ten walking parameters, the trunk motion that keeps the ZMP on plan, and the joint torques — the four stages of the paper's algorithm (sec. 5):
 //!
 //! 1. [`plan`]: base-frame trajectories of both feet and the hip, eqs. (2.4)–(2.10), contact state, desired ZMP;
 //! 2. [`ik`]: leg inverse kinematics with rates and accelerations, (2.1)–(2.3);
@@ -106,22 +106,94 @@ pub const CONTINUATION_STEPS: usize = 10;
 /// Longest shooting segment of the trunk boundary-value problem (s).
 pub const SHOOTING_SPAN: f64 = 0.1;
 
-/// Stages 1–2 at one instant: both legs' joint states, the trunk's context and the plan's instant.
+/// What stage 4 needs of one leg at one instant: the joint state, the bodies' inertial wrenches minus weights
+/// (about the world origin; foot first, then links 1–6) and the joint axes $z_{i-1}$ through $o_{i-1}$ — a
+/// third of the leg's full motion ([`LegState`]), which stays in the scratch of [`Known::fill`].
+#[derive(Clone, Copy, Debug)]
+struct LegLoads {
+    q: nalgebra::SVector<f64, 6>,
+    qd: nalgebra::SVector<f64, 6>,
+    qdd: nalgebra::SVector<f64, 6>,
+    inertial: [Wrench; 7],
+    axes: [(Vector3<f64>, Point3<f64>); 6],
+}
+
+impl LegLoads {
+    const ZERO: LegLoads = LegLoads {
+        q: nalgebra::SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        qd: nalgebra::SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        qdd: nalgebra::SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        inertial: [Wrench::ZERO; 7],
+        axes: [(Vector3::new(0.0, 0.0, 1.0), Point3::new(0.0, 0.0, 0.0)); 6],
+    };
+
+    /// The loads of `leg` in state `ls` under `gravity` (the wrenches of
+    /// [`crate::dynamics::ChainDynamics::total_inertial_wrench`], kept one by one).
+    fn of(leg: &robot::Leg, ls: &LegState, gravity: &Vector3<f64>) -> LegLoads {
+        let d = &leg.dynamics;
+        let m = &ls.motion;
+        let mut inertial =
+            [crate::dynamics::body_inertial_wrench(&d.base_body, &m.base, gravity); 7];
+        for i in 0..6 {
+            inertial[i + 1] =
+                crate::dynamics::body_inertial_wrench(&d.bodies[i], &m.links[i], gravity);
+        }
+        LegLoads {
+            q: ls.q,
+            qd: ls.qd,
+            qdd: ls.qdd,
+            inertial,
+            axes: std::array::from_fn(|i| {
+                let f = m.body(i);
+                (f.rotation * Vector3::z(), f.origin)
+            }),
+        }
+    }
+
+    /// Sum of the inertial wrenches, foot first (the order of `total_inertial_wrench`).
+    fn total(&self) -> Wrench {
+        self.inertial[1..]
+            .iter()
+            .fold(self.inertial[0], |acc, w| acc + *w)
+    }
+
+    /// Joint torques from the foot side with the ground wrench `foot` on the foot and no other external load:
+    /// [`crate::dynamics::ChainDynamics::joint_torques_from_base`], operation for operation.
+    fn torques_from_foot(&self, foot: &Wrench) -> [f64; 6] {
+        let mut tau = [0.0; 6];
+        let mut acc = *foot - self.inertial[0];
+        for i in 1..=6 {
+            let (z, o) = &self.axes[i - 1];
+            tau[i - 1] = z.dot(&acc.moment_about(o));
+            acc += Wrench::ZERO - self.inertial[i];
+        }
+        tau
+    }
+}
+
+/// Stages 1–2 at one instant: what stage 4 needs of both legs, the trunk's context and the plan's instant.
 #[derive(Clone, Debug)]
 pub(crate) struct Known {
-    legs: [LegState; 2],
+    legs: [LegLoads; 2],
     ctx: TrunkContext,
     inst: plan::Instant,
     /// Whether `legs` and `ctx` hold stages 1–2 of `inst` (not a placeholder's).
     filled: bool,
 }
 
+/// The legs' full states [`Known::fill`] works in.
+pub(crate) type LegScratch = [LegState; 2];
+
+pub(crate) fn leg_scratch() -> LegScratch {
+    [LegState::placeholder(); 2]
+}
+
 impl Known {
     /// A value to be overwritten by [`Known::fill`] (the plan at its start).
-    fn placeholder(plan: &GaitPlan) -> Self {
+    pub(crate) fn placeholder(plan: &GaitPlan) -> Self {
         let inst = plan.at(0.0);
         Known {
-            legs: [LegState::placeholder(); 2],
+            legs: [LegLoads::ZERO; 2],
             ctx: TrunkContext {
                 t: 0.0,
                 hip: inst.hip,
@@ -134,16 +206,17 @@ impl Known {
         }
     }
 
-    /// Stages 1–2 at time `t`, written in place (the legs' states are 2.4 kB each: built where they stay
-    /// instead of being moved through return values). When feet and hip are where and as they were at the
-    /// instant this value holds (standing), the legs and the known wrench are those of that instant: the same
-    /// function of the same inputs, kept rather than computed again.
-    fn fill(
+    /// Stages 1–2 at time `t`, written in place, the legs' full states in `scratch` (2.4 kB each: built where
+    /// they stay instead of being moved through return values). When feet and hip are where and as they were
+    /// at the instant this value holds (standing), the legs and the known wrench are those of that instant:
+    /// the same function of the same inputs, kept rather than computed again.
+    pub(crate) fn fill(
         &mut self,
         robot: &BipedRobot,
         plan: &GaitPlan,
         gravity: &Vector3<f64>,
         t: f64,
+        scratch: &mut LegScratch,
     ) -> Result<()> {
         let inst = plan.at(t);
         let same = self.filled
@@ -166,19 +239,17 @@ impl Known {
             return Ok(());
         }
         self.filled = false;
-        let [l, r] = &mut self.legs;
+        let [l, r] = scratch;
         ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l)?;
         ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)?;
+        self.legs = [
+            LegLoads::of(&robot.left, l, gravity),
+            LegLoads::of(&robot.right, r, gravity),
+        ];
         let hip_m =
             crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-        let known = robot
-            .left
-            .dynamics
-            .total_inertial_wrench(&l.motion, gravity)
-            + robot
-                .right
-                .dynamics
-                .total_inertial_wrench(&r.motion, gravity)
+        let known = self.legs[0].total()
+            + self.legs[1].total()
             + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
         // mass and first moment of legs and hip, for re-weighing under another gravity
         let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
@@ -213,7 +284,7 @@ pub(crate) fn known_at(
     t: f64,
 ) -> Result<Known> {
     let mut k = Known::placeholder(plan);
-    k.fill(robot, plan, gravity, t)?;
+    k.fill(robot, plan, gravity, t, &mut leg_scratch())?;
     Ok(k)
 }
 
@@ -287,12 +358,13 @@ pub(crate) fn solve_stages_1_to_3(
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
     let mut ctx: Vec<TrunkContext> = Vec::with_capacity(2 * n + 1);
     let mut grid = Vec::with_capacity(if keep { n + 1 } else { 0 });
-    let mut scratch = Known::placeholder(plan);
+    let mut known = Known::placeholder(plan);
+    let mut scratch = leg_scratch();
     for k in 0..=2 * n {
-        scratch.fill(robot, plan, &gravity, 0.5 * h * k as f64)?;
-        ctx.push(scratch.ctx);
+        known.fill(robot, plan, &gravity, 0.5 * h * k as f64, &mut scratch)?;
+        ctx.push(known.ctx);
         if keep && k % 2 == 0 {
-            grid.push(scratch.clone());
+            grid.push(known.clone());
         }
     }
     // stage 3
@@ -337,7 +409,7 @@ pub(crate) fn solve_stages_1_to_3(
 
 /// Runs the four stages for `plan` at sample spacing `dt` (s).
 pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResult> {
-    // stage 4 needs the leg motions of the samples (6 kB each); those are kept up to KEEP_SAMPLES (60 MB) and
+    // stage 4 needs the leg loads of the samples (3 kB each with the instant); those are kept up to KEEP_SAMPLES (30 MB) and
     // evaluated again beyond, where memory matters more than the third more time it costs
     const KEEP_SAMPLES: usize = 10_000;
     error::check_positive("dt", dt, 0.1)?;
@@ -350,12 +422,12 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     } = solve_stages_1_to_3(robot, &plan, dt, keep)?;
     // stage 4
     let mut samples = Vec::with_capacity(sol.states.len());
-    let mut again = (!keep).then(|| Known::placeholder(&plan));
+    let mut again = (!keep).then(|| (Known::placeholder(&plan), leg_scratch()));
     for (i, x) in sol.states.iter().enumerate() {
         let k = match again.as_mut() {
             None => &grid[i],
-            Some(a) => {
-                a.fill(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
+            Some((a, scratch)) => {
+                a.fill(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64, scratch)?;
                 a
             }
         };
@@ -469,15 +541,10 @@ pub(crate) fn sample_with(
     let mut qd = [0.0; 14];
     let mut qdd = [0.0; 14];
     let mut tau = [0.0; 14];
-    for (s, (leg, w, p)) in [(&robot.left, wl, pl), (&robot.right, wr, pr)]
-        .into_iter()
-        .enumerate()
-    {
+    for (s, (w, p)) in [(wl, pl), (wr, pr)].into_iter().enumerate() {
         let ls = &k.legs[s];
         let foot = Wrench::at_point(w.0, &p, w.1);
-        let (t, _to_hip) =
-            leg.dynamics
-                .joint_torques_from_base(&ls.motion, gravity, &foot, &[Wrench::ZERO; 6]);
+        let t = ls.torques_from_foot(&foot);
         for j in 0..6 {
             q[6 * s + j] = ls.q[j];
             qd[6 * s + j] = ls.qd[j];
