@@ -3,7 +3,9 @@
 //! torques); the plan and leg IK alone on the same half-sample grid (the part of stages 1–2 that the trunk
 //! solve does not touch); one evaluation of the trunk equation (3.5) with and without its state derivative
 //! (the right side of the RK4 flow and of its variational equation); and the RNEA and mass matrix of one 6-DOF
-//! leg (compare with Pinocchio's `rnea`/`crba` on the exported URDF).
+//! leg (compare with Pinocchio's `rnea`/`crba` on the exported URDF); the solve of BipedGait's default walk (4 steps
+//! from standing to standing, what its ExitInitializationMode runs) and one evaluation of a solved walk (what its
+//! doStep runs).
 use biped_cosim::dynamics::{BaseMotion, Wrench};
 use biped_cosim::gait::trunk::{trunk_qdd, trunk_qdd_jacobian, TrunkContext};
 use biped_cosim::gait::{experiment, ik, simulate, BipedRobot, GaitPlan, Side, ZmpDesign};
