@@ -191,7 +191,11 @@ pub(crate) fn leg_scratch() -> LegScratch {
 impl Known {
     /// A value to be overwritten by [`Known::fill`] (the plan at its start).
     pub(crate) fn placeholder(plan: &GaitPlan) -> Self {
-        let inst = plan.at(0.0);
+        Self::placeholder_at(plan.at(0.0))
+    }
+
+    /// A value to be overwritten by [`Known::fill`], holding the instant `inst`.
+    fn placeholder_at(inst: plan::Instant) -> Self {
         Known {
             legs: [LegLoads::ZERO; 2],
             ctx: TrunkContext {
@@ -218,7 +222,19 @@ impl Known {
         t: f64,
         scratch: &mut LegScratch,
     ) -> Result<()> {
-        let inst = plan.at(t);
+        self.fill_at(robot, plan, gravity, plan.at(t), scratch)
+    }
+
+    /// [`Known::fill`] at the plan's instant `inst` (time `inst.t`).
+    fn fill_at(
+        &mut self,
+        robot: &BipedRobot,
+        plan: &GaitPlan,
+        gravity: &Vector3<f64>,
+        inst: plan::Instant,
+        scratch: &mut LegScratch,
+    ) -> Result<()> {
+        let t = inst.t;
         let same = self.filled
             && inst.left == self.inst.left
             && inst.right == self.inst.right
@@ -283,8 +299,9 @@ pub(crate) fn known_at(
     gravity: &Vector3<f64>,
     t: f64,
 ) -> Result<Known> {
-    let mut k = Known::placeholder(plan);
-    k.fill(robot, plan, gravity, t, &mut leg_scratch())?;
+    let inst = plan.at(t);
+    let mut k = Known::placeholder_at(inst);
+    k.fill_at(robot, plan, gravity, inst, &mut leg_scratch())?;
     Ok(k)
 }
 
