@@ -3,7 +3,9 @@
 //! torques); the plan and leg IK alone on the same half-sample grid (the part of stages 1–2 that the trunk
 //! solve does not touch); one evaluation of the trunk equation (3.5) with and without its state derivative
 //! (the right side of the RK4 flow and of its variational equation); and the RNEA and mass matrix of one 6-DOF
-//! leg (compare with Pinocchio's `rnea`/`crba` on the exported URDF).
+//! leg (compare with Pinocchio's `rnea`/`crba` on the exported URDF); the solve of BipedGait's default walk (4 steps
+//! from standing to standing, what its ExitInitializationMode runs) and one evaluation of a solved walk (what its
+//! doStep runs).
 use biped_cosim::dynamics::{BaseMotion, Wrench};
 use biped_cosim::gait::trunk::{trunk_qdd, trunk_qdd_jacobian, TrunkContext};
 use biped_cosim::gait::{experiment, ik, simulate, BipedRobot, GaitPlan, Side, ZmpDesign};
@@ -104,6 +106,28 @@ fn solved_walk_evaluation(c: &mut Criterion) {
         moment: Vector3::new(0.0, 14.0, 0.0),
     }; 2];
     let mut t = 0.0;
+    // what BipedGait's ExitInitializationMode runs for its default walk: 4 steps of experiment 1 from standing
+    // to standing (0.5 s each side), no payload
+    let steps =
+        biped_cosim::cosim::biped_gait::step_pattern(&e.params, robot.geometry.hip_width, 4);
+    let walk = GaitPlan::sequence(
+        &robot,
+        &e.params,
+        &steps,
+        Side::Left,
+        0.5,
+        ZmpDesign::default(),
+    )
+    .unwrap();
+    c.bench_function("solve_default_walk_4_steps", |b| {
+        b.iter(|| {
+            black_box(
+                SolvedGait::solve(&robot, walk.clone(), 1e-3, 0.0, Vector3::zeros())
+                    .unwrap()
+                    .trunk_residual,
+            )
+        })
+    });
     c.bench_function("solved_walk_at", |b| {
         b.iter(|| {
             t += 1e-3;

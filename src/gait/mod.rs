@@ -1,5 +1,5 @@
-//! Seed 000 (Kim & Kim): biped gait from ten walking parameters, the trunk motion that keeps the ZMP on plan,
-//! and the joint torques — the four stages of the paper's algorithm (sec. 5):
+//! Kim & Kim, "A study on the motion trajectory planning and dynamic simulation of biped walking robot": biped
+//! gait from ten walking parameters, the trunk motion that keeps the ZMP on plan, and the joint torques — the four stages of the paper's algorithm (sec. 5):
 //!
 //! 1. [`plan`]: base-frame trajectories of both feet and the hip, eqs. (2.4)–(2.10), contact state, desired ZMP;
 //! 2. [`ik`]: leg inverse kinematics with rates and accelerations, (2.1)–(2.3);
@@ -106,12 +106,193 @@ pub const CONTINUATION_STEPS: usize = 10;
 /// Longest shooting segment of the trunk boundary-value problem (s).
 pub const SHOOTING_SPAN: f64 = 0.1;
 
-pub(crate) struct Known {
-    legs: [LegState; 2],
-    ctx: TrunkContext,
-    inst: plan::Instant,
+/// What stage 4 needs of one leg at one instant: the joint state, the bodies' inertial wrenches minus weights
+/// (about the world origin; foot first, then links 1–6) and the joint axes $z_{i-1}$ through $o_{i-1}$ — a
+/// third of the leg's full motion ([`LegState`]), which stays in the scratch of [`Known::fill`].
+#[derive(Clone, Copy, Debug)]
+struct LegLoads {
+    q: nalgebra::SVector<f64, 6>,
+    qd: nalgebra::SVector<f64, 6>,
+    qdd: nalgebra::SVector<f64, 6>,
+    inertial: [Wrench; 7],
+    axes: [(Vector3<f64>, Point3<f64>); 6],
 }
 
+impl LegLoads {
+    const ZERO: LegLoads = LegLoads {
+        q: nalgebra::SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        qd: nalgebra::SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        qdd: nalgebra::SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        inertial: [Wrench::ZERO; 7],
+        axes: [(Vector3::new(0.0, 0.0, 1.0), Point3::new(0.0, 0.0, 0.0)); 6],
+    };
+
+    /// The loads of `leg` in state `ls` under `gravity` (the wrenches of
+    /// [`crate::dynamics::ChainDynamics::total_inertial_wrench`], kept one by one).
+    fn of(leg: &robot::Leg, ls: &LegState, gravity: &Vector3<f64>) -> LegLoads {
+        let d = &leg.dynamics;
+        let m = &ls.motion;
+        let mut inertial =
+            [crate::dynamics::body_inertial_wrench(&d.base_body, &m.base, gravity); 7];
+        for i in 0..6 {
+            inertial[i + 1] =
+                crate::dynamics::body_inertial_wrench(&d.bodies[i], &m.links[i], gravity);
+        }
+        LegLoads {
+            q: ls.q,
+            qd: ls.qd,
+            qdd: ls.qdd,
+            inertial,
+            axes: std::array::from_fn(|i| {
+                let f = m.body(i);
+                (f.rotation * Vector3::z(), f.origin)
+            }),
+        }
+    }
+
+    /// Sum of the inertial wrenches, foot first (the order of `total_inertial_wrench`).
+    fn total(&self) -> Wrench {
+        self.inertial[1..]
+            .iter()
+            .fold(self.inertial[0], |acc, w| acc + *w)
+    }
+
+    /// Joint torques from the foot side with the ground wrench `foot` on the foot and no other external load:
+    /// [`crate::dynamics::ChainDynamics::joint_torques_from_base`], operation for operation.
+    fn torques_from_foot(&self, foot: &Wrench) -> [f64; 6] {
+        let mut tau = [0.0; 6];
+        let mut acc = *foot - self.inertial[0];
+        for i in 1..=6 {
+            let (z, o) = &self.axes[i - 1];
+            tau[i - 1] = z.dot(&acc.moment_about(o));
+            acc += Wrench::ZERO - self.inertial[i];
+        }
+        tau
+    }
+}
+
+/// Stages 1–2 at one instant: what stage 4 needs of both legs, the trunk's context and the plan's instant.
+#[derive(Clone, Debug)]
+pub(crate) struct Known {
+    legs: [LegLoads; 2],
+    ctx: TrunkContext,
+    inst: plan::Instant,
+    /// Whether `legs` and `ctx` hold stages 1–2 of `inst` (not a placeholder's).
+    filled: bool,
+}
+
+/// The legs' full states [`Known::fill`] works in.
+pub(crate) type LegScratch = [LegState; 2];
+
+pub(crate) fn leg_scratch() -> LegScratch {
+    [LegState::placeholder(); 2]
+}
+
+impl Known {
+    /// A value to be overwritten by [`Known::fill`] (the plan at its start).
+    pub(crate) fn placeholder(plan: &GaitPlan) -> Self {
+        Self::placeholder_at(plan.at(0.0))
+    }
+
+    /// A value to be overwritten by [`Known::fill`], holding the instant `inst`.
+    fn placeholder_at(inst: plan::Instant) -> Self {
+        Known {
+            legs: [LegLoads::ZERO; 2],
+            ctx: TrunkContext {
+                t: 0.0,
+                hip: inst.hip,
+                known: Wrench::ZERO,
+                mass: (0.0, Vector3::zeros()),
+                zmp: (0.0, 0.0),
+            },
+            inst,
+            filled: false,
+        }
+    }
+
+    /// Stages 1–2 at time `t`, written in place, the legs' full states in `scratch` (2.4 kB each: built where
+    /// they stay instead of being moved through return values). When feet and hip are where and as they were
+    /// at the instant this value holds (standing), the legs and the known wrench are those of that instant:
+    /// the same function of the same inputs, kept rather than computed again.
+    pub(crate) fn fill(
+        &mut self,
+        robot: &BipedRobot,
+        plan: &GaitPlan,
+        gravity: &Vector3<f64>,
+        t: f64,
+        scratch: &mut LegScratch,
+    ) -> Result<()> {
+        self.fill_at(robot, plan, gravity, plan.at(t), scratch)
+    }
+
+    /// [`Known::fill`] at the plan's instant `inst` (time `inst.t`).
+    fn fill_at(
+        &mut self,
+        robot: &BipedRobot,
+        plan: &GaitPlan,
+        gravity: &Vector3<f64>,
+        inst: plan::Instant,
+        scratch: &mut LegScratch,
+    ) -> Result<()> {
+        let t = inst.t;
+        let same = self.filled
+            && inst.left == self.inst.left
+            && inst.right == self.inst.right
+            && inst.hip == self.inst.hip;
+        self.inst = inst;
+        let inst = &self.inst;
+        let zmp = match &plan.zmp_correction {
+            None => (inst.zmp.0.v, inst.zmp.1.v),
+            Some(c) => match c.at(t) {
+                // no offset: the desired ZMP itself, bit for bit
+                (0.0, 0.0) => (inst.zmp.0.v, inst.zmp.1.v),
+                (dx, dy) => (inst.zmp.0.v + dx, inst.zmp.1.v + dy),
+            },
+        };
+        if same {
+            self.ctx.t = t;
+            self.ctx.zmp = zmp;
+            return Ok(());
+        }
+        self.filled = false;
+        let [l, r] = scratch;
+        ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l)?;
+        ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)?;
+        self.legs = [
+            LegLoads::of(&robot.left, l, gravity),
+            LegLoads::of(&robot.right, r, gravity),
+        ];
+        let hip_m =
+            crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
+        let known = self.legs[0].total()
+            + self.legs[1].total()
+            + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
+        // mass and first moment of legs and hip, for re-weighing under another gravity
+        let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
+        for (leg, m) in [(&robot.left, &l.motion), (&robot.right, &r.motion)] {
+            for k in 0..=6 {
+                let b = if k == 0 {
+                    &leg.dynamics.base_body
+                } else {
+                    &leg.dynamics.bodies[k - 1]
+                };
+                mass.0 += b.mass;
+                mass.1 += b.mass * m.body(k).com.coords;
+            }
+        }
+        self.ctx = TrunkContext {
+            t,
+            hip: inst.hip,
+            known,
+            mass,
+            zmp,
+        };
+        self.filled = true;
+        Ok(())
+    }
+}
+
+/// [`Known`] at time `t` (stages 1–2 at one instant).
 pub(crate) fn known_at(
     robot: &BipedRobot,
     plan: &GaitPlan,
@@ -119,50 +300,9 @@ pub(crate) fn known_at(
     t: f64,
 ) -> Result<Known> {
     let inst = plan.at(t);
-    let l = ik::leg_state(&robot.left, &inst.left, &inst.hip, Side::Left, t)?;
-    let r = ik::leg_state(&robot.right, &inst.right, &inst.hip, Side::Right, t)?;
-    let hip_m =
-        crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-    let known = robot
-        .left
-        .dynamics
-        .total_inertial_wrench(&l.motion, gravity)
-        + robot
-            .right
-            .dynamics
-            .total_inertial_wrench(&r.motion, gravity)
-        + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
-    // mass and first moment of legs and hip, for re-weighing under another gravity
-    let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
-    for (leg, m) in [(&robot.left, &l.motion), (&robot.right, &r.motion)] {
-        for k in 0..=6 {
-            let b = if k == 0 {
-                &leg.dynamics.base_body
-            } else {
-                &leg.dynamics.bodies[k - 1]
-            };
-            mass.0 += b.mass;
-            mass.1 += b.mass * m.body(k).com.coords;
-        }
-    }
-    Ok(Known {
-        legs: [l, r],
-        ctx: TrunkContext {
-            t,
-            hip: inst.hip,
-            known,
-            mass,
-            zmp: match &plan.zmp_correction {
-                None => (inst.zmp.0.v, inst.zmp.1.v),
-                Some(c) => match c.at(t) {
-                    // no offset: the desired ZMP itself, bit for bit
-                    (0.0, 0.0) => (inst.zmp.0.v, inst.zmp.1.v),
-                    (dx, dy) => (inst.zmp.0.v + dx, inst.zmp.1.v + dy),
-                },
-            },
-        },
-        inst,
-    })
+    let mut k = Known::placeholder_at(inst);
+    k.fill_at(robot, plan, gravity, inst, &mut leg_scratch())?;
+    Ok(k)
 }
 
 /// Gravitational acceleration for slope angle `g_theta` (walking uphill along +x).
@@ -200,8 +340,27 @@ pub fn distribute(
     ((fl, wl * mo), (fr, wr * mo))
 }
 
-/// Runs the four stages for `plan` at sample spacing `dt` (s).
-pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResult> {
+/// Stages 1–3 of a walk on its sample grid.
+pub(crate) struct TrunkSolved {
+    /// Sample spacing (s).
+    pub(crate) h: f64,
+    /// Gravitational acceleration (m/s²), world frame.
+    pub(crate) gravity: Vector3<f64>,
+    /// The trunk solution at every sample.
+    pub(crate) sol: trunk::TrunkSolution,
+    /// Stages 1–2 at every sample when kept (else empty).
+    grid: Vec<Known>,
+}
+
+/// Stages 1–3 for `plan` at sample spacing `dt` (s): the plan and leg IK on the half-sample grid (the trunk
+/// needs the context of every point), the trunk BVP, and the trunk angles checked against [`TRUNK_LIMIT`].
+/// With `keep`, stages 1–2 of the samples are kept for stage 4.
+pub(crate) fn solve_stages_1_to_3(
+    robot: &BipedRobot,
+    plan: &GaitPlan,
+    dt: f64,
+    keep: bool,
+) -> Result<TrunkSolved> {
     error::check_positive("dt", dt, 0.1)?;
     let duration = plan.duration();
     let n = ((duration / dt).round() as usize).max(2);
@@ -214,18 +373,15 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     }
     let h = duration / n as f64;
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
-    // stages 1–2 on the half-sample grid: the trunk needs the context of every point, stage 4 the leg motions
-    // of the samples (6 kB each); those are kept up to KEEP_SAMPLES (60 MB) and evaluated again beyond, where
-    // memory matters more than the third more time it costs
-    const KEEP_SAMPLES: usize = 10_000;
-    let keep = n < KEEP_SAMPLES;
     let mut ctx: Vec<TrunkContext> = Vec::with_capacity(2 * n + 1);
     let mut grid = Vec::with_capacity(if keep { n + 1 } else { 0 });
+    let mut known = Known::placeholder(plan);
+    let mut scratch = leg_scratch();
     for k in 0..=2 * n {
-        let known = known_at(robot, &plan, &gravity, 0.5 * h * k as f64)?;
+        known.fill(robot, plan, &gravity, 0.5 * h * k as f64, &mut scratch)?;
         ctx.push(known.ctx);
         if keep && k % 2 == 0 {
-            grid.push(known);
+            grid.push(known.clone());
         }
     }
     // stage 3
@@ -249,26 +405,50 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         Boundary::RestToRest => TrunkBoundary::RestToRest,
     };
     let sol = solve_trunk(robot, &ctx, &gravity, h, &seg_starts, n, boundary)?;
-    // stage 4
-    let mut samples = Vec::with_capacity(n + 1);
     for (i, x) in sol.states.iter().enumerate() {
-        let again;
-        let k = if keep {
-            &grid[i]
-        } else {
-            again = known_at(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64)?;
-            &again
-        };
-        let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
-        for a in qt.iter() {
+        for a in [x[0], x[1]] {
             if a.abs() > TRUNK_LIMIT {
                 return Err(GaitError::TrunkRange {
-                    angle: *a,
-                    time: k.ctx.t,
+                    angle: a,
+                    time: 0.5 * h * (2 * i) as f64,
                     limit: TRUNK_LIMIT,
                 });
             }
         }
+    }
+    Ok(TrunkSolved {
+        h,
+        gravity,
+        sol,
+        grid,
+    })
+}
+
+/// Runs the four stages for `plan` at sample spacing `dt` (s).
+pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResult> {
+    // stage 4 needs the leg loads of the samples (3 kB each with the instant); those are kept up to KEEP_SAMPLES (30 MB) and
+    // evaluated again beyond, where memory matters more than the third more time it costs
+    const KEEP_SAMPLES: usize = 10_000;
+    error::check_positive("dt", dt, 0.1)?;
+    let keep = ((plan.duration() / dt).round() as usize).max(2) < KEEP_SAMPLES;
+    let TrunkSolved {
+        h,
+        gravity,
+        sol,
+        grid,
+    } = solve_stages_1_to_3(robot, &plan, dt, keep)?;
+    // stage 4
+    let mut samples = Vec::with_capacity(sol.states.len());
+    let mut again = (!keep).then(|| (Known::placeholder(&plan), leg_scratch()));
+    for (i, x) in sol.states.iter().enumerate() {
+        let k = match again.as_mut() {
+            None => &grid[i],
+            Some((a, scratch)) => {
+                a.fill(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64, scratch)?;
+                a
+            }
+        };
+        let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
         let qddt = sol.accelerations[i];
         samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt));
     }
@@ -378,15 +558,10 @@ pub(crate) fn sample_with(
     let mut qd = [0.0; 14];
     let mut qdd = [0.0; 14];
     let mut tau = [0.0; 14];
-    for (s, (leg, w, p)) in [(&robot.left, wl, pl), (&robot.right, wr, pr)]
-        .into_iter()
-        .enumerate()
-    {
+    for (s, (w, p)) in [(wl, pl), (wr, pr)].into_iter().enumerate() {
         let ls = &k.legs[s];
         let foot = Wrench::at_point(w.0, &p, w.1);
-        let (t, _to_hip) =
-            leg.dynamics
-                .joint_torques_from_base(&ls.motion, gravity, &foot, &[Wrench::ZERO; 6]);
+        let t = ls.torques_from_foot(&foot);
         for j in 0..6 {
             q[6 * s + j] = ls.q[j];
             qd[6 * s + j] = ls.qd[j];
