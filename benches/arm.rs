@@ -6,7 +6,7 @@ use biped_cosim::arm::lagrange::lagrange_terms;
 use biped_cosim::arm::params::IntegratorKind;
 use biped_cosim::arm::sim::{ArmInputs, ArmSim};
 use biped_cosim::arm::Vector5;
-use biped_cosim::dynamics::BaseMotion;
+use biped_cosim::dynamics::{BaseMotion, Wrench};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
 use std::hint::black_box;
@@ -18,10 +18,37 @@ fn arm(c: &mut Criterion) {
     let qd = Vector5::new(0.5, -1.0, 0.8, 0.3, -0.6);
     let qdd = Vector5::new(1.0, 2.0, -1.5, 0.5, 3.0);
     let tau = m.rnea(&dynm, &q, &qd, &qdd);
+    // the values at the bench state, for benches/pinocchio/compare.sh's agreement check
+    let show = |v: &[f64]| v.iter().map(|x| format!(" {x:e}")).collect::<String>();
+    eprintln!("arm_tau{}", show(tau.as_slice()));
+    eprintln!(
+        "arm_mass_matrix{}",
+        show(dynm.mass_matrix(&q).transpose().as_slice())
+    );
+    // the kernels prepared once, as Pinocchio's Model; `ArmModel::rnea` and `ChainDynamics::mass_matrix` (the
+    // `_unprepared` benches) prepare them at every call
+    let kernel = dynm.kernel();
+    let (g, no_ext) = (m.gravity_vector(), [Wrench::ZERO; 5]);
+    let base = BaseMotion::default();
     c.bench_function("arm_rnea", |b| {
-        b.iter(|| m.rnea(&dynm, black_box(&q), black_box(&qd), black_box(&qdd)))
+        b.iter(|| {
+            kernel.rnea(
+                black_box(&q),
+                black_box(&qd),
+                black_box(&qdd),
+                &base,
+                &g,
+                &no_ext,
+            )
+        })
     });
     c.bench_function("arm_mass_matrix", |b| {
+        b.iter(|| kernel.mass_matrix(black_box(&q)))
+    });
+    c.bench_function("arm_rnea_unprepared", |b| {
+        b.iter(|| m.rnea(&dynm, black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    c.bench_function("arm_mass_matrix_unprepared", |b| {
         b.iter(|| dynm.mass_matrix(black_box(&q)))
     });
     c.bench_function("arm_forward_dynamics", |b| {

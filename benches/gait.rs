@@ -70,11 +70,27 @@ fn trunk_equation(c: &mut Criterion) {
 
 fn leg(c: &mut Criterion) {
     let robot = BipedRobot::default_robot();
-    let d = &robot.left.dynamics;
+    // prepared once, as Pinocchio's Model (ChainDynamics::rnea and mass_matrix prepare at every call)
+    let d = robot.left.dynamics.kernel();
     let q = SVector::<f64, 6>::new(1.55, 0.2, 1.1, 0.01, 1.3, -0.02);
     let qd = SVector::<f64, 6>::new(0.3, -1.0, 2.0, 0.1, -0.5, 0.2);
     let qdd = SVector::<f64, 6>::new(-3.0, 5.0, 1.0, 0.4, 2.0, -1.0);
     let g = Vector3::new(0.0, 0.0, -9.81);
+    // the values at the bench state, for benches/pinocchio/compare.sh's agreement check
+    let tau = d.rnea(
+        &q,
+        &qd,
+        &qdd,
+        &BaseMotion::default(),
+        &g,
+        &[Wrench::ZERO; 6],
+    );
+    let show = |v: &[f64]| v.iter().map(|x| format!(" {x:e}")).collect::<String>();
+    eprintln!("leg_tau{}", show(tau.as_slice()));
+    eprintln!(
+        "leg_mass_matrix{}",
+        show(d.mass_matrix(&q).transpose().as_slice())
+    );
     c.bench_function("leg_rnea", |b| {
         b.iter(|| {
             d.rnea(

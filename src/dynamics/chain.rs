@@ -253,7 +253,14 @@ impl<const N: usize> ChainDynamics<N> {
         (tau, acc)
     }
 
-    /// Inverse dynamics $\tau = M(q)\ddot q + c(q,\dot q) + g(q) - \sum J^T f_{ext}$ with base motion `base`.
+    /// This chain prepared for repeated [`ChainKernel::rnea`] and [`ChainKernel::mass_matrix`] calls (the
+    /// methods of the same names here build it at every call).
+    pub fn kernel(&self) -> ChainKernel<N> {
+        ChainKernel::new(self)
+    }
+
+    /// Inverse dynamics $\tau = M(q)\ddot q + c(q,\dot q) + g(q) - \sum J^T f_{ext}$ with base motion `base`
+    /// (by [`ChainKernel::rnea`]; [`ChainDynamics::rnea_motion`] is the same from a stored [`ChainMotion`]).
     pub fn rnea(
         &self,
         q: &SVector<f64, N>,
@@ -263,8 +270,7 @@ impl<const N: usize> ChainDynamics<N> {
         gravity: &Vector3<f64>,
         ext: &[Wrench; N],
     ) -> SVector<f64, N> {
-        self.rnea_motion(&self.motion(q, qd, qdd, base), gravity, ext)
-            .0
+        self.kernel().rnea(q, qd, qdd, base, gravity, ext)
     }
 
     /// Gravity torque vector $g(q)$ on a fixed base.
@@ -280,39 +286,9 @@ impl<const N: usize> ChainDynamics<N> {
         )
     }
 
-    /// Joint-space mass matrix $M(q)$ by the composite-rigid-body algorithm (world frame, composites about the
-    /// world origin): $M_{ji} = z_j\cdot n_{C_i}(o_j)$ for $j\le i$, where $n_{C_i}$ is the wrench that the
-    /// composite body $i..N$ needs for a unit acceleration of joint $i$ (transmitted by every joint $j \le i$).
+    /// Joint-space mass matrix $M(q)$ by the composite-rigid-body algorithm ([`ChainKernel::mass_matrix`]).
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let frames = self.chain.forward(q);
-        let mut axes = [(Vector3::zeros(), Point3::origin()); N];
-        for (i, ax) in axes.iter_mut().enumerate() {
-            *ax = self.chain.joint_axis(&frames, i + 1);
-        }
-        let mut m = SMatrix::<f64, N, N>::zeros();
-        // composite: mass, first moment h = Σ m c, inertia about the world origin
-        let (mut mc, mut h, mut jo) = (0.0, Vector3::zeros(), Matrix3::zeros());
-        for i in (0..N).rev() {
-            let b = &self.bodies[i];
-            let r = *frames[i].rotation.matrix();
-            let c = frames[i].translation.vector + r * b.com;
-            mc += b.mass;
-            h += b.mass * c;
-            jo += r * b.inertia * r.transpose()
-                + b.mass * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
-            // wrench (force, moment about the world origin) that the composite i..N needs for a unit
-            // acceleration of joint i; every joint j ≤ i transmits it, so M_ji = z_j · its moment about o_j
-            let (zi, oi) = axes[i];
-            let f = zi.cross(&(h - mc * oi.coords));
-            let n_origin = jo * zi - h.cross(&zi.cross(&oi.coords));
-            for j in 0..=i {
-                let (zj, oj) = axes[j];
-                let mji = zj.dot(&(n_origin - oj.coords.cross(&f)));
-                m[(i, j)] = mji;
-                m[(j, i)] = mji;
-            }
-        }
-        m
+        self.kernel().mass_matrix(q)
     }
 
     /// Forward dynamics on base motion `base`: $\ddot q = M^{-1}(\tau - c - g + \sum J^T f_{ext})$. `None` when $M$ is
@@ -326,9 +302,496 @@ impl<const N: usize> ChainDynamics<N> {
         gravity: &Vector3<f64>,
         ext: &[Wrench; N],
     ) -> Option<SVector<f64, N>> {
-        let bias = self.rnea(q, qd, &SVector::zeros(), base, gravity, ext);
-        let chol = nalgebra::Cholesky::new(self.mass_matrix(q))?;
+        let k = self.kernel();
+        let bias = k.rnea(q, qd, &SVector::zeros(), base, gravity, ext);
+        let chol = nalgebra::Cholesky::new(k.mass_matrix(q))?;
         Some(chol.solve(&(tau - bias)))
+    }
+}
+
+/// Symmetric 3×3 matrix stored as (xx, yy, zz, xy, xz, yz): the rotational inertia of a body or a composite.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Sym3 {
+    xx: f64,
+    yy: f64,
+    zz: f64,
+    xy: f64,
+    xz: f64,
+    yz: f64,
+}
+
+impl Sym3 {
+    #[inline(always)]
+    fn mul(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::new(
+            self.xx * v.x + self.xy * v.y + self.xz * v.z,
+            self.xy * v.x + self.yy * v.y + self.yz * v.z,
+            self.xz * v.x + self.yz * v.y + self.zz * v.z,
+        )
+    }
+
+    #[inline(always)]
+    fn add(&self, o: &Sym3) -> Sym3 {
+        Sym3 {
+            xx: self.xx + o.xx,
+            yy: self.yy + o.yy,
+            zz: self.zz + o.zz,
+            xy: self.xy + o.xy,
+            xz: self.xz + o.xz,
+            yz: self.yz + o.yz,
+        }
+    }
+
+    /// $R_z(\theta)\,S\,R_z(\theta)^T$ for $(\cos\theta, \sin\theta) = (c, s)$.
+    #[inline(always)]
+    fn rot_z(&self, c: f64, s: f64) -> Sym3 {
+        // rows, then columns, of the x-y block
+        let (xx, xy, yx, yy) = (
+            c * self.xx - s * self.xy,
+            c * self.xy - s * self.yy,
+            s * self.xx + c * self.xy,
+            s * self.xy + c * self.yy,
+        );
+        Sym3 {
+            xx: c * xx - s * xy,
+            yy: s * yx + c * yy,
+            zz: self.zz,
+            xy: s * xx + c * xy,
+            xz: c * self.xz - s * self.yz,
+            yz: s * self.xz + c * self.yz,
+        }
+    }
+
+    /// $R_x(\alpha)\,S\,R_x(\alpha)^T$ for $(\cos\alpha, \sin\alpha) = (c, s)$.
+    #[inline(always)]
+    fn rot_x(&self, c: f64, s: f64) -> Sym3 {
+        let (yy, yz, zy, zz) = (
+            c * self.yy - s * self.yz,
+            c * self.yz - s * self.zz,
+            s * self.yy + c * self.yz,
+            s * self.yz + c * self.zz,
+        );
+        Sym3 {
+            xx: self.xx,
+            yy: c * yy - s * yz,
+            zz: s * zy + c * zz,
+            xy: c * self.xy - s * self.xz,
+            xz: s * self.xy + c * self.xz,
+            yz: s * yy + c * yz,
+        }
+    }
+}
+
+/// Mass, first moment $h = m c$ and rotational inertia about the frame origin of a body or of a composite of
+/// bodies, in one frame's axes (the ten parameters of a spatial inertia, Featherstone sec. 2.13).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct OriginInertia {
+    m: f64,
+    h: Vector3<f64>,
+    i: Sym3,
+}
+
+impl OriginInertia {
+    /// `body` (inertia about its centre of mass) as seen from its frame's origin: $I_o = I_c + m(|c|^2 1 - c c^T)$.
+    fn of(body: &Body) -> Self {
+        let (m, c, ic) = (body.mass, body.com, &body.inertia);
+        let sym = |r: usize, k: usize| 0.5 * (ic[(r, k)] + ic[(k, r)]);
+        let (mx, my, mz) = (m * c.x, m * c.y, m * c.z);
+        Self {
+            m,
+            h: Vector3::new(mx, my, mz),
+            i: Sym3 {
+                xx: sym(0, 0) + my * c.y + mz * c.z,
+                yy: sym(1, 1) + mx * c.x + mz * c.z,
+                zz: sym(2, 2) + mx * c.x + my * c.y,
+                xy: sym(0, 1) - mx * c.y,
+                xz: sym(0, 2) - mx * c.z,
+                yz: sym(1, 2) - my * c.z,
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn add(&self, o: &OriginInertia) -> OriginInertia {
+        OriginInertia {
+            m: self.m + o.m,
+            h: self.h + o.h,
+            i: self.i.add(&o.i),
+        }
+    }
+
+    /// The same bodies about a new origin from which the old one lies at `p` (same axes):
+    /// $h' = h + m p$, $I' = I - m[p]^2 - [p][h] - [h][p] = I + 2(p\cdot k)1 - (p k^T + k p^T)$ with $k = h + m p/2$.
+    #[inline(always)]
+    fn shifted(&self, p: &Vector3<f64>) -> OriginInertia {
+        let mp = self.m * p;
+        let k = self.h + 0.5 * mp;
+        let pk2 = 2.0 * p.dot(&k);
+        OriginInertia {
+            m: self.m,
+            h: self.h + mp,
+            i: Sym3 {
+                xx: self.i.xx + pk2 - 2.0 * p.x * k.x,
+                yy: self.i.yy + pk2 - 2.0 * p.y * k.y,
+                zz: self.i.zz + pk2 - 2.0 * p.z * k.z,
+                xy: self.i.xy - (p.x * k.y + k.x * p.y),
+                xz: self.i.xz - (p.x * k.z + k.x * p.z),
+                yz: self.i.yz - (p.y * k.z + k.y * p.z),
+            },
+        }
+    }
+}
+
+/// The twists that make $R_x(\alpha)$ trivial, recognised once so the kernels skip its products.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Twist {
+    /// $\alpha = 0$ (parallel axes): $R_x = 1$.
+    None,
+    /// $\alpha = \pm\pi/2$ (perpendicular axes): $\cos\alpha = 0$, $\sin\alpha = \pm 1$, so $R_x$ permutes and
+    /// flips components. `sin_cos` of the rounded $\pi/2$ gives $\cos\alpha = 6.1\cdot10^{-17}$; the exact 0 is used.
+    Quarter,
+    /// Any other angle.
+    General,
+}
+
+/// Which components of a joint's offset $p^*$ are non-zero (most DH joints have $a$ or $d$ zero, or both).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Offset {
+    /// $p^* = 0$: frames $i-1$ and $i$ share their origin.
+    Zero,
+    /// $p^* = (a, 0, 0)$.
+    X,
+    /// Any other.
+    General,
+}
+
+/// Constants of one DH joint for the kernels: twist $(\cos\alpha, \sin\alpha)$, offset, and the origin of frame
+/// $i$ seen from frame $i-1$'s origin in frame $i$'s axes, $p^* = (a, d\sin\alpha, d\cos\alpha)$ (constant).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct KernelJoint {
+    ca: f64,
+    sa: f64,
+    twist: Twist,
+    offset_kind: Offset,
+    offset: f64,
+    d: f64,
+    p: Vector3<f64>,
+}
+
+impl KernelJoint {
+    /// ${}^{i-1}R_i\,v = R_z(\theta)R_x(\alpha)\,v$.
+    #[inline(always)]
+    fn rot(&self, c: f64, s: f64, v: &Vector3<f64>) -> Vector3<f64> {
+        let (y, z) = match self.twist {
+            Twist::None => (v.y, v.z),
+            Twist::Quarter => (-self.sa * v.z, self.sa * v.y),
+            Twist::General => (self.ca * v.y - self.sa * v.z, self.sa * v.y + self.ca * v.z),
+        };
+        Vector3::new(c * v.x - s * y, s * v.x + c * y, z)
+    }
+
+    /// ${}^{i-1}R_i^T\,v = R_x(\alpha)^T R_z(\theta)^T v$.
+    #[inline(always)]
+    fn rot_t(&self, c: f64, s: f64, v: &Vector3<f64>) -> Vector3<f64> {
+        let (x, y) = (c * v.x + s * v.y, c * v.y - s * v.x);
+        match self.twist {
+            Twist::None => Vector3::new(x, y, v.z),
+            Twist::Quarter => Vector3::new(x, self.sa * v.z, -self.sa * y),
+            Twist::General => {
+                Vector3::new(x, self.ca * y + self.sa * v.z, self.ca * v.z - self.sa * y)
+            }
+        }
+    }
+
+    /// $p^*\times v$ (not called for [`Offset::Zero`]).
+    #[inline(always)]
+    fn p_cross(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        match self.offset_kind {
+            Offset::X => Vector3::new(0.0, -self.p.x * v.z, self.p.x * v.y),
+            _ => self.p.cross(v),
+        }
+    }
+
+    /// $n + p^*\times f$: a moment about frame $i$'s origin moved to frame $i-1$'s.
+    #[inline(always)]
+    fn moment_to_parent(&self, n: Vector3<f64>, f: &Vector3<f64>) -> Vector3<f64> {
+        match self.offset_kind {
+            Offset::Zero => n,
+            _ => n + self.p_cross(f),
+        }
+    }
+
+    /// $a + \dot\omega\times p^* + \omega\times(\omega\times p^*)$: the acceleration of frame $i$'s origin from that
+    /// of frame $i-1$'s (all in frame $i$ axes).
+    #[inline(always)]
+    fn origin_acceleration(
+        &self,
+        a: Vector3<f64>,
+        w: &Vector3<f64>,
+        dw: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        match self.offset_kind {
+            Offset::Zero => a,
+            _ => a - self.p_cross(dw) + self.p_cross(w).cross(w),
+        }
+    }
+
+    /// The composite `c` about frame $i-1$'s origin instead of frame $i$'s ([`OriginInertia::shifted`] by $p^*$).
+    #[inline(always)]
+    fn shift(&self, c: &OriginInertia) -> OriginInertia {
+        match self.offset_kind {
+            Offset::Zero => *c,
+            Offset::X => {
+                // p = (a, 0, 0): k = h + m p / 2, I' = I + 2 a k_x (1 - e_x e_x^T) - a (e_x k^T + k e_x^T)
+                let a = self.p.x;
+                let ma = c.m * a;
+                let pk2 = 2.0 * a * (c.h.x + 0.5 * ma);
+                OriginInertia {
+                    m: c.m,
+                    h: Vector3::new(c.h.x + ma, c.h.y, c.h.z),
+                    i: Sym3 {
+                        xx: c.i.xx,
+                        yy: c.i.yy + pk2,
+                        zz: c.i.zz + pk2,
+                        xy: c.i.xy - a * c.h.y,
+                        xz: c.i.xz - a * c.h.z,
+                        yz: c.i.yz,
+                    },
+                }
+            }
+            Offset::General => c.shifted(&self.p),
+        }
+    }
+
+    /// $z_{i-1}\cdot v$ for `v` in frame $i$'s axes ($z_{i-1} = (0, \sin\alpha, \cos\alpha)$ there).
+    #[inline(always)]
+    fn axis_dot(&self, v: &Vector3<f64>) -> f64 {
+        match self.twist {
+            Twist::None => v.z,
+            Twist::Quarter => self.sa * v.y,
+            Twist::General => self.sa * v.y + self.ca * v.z,
+        }
+    }
+
+    /// The wrench $(z_{i-1}\times h,\ I z_{i-1})$ that the composite `c` (frame $i$ axes, about frame $i-1$'s
+    /// origin) needs for a unit angular acceleration about $z_{i-1}$.
+    #[inline(always)]
+    fn unit_wrench(&self, c: &OriginInertia) -> (Vector3<f64>, Vector3<f64>) {
+        let (h, i) = (&c.h, &c.i);
+        match self.twist {
+            Twist::None => (Vector3::new(-h.y, h.x, 0.0), Vector3::new(i.xz, i.yz, i.zz)),
+            Twist::Quarter => (
+                Vector3::new(self.sa * h.z, 0.0, -self.sa * h.x),
+                self.sa * Vector3::new(i.xy, i.yy, i.yz),
+            ),
+            Twist::General => {
+                let u = Vector3::new(0.0, self.sa, self.ca);
+                (u.cross(h), i.mul(&u))
+            }
+        }
+    }
+
+    /// ${}^{i-1}R_i\,S\,{}^{i-1}R_i^T$.
+    #[inline(always)]
+    fn rot_sym(&self, c: f64, s: f64, i: &Sym3) -> Sym3 {
+        match self.twist {
+            Twist::None => i.rot_z(c, s),
+            Twist::Quarter => {
+                let sa = self.sa;
+                Sym3 {
+                    xx: i.xx,
+                    yy: i.zz,
+                    zz: i.yy,
+                    xy: -sa * i.xz,
+                    xz: sa * i.xy,
+                    yz: -i.yz,
+                }
+                .rot_z(c, s)
+            }
+            Twist::General => i.rot_x(self.ca, self.sa).rot_z(c, s),
+        }
+    }
+}
+
+/// [`ChainDynamics`] prepared for fast repeated inverse dynamics and mass matrices: the twists' sines and cosines
+/// and every body's inertia about its frame origin computed once (as Pinocchio's `Model` holds its joint placements
+/// and spatial inertias). Both kernels work in the links' own DH frames, where the joint axis is
+/// $z_{i-1} = (0, \sin\alpha_i, \cos\alpha_i)$ and frame $i$'s origin is the constant $p^*_i$ from frame $i-1$'s,
+/// so a joint's rotation is two plane rotations and no 4×4 or 6×6 product appears (Luh, Walker & Paul's
+/// recursive Newton–Euler, Craig ch. 6; the composite-rigid-body algorithm, Featherstone ch. 6). Nothing is
+/// allocated. Build it with [`ChainDynamics::kernel`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChainKernel<const N: usize> {
+    base_rotation: Matrix3<f64>,
+    base_origin: Vector3<f64>,
+    joints: [KernelJoint; N],
+    bodies: [OriginInertia; N],
+    /// Links `active..N` have neither mass nor inertia (e.g. a leg fixed at the foot carries nothing above the
+    /// hip): without external wrenches their torques and their rows of $M$ are zero, and the passes stop before.
+    active: usize,
+}
+
+impl<const N: usize> ChainKernel<N> {
+    /// The kernel of `d`.
+    pub fn new(d: &ChainDynamics<N>) -> Self {
+        Self {
+            base_rotation: *d.chain.base.rotation.matrix(),
+            base_origin: d.chain.base.translation.vector,
+            joints: std::array::from_fn(|i| {
+                let j = &d.chain.joints[i];
+                let (sa, ca) = j.alpha.sin_cos();
+                let (twist, sa, ca) = if sa.abs() <= 1e-15 && ca > 0.0 {
+                    (Twist::None, 0.0, 1.0)
+                } else if ca.abs() <= 1e-15 {
+                    (Twist::Quarter, sa.signum(), 0.0)
+                } else {
+                    (Twist::General, sa, ca)
+                };
+                KernelJoint {
+                    ca,
+                    sa,
+                    twist,
+                    offset: j.theta_offset,
+                    d: j.d,
+                    p: Vector3::new(j.a, j.d * sa, j.d * ca),
+                    offset_kind: match (j.a == 0.0, j.d * sa == 0.0 && j.d * ca == 0.0) {
+                        (true, true) => Offset::Zero,
+                        (false, true) => Offset::X,
+                        _ => Offset::General,
+                    },
+                }
+            }),
+            bodies: std::array::from_fn(|i| OriginInertia::of(&d.bodies[i])),
+            active: d
+                .bodies
+                .iter()
+                .rposition(|b| b.mass != 0.0 || b.inertia != Matrix3::zeros())
+                .map_or(0, |k| k + 1),
+        }
+    }
+
+    /// $(\cos\theta_i, \sin\theta_i)$ of joints `0..n`.
+    #[inline(always)]
+    fn cos_sin(&self, q: &SVector<f64, N>, n: usize) -> [(f64, f64); N] {
+        let mut cs = [(1.0, 0.0); N];
+        for i in 0..n {
+            let (s, c) = (q[i] + self.joints[i].offset).sin_cos();
+            cs[i] = (c, s);
+        }
+        cs
+    }
+
+    /// [`ChainDynamics::rnea`]: joint torques for `(q, q̇, q̈)` on base motion `base` (world frame) under
+    /// `gravity`, with external wrenches `ext[i-1]` on link `i` (about the world origin, world frame).
+    pub fn rnea(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        base: &BaseMotion,
+        gravity: &Vector3<f64>,
+        ext: &[Wrench; N],
+    ) -> SVector<f64, N> {
+        let any_ext = ext.iter().any(|e| *e != Wrench::ZERO);
+        let n_act = if any_ext { N } else { self.active };
+        let cs = self.cos_sin(q, n_act);
+        // base motion in frame-0 axes; gravity enters as an upward acceleration of the base
+        let r0t = self.base_rotation.transpose();
+        let (mut w, mut dw, mut a) = (r0t * base.w, r0t * base.dw, r0t * (base.a - gravity));
+        // forward: angular velocity and acceleration of link i and acceleration of frame i's origin, frame i axes;
+        // then the wrench (force, moment about frame i's origin) that body i needs
+        let mut f = [Vector3::zeros(); N];
+        let mut n = [Vector3::zeros(); N];
+        for i in 0..n_act {
+            let (j, (c, s), b) = (&self.joints[i], cs[i], &self.bodies[i]);
+            // in frame i-1: ω' = ω + z q̇, ω̇' = ω̇ + z q̈ + ω × z q̇
+            let dw1 = Vector3::new(dw.x + w.y * qd[i], dw.y - w.x * qd[i], dw.z + qdd[i]);
+            let w1 = Vector3::new(w.x, w.y, w.z + qd[i]);
+            w = j.rot_t(c, s, &w1);
+            dw = j.rot_t(c, s, &dw1);
+            // a_i = R^T a_{i-1} + ω̇ × p* + ω × (ω × p*)
+            a = j.origin_acceleration(j.rot_t(c, s, &a), &w, &dw);
+            let iw = b.i.mul(&w);
+            f[i] = b.m * a + dw.cross(&b.h) + w.cross(&w.cross(&b.h));
+            n[i] = b.i.mul(&dw) + w.cross(&iw) + b.h.cross(&a);
+        }
+        if any_ext {
+            self.subtract_external(&cs, ext, &mut f, &mut n);
+        }
+        // backward: the wrench across joint i, moved to frame i-1's origin, projected on z_{i-1}
+        let mut tau = SVector::<f64, N>::zeros();
+        let (mut fc, mut nc) = (Vector3::zeros(), Vector3::zeros());
+        for i in (0..n_act).rev() {
+            let (j, (c, s)) = (&self.joints[i], cs[i]);
+            let fi = f[i] + fc;
+            let ni = j.moment_to_parent(n[i] + nc, &fi);
+            tau[i] = j.axis_dot(&ni);
+            fc = j.rot(c, s, &fi);
+            nc = j.rot(c, s, &ni);
+        }
+        tau
+    }
+
+    /// Subtract the external wrenches (world frame, about the world origin) from the links' wrenches (frame `i`
+    /// axes, about frame `i`'s origin); needs the frames' world poses, computed here only.
+    #[cold]
+    fn subtract_external(
+        &self,
+        cs: &[(f64, f64); N],
+        ext: &[Wrench; N],
+        f: &mut [Vector3<f64>; N],
+        n: &mut [Vector3<f64>; N],
+    ) {
+        let (mut r, mut o) = (self.base_rotation, self.base_origin);
+        for i in 0..N {
+            let (j, (c, s)) = (&self.joints[i], cs[i]);
+            // o_i = o_{i-1} + R_{i-1} (a cθ, a sθ, d); R_i = R_{i-1} R_z(θ) R_x(α)
+            let (a, d) = (j.p.x, j.d);
+            o += r * Vector3::new(a * c, a * s, d);
+            let rz = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+            let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, j.ca, -j.sa, 0.0, j.sa, j.ca);
+            r = r * rz * rx;
+            let e = &ext[i];
+            f[i] -= r.tr_mul(&e.force);
+            n[i] -= r.tr_mul(&(e.moment - o.cross(&e.force)));
+        }
+    }
+
+    /// [`ChainDynamics::mass_matrix`]: the joint-space mass matrix $M(q)$ by the composite-rigid-body algorithm
+    /// in the links' frames. The composite $i..N$ about frame $i-1$'s origin (frame $i$ axes) gives
+    /// $M_{ii} = z_{i-1}^T I_{C_i} z_{i-1}$ and the wrench $(z_{i-1}\times h_{C_i},\ I_{C_i} z_{i-1})$ it needs for a
+    /// unit acceleration of joint $i$; carried down the chain, its moment about each $o_{j-1}$ on $z_{j-1}$ is
+    /// $M_{ji}$ ($j < i$).
+    pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        let cs = self.cos_sin(q, self.active);
+        let mut m = SMatrix::<f64, N, N>::zeros();
+        let mut child = OriginInertia::default();
+        for i in (0..self.active).rev() {
+            let (j, (c, s)) = (&self.joints[i], cs[i]);
+            // composite i..N about frame i-1's origin, frame i axes
+            let comp = j.shift(&self.bodies[i].add(&child));
+            let (mut fw, mut nw) = j.unit_wrench(&comp);
+            m[(i, i)] = j.axis_dot(&nw);
+            for k in (0..i).rev() {
+                // into frame k+1's axes, then about frame k's origin
+                let (jk, jn, (cn, sn)) = (&self.joints[k], &self.joints[k + 1], cs[k + 1]);
+                fw = jn.rot(cn, sn, &fw);
+                nw = jk.moment_to_parent(jn.rot(cn, sn, &nw), &fw);
+                let v = jk.axis_dot(&nw);
+                m[(k, i)] = v;
+                m[(i, k)] = v;
+            }
+            if i == 0 {
+                break;
+            }
+            // into frame i-1 axes for the parent
+            child = OriginInertia {
+                m: comp.m,
+                h: j.rot(c, s, &comp.h),
+                i: j.rot_sym(c, s, &comp.i),
+            };
+        }
+        m
     }
 }
 
@@ -459,6 +922,92 @@ pub(crate) mod tests {
             assert_relative_eq!((p.v_com - mi.v_com) / (2.0 * h), c.a_com, epsilon = 1e-6);
             assert_relative_eq!((p.w - mi.w) / (2.0 * h), c.dw, epsilon = 1e-6);
             assert_relative_eq!((p.com - mi.com) / (2.0 * h), c.v_com, epsilon = 1e-6);
+        }
+    }
+
+    /// A 6-DOF chain with every twist and offset kind the kernels distinguish (α = 0, ±π/2 and other; p* = 0,
+    /// (a, 0, 0) and other), a massless link in the middle and a massless last link.
+    fn mixed_chain() -> ChainDynamics<6> {
+        use std::f64::consts::FRAC_PI_2;
+        let mut chain = Chain::new([
+            DhParam::new(0.3, 0.0, 0.0),
+            DhParam::new(0.0, FRAC_PI_2, 0.0),
+            DhParam::new(0.0, 0.0, 0.2),
+            DhParam {
+                a: 0.15,
+                alpha: -FRAC_PI_2,
+                d: 0.05,
+                theta_offset: -0.4,
+            },
+            DhParam::new(0.1, 0.7, 0.0),
+            DhParam::new(0.0, FRAC_PI_2, 0.12),
+        ]);
+        chain.base = Pose::new(Vector3::new(-0.1, 0.3, 0.8), Vector3::new(0.2, 0.4, -0.3));
+        let body = |m: f64, c: [f64; 3], off: f64| Body {
+            mass: m,
+            com: Vector3::from(c),
+            inertia: Matrix3::new(0.02, off, -off, off, 0.03, 0.5 * off, -off, 0.5 * off, 0.01),
+        };
+        ChainDynamics {
+            chain,
+            base_body: Body::ZERO,
+            bodies: [
+                body(2.0, [0.1, 0.02, -0.03], 0.002),
+                Body::ZERO,
+                body(1.5, [0.0, -0.05, 0.1], -0.001),
+                body(0.8, [0.04, 0.0, 0.02], 0.0005),
+                body(0.6, [-0.02, 0.03, 0.05], 0.0003),
+                Body::ZERO,
+            ],
+        }
+    }
+
+    #[test]
+    fn kernels_equal_the_world_frame_newton_euler_on_every_joint_kind() {
+        let d = mixed_chain();
+        let k = d.kernel();
+        let b = BaseMotion {
+            v: Vector3::new(0.1, -0.2, 0.3),
+            a: Vector3::new(0.5, 1.0, -2.0),
+            w: Vector3::new(-0.3, 0.2, 0.5),
+            dw: Vector3::new(0.4, -0.6, 0.1),
+        };
+        for s in 0..4 {
+            let q = SVector::<f64, 6>::from_fn(|i, _| (1.7 * i as f64 + s as f64).sin() * 2.0);
+            let qd = SVector::<f64, 6>::from_fn(|i, _| (0.9 * i as f64 - s as f64).cos() * 1.5);
+            let qdd =
+                SVector::<f64, 6>::from_fn(|i, _| (2.3 * i as f64 + 0.5 * s as f64).sin() * 4.0);
+            let m = d.motion(&q, &qd, &qdd, &b);
+            // external wrenches on the massless middle link and on the massless tip (the kernel's tail)
+            let mut ext = [Wrench::ZERO; 6];
+            if s % 2 == 1 {
+                ext[1] = Wrench::at_point(
+                    Vector3::new(1.0, -2.0, 0.5),
+                    &m.links[1].origin,
+                    Vector3::zeros(),
+                );
+                ext[5] = Wrench::at_point(
+                    Vector3::new(-3.0, 1.0, 4.0),
+                    &(m.links[5].origin + Vector3::new(0.02, 0.0, 0.05)),
+                    Vector3::new(0.2, -0.1, 0.3),
+                );
+            }
+            let reference = d.rnea_motion(&m, &G, &ext).0;
+            let tau = k.rnea(&q, &qd, &qdd, &b, &G, &ext);
+            assert_relative_eq!(tau, reference, epsilon = 1e-12, max_relative = 1e-12);
+            // M e_j = the torques of a unit acceleration of joint j from rest, without gravity
+            let mass = k.mass_matrix(&q);
+            let z = SVector::<f64, 6>::zeros();
+            for j in 0..6 {
+                let mj = d.motion(
+                    &q,
+                    &z,
+                    &SVector::<f64, 6>::ith(j, 1.0),
+                    &BaseMotion::default(),
+                );
+                let col = d.rnea_motion(&mj, &Vector3::zeros(), &[Wrench::ZERO; 6]).0;
+                assert_relative_eq!(mass.column(j).into_owned(), col, epsilon = 1e-13);
+            }
         }
     }
 }

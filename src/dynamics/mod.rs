@@ -18,7 +18,8 @@ pub mod derivatives;
 pub mod tree;
 
 pub use chain::{
-    body_inertial_wrench, chain_body_motion, BaseMotion, BodyMotion, ChainDynamics, ChainMotion,
+    body_inertial_wrench, chain_body_motion, BaseMotion, BodyMotion, ChainDynamics, ChainKernel,
+    ChainMotion,
 };
 pub use derivatives::{LinkWrench, Motion, PreparedChain, SpatialInertia};
 
