@@ -1,6 +1,7 @@
 use super::{Body, Wrench};
 use crate::kinematics::{Chain, Pose};
 use nalgebra::{Matrix3, Point3, SMatrix, SVector, Vector3};
+use std::f64::consts::FRAC_PI_2;
 
 /// Motion of the chain's base (frame 0), world frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -306,6 +307,64 @@ impl<const N: usize> ChainDynamics<N> {
         let bias = k.rnea(q, qd, &SVector::zeros(), base, gravity, ext);
         let chol = nalgebra::Cholesky::new(k.mass_matrix(q))?;
         Some(chol.solve(&(tau - bias)))
+    }
+}
+
+/// $(\sin x, \cos x)$ together, inlined, for the joint angles of the kernels: $x = k\pi/2 + r$ with
+/// $|r| \le \pi/4$ (Cody & Waite's reduction with $\pi/2$ split in a 33-bit head, exact times $k$, and a tail),
+/// then the Taylor series of $\sin r$ to $r^{17}$ and of $\cos r$ to $r^{18}$ (truncation below $10^{-19}$).
+/// Within $3\cdot10^{-16}$ of `f64::sin_cos` (test `kernel_sin_cos_is_within_round_off_of_the_library`); inlining
+/// lets the angles of all joints be evaluated side by side instead of one library call after another.
+/// $|x| > 10^5$, infinities and NaN go to `f64::sin_cos`.
+#[inline(always)]
+fn sin_cos(x: f64) -> (f64, f64) {
+    // π/2 = P1 + P1T: P1 the first 33 bits, so k·P1 is exact for |k| < 2^20
+    const P1: f64 = f64::from_bits(0x3ff9_21fb_5440_0000);
+    const P1T: f64 = f64::from_bits(0x3dd0_b461_1a62_6331);
+    // adding and subtracting 1.5·2^52 rounds to the nearest integer (no SSE4.1 `round` on baseline x86-64)
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    const S: [f64; 8] = {
+        let mut c = [0.0; 8];
+        let (mut f, mut n, mut sign) = (6.0, 3.0, -1.0);
+        let mut i = 0;
+        while i < 8 {
+            c[i] = sign / f;
+            f *= (n + 1.0) * (n + 2.0);
+            n += 2.0;
+            sign = -sign;
+            i += 1;
+        }
+        c
+    };
+    const C: [f64; 8] = {
+        let mut c = [0.0; 8];
+        let (mut f, mut n, mut sign) = (24.0, 4.0, 1.0);
+        let mut i = 0;
+        while i < 8 {
+            c[i] = sign / f;
+            f *= (n + 1.0) * (n + 2.0);
+            n += 2.0;
+            sign = -sign;
+            i += 1;
+        }
+        c
+    };
+    if x.is_nan() || x.abs() > 1e5 {
+        return x.sin_cos();
+    }
+    let k = (x * std::f64::consts::FRAC_2_PI + ROUND) - ROUND;
+    let r = (x - k * P1) - k * P1T;
+    let z = r * r;
+    let ps = S[0]
+        + z * (S[1] + z * (S[2] + z * (S[3] + z * (S[4] + z * (S[5] + z * (S[6] + z * S[7]))))));
+    let pc = C[0]
+        + z * (C[1] + z * (C[2] + z * (C[3] + z * (C[4] + z * (C[5] + z * (C[6] + z * C[7]))))));
+    let (sr, cr) = (r + r * z * ps, 1.0 - 0.5 * z + z * z * pc);
+    match (k as i64) & 3 {
+        0 => (sr, cr),
+        1 => (cr, -sr),
+        2 => (-sr, -cr),
+        _ => (-cr, sr),
     }
 }
 
@@ -639,13 +698,21 @@ impl<const N: usize> ChainKernel<N> {
             base_origin: d.chain.base.translation.vector,
             joints: std::array::from_fn(|i| {
                 let j = &d.chain.joints[i];
-                let (sa, ca) = j.alpha.sin_cos();
-                let (twist, sa, ca) = if sa.abs() <= 1e-15 && ca > 0.0 {
+                // the two common twists without a sin_cos call (what makes preparing cheap enough to do at
+                // every ChainDynamics::rnea); the others classified from their sine and cosine
+                let (twist, sa, ca) = if j.alpha == 0.0 {
                     (Twist::None, 0.0, 1.0)
-                } else if ca.abs() <= 1e-15 {
-                    (Twist::Quarter, sa.signum(), 0.0)
+                } else if (j.alpha.abs() - FRAC_PI_2).abs() <= 1e-15 {
+                    (Twist::Quarter, j.alpha.signum(), 0.0)
                 } else {
-                    (Twist::General, sa, ca)
+                    let (sa, ca) = j.alpha.sin_cos();
+                    if sa.abs() <= 1e-15 && ca > 0.0 {
+                        (Twist::None, 0.0, 1.0)
+                    } else if ca.abs() <= 1e-15 {
+                        (Twist::Quarter, sa.signum(), 0.0)
+                    } else {
+                        (Twist::General, sa, ca)
+                    }
                 };
                 KernelJoint {
                     ca,
@@ -670,12 +737,12 @@ impl<const N: usize> ChainKernel<N> {
         }
     }
 
-    /// $(\cos\theta_i, \sin\theta_i)$ of joints `0..n`.
+    /// $(\cos\theta_i, \sin\theta_i)$ of joints `from..n`.
     #[inline(always)]
-    fn cos_sin(&self, q: &SVector<f64, N>, n: usize) -> [(f64, f64); N] {
+    fn cos_sin(&self, q: &SVector<f64, N>, from: usize, n: usize) -> [(f64, f64); N] {
         let mut cs = [(1.0, 0.0); N];
-        for i in 0..n {
-            let (s, c) = (q[i] + self.joints[i].offset).sin_cos();
+        for i in from..n {
+            let (s, c) = sin_cos(q[i] + self.joints[i].offset);
             cs[i] = (c, s);
         }
         cs
@@ -694,7 +761,7 @@ impl<const N: usize> ChainKernel<N> {
     ) -> SVector<f64, N> {
         let any_ext = ext.iter().any(|e| *e != Wrench::ZERO);
         let n_act = if any_ext { N } else { self.active };
-        let cs = self.cos_sin(q, n_act);
+        let cs = self.cos_sin(q, 0, n_act);
         // base motion in frame-0 axes; gravity enters as an upward acceleration of the base
         let r0t = self.base_rotation.transpose();
         let (mut w, mut dw, mut a) = (r0t * base.w, r0t * base.dw, r0t * (base.a - gravity));
@@ -763,7 +830,8 @@ impl<const N: usize> ChainKernel<N> {
     /// unit acceleration of joint $i$; carried down the chain, its moment about each $o_{j-1}$ on $z_{j-1}$ is
     /// $M_{ji}$ ($j < i$).
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let cs = self.cos_sin(q, self.active);
+        // M does not depend on the first joint's angle (it turns the whole chain): θ_1 is not needed
+        let cs = self.cos_sin(q, 1, self.active);
         let mut m = SMatrix::<f64, N, N>::zeros();
         let mut child = OriginInertia::default();
         for i in (0..self.active).rev() {
@@ -928,7 +996,6 @@ pub(crate) mod tests {
     /// A 6-DOF chain with every twist and offset kind the kernels distinguish (α = 0, ±π/2 and other; p* = 0,
     /// (a, 0, 0) and other), a massless link in the middle and a massless last link.
     fn mixed_chain() -> ChainDynamics<6> {
-        use std::f64::consts::FRAC_PI_2;
         let mut chain = Chain::new([
             DhParam::new(0.3, 0.0, 0.0),
             DhParam::new(0.0, FRAC_PI_2, 0.0),
@@ -1009,5 +1076,28 @@ pub(crate) mod tests {
                 assert_relative_eq!(mass.column(j).into_owned(), col, epsilon = 1e-13);
             }
         }
+    }
+
+    #[test]
+    fn kernel_sin_cos_is_within_round_off_of_the_library() {
+        let mut worst: f64 = 0.0;
+        let mut check = |x: f64| {
+            let ((s, c), (s0, c0)) = (sin_cos(x), x.sin_cos());
+            worst = worst.max((s - s0).abs()).max((c - c0).abs());
+        };
+        for i in -200_000..=200_000 {
+            check(i as f64 * 2.5e-4); // ±50 rad, every quadrant boundary region
+        }
+        for k in -40..=40 {
+            let x = k as f64 * std::f64::consts::FRAC_PI_4;
+            for d in [0.0, 1e-12, -1e-12, 1e-6, -1e-6] {
+                check(x + d);
+            }
+        }
+        for x in [0.0, -0.0, 1e-300, 3.0e4, -9.9e4, 1e5, 2e5, 1e10] {
+            check(x);
+        }
+        assert!(worst <= 3e-16, "largest difference {worst:e}");
+        assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
     }
 }
