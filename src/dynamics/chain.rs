@@ -830,11 +830,22 @@ impl<const N: usize> ChainKernel<N> {
     /// unit acceleration of joint $i$; carried down the chain, its moment about each $o_{j-1}$ on $z_{j-1}$ is
     /// $M_{ji}$ ($j < i$).
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        // the same code twice: with the constant N (loops unrolled, no bounds checks) when every link has mass
+        if self.active == N {
+            self.crba(q, N)
+        } else {
+            self.crba(q, self.active.min(N))
+        }
+    }
+
+    /// The mass matrix when links `active..N` are massless.
+    #[inline(always)]
+    fn crba(&self, q: &SVector<f64, N>, active: usize) -> SMatrix<f64, N, N> {
         // M does not depend on the first joint's angle (it turns the whole chain): θ_1 is not needed
-        let cs = self.cos_sin(q, 1, self.active);
+        let cs = self.cos_sin(q, 1, active);
         let mut m = SMatrix::<f64, N, N>::zeros();
         let mut child = OriginInertia::default();
-        for i in (0..self.active).rev() {
+        for i in (0..active).rev() {
             let (j, (c, s)) = (&self.joints[i], cs[i]);
             // composite i..N about frame i-1's origin, frame i axes
             let comp = j.shift(&self.bodies[i].add(&child));

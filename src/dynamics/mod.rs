@@ -2,10 +2,16 @@
 //! external wrenches, composite-rigid-body mass matrix, gravity vector, forward dynamics
 //! (Featherstone, *Rigid Body Dynamics Algorithms*, ch. 5–6; Spong, Hutchinson & Vidyasagar ch. 7).
 //!
-//! Everything is computed in the world frame: the forward pass propagates angular velocity and acceleration and
-//! the linear acceleration of each frame origin; the backward pass sums inertial wrenches about the world
-//! origin. The same per-body motion also serves the *base-side* recursion ([`ChainDynamics::joint_torques_from_base`])
-//! used for a leg whose foot wrench is known and whose hip wrench is not (Kim & Kim sec. 4).
+//! [`ChainDynamics::motion`] and the recursions built on it work in the world frame: the forward pass propagates
+//! angular velocity and acceleration and the linear acceleration of each frame origin; the backward pass sums
+//! inertial wrenches about the world origin. The same per-body motion also serves the *base-side* recursion
+//! ([`ChainDynamics::joint_torques_from_base`]) used for a leg whose foot wrench is known and whose hip wrench is
+//! not (Kim & Kim sec. 4).
+//!
+//! [`ChainKernel`] (what [`ChainDynamics::rnea`], [`ChainDynamics::mass_matrix`] and
+//! [`ChainDynamics::forward_dynamics`] run) computes the torques and the mass matrix in the links' own DH frames
+//! instead, with the twist and offset of every joint classified once; prepared once, it is what
+//! `benches/pinocchio/compare.sh` times against Pinocchio's `rnea` and `crba`.
 //!
 //! [`derivatives`] differentiates the pass: the wrench the links need from the base, affine in $\ddot q$, with
 //! its exact derivatives in $q$ and $\dot q$ (the trunk equation of Kim & Kim (3.5) and its Jacobian use it).
