@@ -2,6 +2,9 @@
 //! smoothed aggregation for second and fourth order elliptic problems", Computing 56, 1996), used as the
 //! preconditioner of CG:
 //!
+//! - block storage ([`crate::bsr`]): the fine stiffness grouped into nodal blocks (3 × 3 for solids, 6 × 6 with
+//!   beam nodes; constrained DOFs padded with a decoupled unit diagonal), the coarse levels in 6 × 6 aggregate
+//!   blocks, so that the set-up products run on small dense blocks;
 //! - near-null space: the six rigid-body modes of the nodes (translations and rotations about the centroid;
 //!   a rotation DOF of a beam node carries its rotation mode);
 //! - strength of connection on nodal blocks: $s_{IJ} = \lVert K_{IJ}\rVert_F$, strong if
@@ -9,15 +12,19 @@
 //! - aggregation in three passes (root nodes with their whole strong neighbourhood, the rest joined to the
 //!   strongest neighbouring aggregate, leftovers grouped among themselves);
 //! - tentative prolongator by a thin QR of each aggregate's rows of the near-null space (the $R$ factors are
-//!   the coarse near-null space; rank-deficient aggregates keep only their independent modes);
-//! - prolongator smoothed by one damped-Jacobi step, $P = (I - \tfrac{4}{3\lambda} D^{-1} A) T$;
-//! - Galerkin coarse operators $A_c = P^T A P$ (row-parallel sparse products);
+//!   the coarse near-null space; rank-deficient aggregates keep only their independent modes, the others'
+//!   columns are zero and their coarse equations decoupled);
+//! - prolongator smoothed by one damped-Jacobi step on the filtered matrix $A_F$ (weak blocks dropped and added
+//!   to the diagonal block, as AMGCL's smoothed aggregation does), $P = (I - \tfrac{4}{3\lambda} D_F^{-1} A_F) T$,
+//!   which keeps $P$ and the coarse operators sparse;
+//! - Galerkin coarse operators $A_c = P^T A P$ (row-parallel block products);
 //! - Chebyshev smoothing on $D^{-1}A$ (same polynomial before and after the coarse correction, so the
 //!   V-cycle is a symmetric positive definite operator and CG stays valid);
 //! - sparse Cholesky (faer) on the coarsest level.
 use crate::assembly::DofMap;
+use crate::bsr::{spgemm, Bsr};
 use crate::error::{FeaError, Result};
-use crate::solver::{dot, inverse_diagonal, spmv, DirectSolver};
+use crate::solver::{dot, spmv, DirectSolver};
 use faer::linalg::solvers::SolveCore;
 use faer::{Conj, MatMut};
 use nalgebra::Vector3;
@@ -46,6 +53,9 @@ pub struct AmgParams {
     /// wide stencils of quadratic elements (a hex20 corner node couples to 80 nodes) would otherwise make
     /// aggregates of 50+ nodes, too coarse a coarse space. 0 keeps all.
     pub max_neighbours: usize,
+    /// Smooth the prolongator with the filtered matrix (strong blocks only, weak ones lumped on the diagonal
+    /// block) rather than the full one.
+    pub filter: bool,
 }
 
 impl Default for AmgParams {
@@ -54,29 +64,33 @@ impl Default for AmgParams {
             theta: 0.08,
             coarse_size: 3000,
             max_levels: 8,
-            degree: 2,
+            degree: 3,
             cheb_ratio: 1.0 / 30.0,
             lmax_safety: 1.1,
-            max_neighbours: 8,
+            max_neighbours: 16,
+            filter: false,
         }
     }
 }
 
 struct Level {
-    /// Operator of this level; `None` on level 0 (the caller's matrix).
-    a: Option<Csr>,
+    /// Operator of this level (on level 0 the caller's matrix in padded nodal blocks).
+    a: Bsr,
     dinv: Vec<f64>,
     lmax: f64,
-    /// Prolongator from the next level (n_this × n_next) and its transpose.
-    p: Csr,
-    pt: Csr,
+    /// Prolongator from the next level (padded rows of this level × coarse equations) and its transpose.
+    p: Bsr,
+    pt: Bsr,
 }
 
 /// Size and timing of one level, for `verbose`.
 #[derive(Debug, Clone)]
 pub struct LevelInfo {
+    /// Equations (padded ones included on coarse levels).
     pub equations: usize,
+    /// Stored non-zeros of the operator.
     pub nonzeros: usize,
+    /// Nodal blocks (fine level) or aggregates (coarse levels).
     pub blocks: usize,
     /// Seconds spent building this level's coarse operator (or factoring, on the coarsest).
     pub setup_s: f64,
@@ -84,10 +98,17 @@ pub struct LevelInfo {
     pub lmax: f64,
     /// Seconds spent in this level during the solve (smoothing, transfers; the factor solve on the coarsest).
     pub apply_s: std::cell::Cell<f64>,
+    /// Times this level was visited by a V-cycle.
+    pub visits: std::cell::Cell<usize>,
+    /// Set-up time by step (name, seconds).
+    pub steps: Vec<(&'static str, f64)>,
 }
 
 /// The multigrid hierarchy.
 pub struct Amg {
+    /// Padded position of each fine equation (block `pos / r0`, entry `pos % r0`) and the padded length.
+    pad0: Vec<u32>,
+    n_pad0: usize,
     levels: Vec<Level>,
     coarse_a: Csr,
     coarse: faer::sparse::linalg::solvers::Llt<u32, f64>,
@@ -95,81 +116,16 @@ pub struct Amg {
     params: AmgParams,
 }
 
-/// Row-parallel Gustavson product C = A B (CSR × CSR).
-pub fn spgemm(a: &Csr, b: &Csr) -> Csr {
-    assert_eq!(a.cols(), b.rows(), "spgemm: inner dimensions");
-    let (n, m) = (a.rows(), b.cols());
-    let aip = a.indptr();
-    let aip = aip.raw_storage();
-    let bip = b.indptr();
-    let bip = bip.raw_storage();
-    let (aind, aval, bind, bval) = (a.indices(), a.data(), b.indices(), b.data());
-    let chunk = (n / (8 * rayon::current_num_threads().max(1))).clamp(64, 1 << 16);
-    let parts: Vec<(Vec<u32>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(chunk))
-        .into_par_iter()
-        .map(|c| {
-            let (r0, r1) = (c * chunk, ((c + 1) * chunk).min(n));
-            let mut acc = vec![0.0f64; m];
-            let mut mark = vec![u32::MAX; m];
-            let mut cols: Vec<u32> = Vec::new();
-            let mut cnt = Vec::with_capacity(r1 - r0);
-            let (mut ind, mut val) = (Vec::new(), Vec::new());
-            for i in r0..r1 {
-                cols.clear();
-                for p in aip[i] as usize..aip[i + 1] as usize {
-                    let (k, av) = (aind[p] as usize, aval[p]);
-                    for q in bip[k] as usize..bip[k + 1] as usize {
-                        let j = bind[q] as usize;
-                        if mark[j] != i as u32 {
-                            mark[j] = i as u32;
-                            acc[j] = 0.0;
-                            cols.push(j as u32);
-                        }
-                        acc[j] += av * bval[q];
-                    }
-                }
-                cols.sort_unstable();
-                for &j in &cols {
-                    ind.push(j);
-                    val.push(acc[j as usize]);
-                }
-                cnt.push(cols.len() as u32);
-            }
-            (cnt, ind, val)
-        })
-        .collect();
-    let nnz: usize = parts.iter().map(|p| p.1.len()).sum();
-    let mut indptr = Vec::with_capacity(n + 1);
-    indptr.push(0u32);
-    let (mut ind, mut val) = (Vec::with_capacity(nnz), Vec::with_capacity(nnz));
-    for (cnt, pi, pv) in parts {
-        for c in cnt {
-            indptr.push(indptr.last().unwrap() + c);
-        }
-        ind.extend_from_slice(&pi);
-        val.extend_from_slice(&pv);
-    }
-    assert!(
-        nnz < u32::MAX as usize,
-        "spgemm: {nnz} non-zeros exceed u32"
-    );
-    CsMatI::new((n, m), indptr, ind, val)
-}
-
-fn transpose(a: &Csr) -> Csr {
-    a.transpose_view().to_csr()
-}
-
-/// Power-iteration estimate of λmax(D⁻¹A) (15 steps; Rayleigh quotient, a lower bound).
-fn lambda_max(a: &Csr, dinv: &[f64]) -> f64 {
-    let n = a.rows();
+/// Power-iteration estimate of λmax(D⁻¹A) for the operator `op` (15 steps; Rayleigh quotient, a lower bound).
+fn lambda_max(op: &dyn Fn(&[f64], &mut [f64]), dinv: &[f64]) -> f64 {
+    let n = dinv.len();
     let mut v: Vec<f64> = (0..n)
         .map(|i| 1.0 + ((i * 7919) % 13) as f64 / 13.0)
         .collect();
     let mut w = vec![0.0; n];
     let mut lam = 1.0;
     for _ in 0..15 {
-        spmv(a, &v, &mut w);
+        op(&v, &mut w);
         w.par_iter_mut().zip(dinv).for_each(|(x, d)| *x *= d);
         // Rayleigh quotient in the D-inner product: (v, D⁻¹Av)_D / (v, v)_D.
         let num: f64 = v
@@ -189,68 +145,41 @@ fn lambda_max(a: &Csr, dinv: &[f64]) -> f64 {
     lam
 }
 
-/// Strength graph on the nodal blocks of a level (equations `ptr[b]..ptr[b+1]`): CSR (ptr, neighbours,
-/// relative strengths), at most `keep` strongest neighbours per block before symmetrisation (0: all).
-fn strength_graph(
-    a: &Csr,
-    ptr: &[usize],
-    theta: f64,
-    keep: usize,
-) -> (Vec<usize>, Vec<u32>, Vec<f32>) {
-    let nb = ptr.len() - 1;
-    let mut eq_block = vec![0u32; a.rows()];
-    for b in 0..nb {
-        for e in ptr[b]..ptr[b + 1] {
-            eq_block[e] = b as u32;
-        }
-    }
-    // Squared Frobenius norms of the blocks of each block row.
-    let rows: Vec<(Vec<u32>, Vec<f64>)> = (0..nb)
-        .into_par_iter()
-        .with_min_len(256)
-        .map_init(
-            || (vec![u32::MAX; nb], vec![0.0f64; nb], Vec::<u32>::new()),
-            |(mark, acc, cols), b| {
-                cols.clear();
-                for e in ptr[b]..ptr[b + 1] {
-                    let row = a.outer_view(e).unwrap();
-                    for (j, v) in row.iter() {
-                        let bj = eq_block[j] as usize;
-                        if mark[bj] != b as u32 {
-                            mark[bj] = b as u32;
-                            acc[bj] = 0.0;
-                            cols.push(bj as u32);
-                        }
-                        acc[bj] += v * v;
-                    }
-                }
-                cols.sort_unstable();
-                let vals = cols.iter().map(|&j| acc[j as usize]).collect();
-                (cols.clone(), vals)
-            },
-        )
-        .collect();
-    let diag: Vec<f64> = rows
-        .iter()
-        .enumerate()
-        .map(|(b, (c, v))| {
-            c.iter()
-                .position(|&j| j as usize == b)
-                .map(|p| v[p])
+/// 1/d, or 1 where d is not positive.
+fn invert(d: &[f64]) -> Vec<f64> {
+    d.iter()
+        .map(|&x| if x > 0.0 { 1.0 / x } else { 1.0 })
+        .collect()
+}
+
+/// Strength graph on the blocks of `a`: CSR (ptr, neighbours, relative strengths), at most `keep` strongest
+/// neighbours per block before symmetrisation (0: all).
+fn strength_graph(a: &Bsr, theta: f64, keep: usize) -> (Vec<usize>, Vec<u32>, Vec<f32>) {
+    let nb = a.nbr;
+    let norm2 = |k: usize| a.block(k).iter().map(|v| v * v).sum::<f64>();
+    let diag: Vec<f64> = (0..nb)
+        .map(|i| {
+            a.ind[a.ptr[i]..a.ptr[i + 1]]
+                .binary_search(&(i as u32))
+                .map(|p| norm2(a.ptr[i] + p))
                 .unwrap_or(0.0)
         })
         .collect();
     let t2 = theta * theta;
-    let strong: Vec<Vec<(u32, f32)>> = rows
-        .par_iter()
-        .enumerate()
-        .map(|(b, (c, v))| {
+    let strong: Vec<Vec<(u32, f32)>> = (0..nb)
+        .into_par_iter()
+        .with_min_len(256)
+        .map(|b| {
             let mut out: Vec<(u32, f32)> = Vec::new();
-            for (&j, &s) in c.iter().zip(v) {
-                let j = j as usize;
+            for k in a.ptr[b]..a.ptr[b + 1] {
+                let j = a.ind[k] as usize;
+                if j == b {
+                    continue;
+                }
+                let s = norm2(k);
                 // ‖K_IJ‖² ≥ θ² ‖K_II‖ ‖K_JJ‖ on the squared norms.
                 let scale = (diag[b] * diag[j]).sqrt();
-                if j != b && s > 0.0 && s >= t2 * scale {
+                if s > 0.0 && s >= t2 * scale {
                     out.push((j as u32, (s / scale.max(f64::MIN_POSITIVE)) as f32));
                 }
             }
@@ -261,7 +190,6 @@ fn strength_graph(
             out
         })
         .collect();
-    drop(rows);
     // Symmetrise: i–j strong if either keeps the other.
     let mut sym: Vec<Vec<(u32, f32)>> = strong.clone();
     for (b, row) in strong.iter().enumerate() {
@@ -334,80 +262,142 @@ fn aggregate(gptr: &[usize], gind: &[u32], gval: &[f32]) -> (Vec<u32>, usize) {
     (agg, na as usize)
 }
 
-/// One aggregate's thin QR: orthonormal columns (values on its equations) and the rows of R.
-type AggregateQr = (Vec<Vec<f64>>, Vec<[f64; 6]>);
+/// One aggregate's thin QR: orthonormal columns (values on its rows, member by member) and R (6 × 6).
+type AggregateQr = (Vec<Vec<f64>>, [[f64; 6]; 6]);
 
-/// Tentative prolongator of the aggregation and the coarse near-null space (rows: coarse equations, 6 columns),
-/// and the coarse block pointer (one block per aggregate).
-fn tentative(
-    ptr: &[usize],
-    agg: &[u32],
-    n_agg: usize,
-    b: &[[f64; 6]],
-) -> (Csr, Vec<[f64; 6]>, Vec<usize>) {
-    let n = b.len();
+/// Tentative prolongator of the aggregation (blocks r × 6, one per block row) and the coarse near-null space
+/// (6 rows per aggregate; the rows of a rank-deficient aggregate's missing modes are zero). `b` holds the
+/// near-null space on the padded rows of this level.
+fn tentative(r: usize, agg: &[u32], n_agg: usize, b: &[[f64; 6]]) -> (Bsr, Vec<[f64; 6]>) {
+    let nb = agg.len();
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); n_agg];
     for (blk, &a) in agg.iter().enumerate() {
-        members[a as usize].extend(ptr[blk]..ptr[blk + 1]);
+        members[a as usize].push(blk);
     }
-    // Per aggregate: orthonormal columns (values on its equations) and R (k × 6).
+    // Per aggregate: orthonormal columns (values on its rows, member by member) and R (6 × 6).
     let qr: Vec<AggregateQr> = members
         .par_iter()
-        .map(|eqs| {
+        .map(|blks| {
+            let rows: Vec<usize> = blks.iter().flat_map(|&i| i * r..(i + 1) * r).collect();
             let mut qs: Vec<Vec<f64>> = Vec::new();
-            let mut rs: Vec<[f64; 6]> = Vec::new();
-            let mut coef = vec![[0.0f64; 6]; 6]; // coef[q][mode]
+            let mut coef = [[0.0f64; 6]; 6]; // coef[q][mode]
             for m in 0..6 {
-                let mut v: Vec<f64> = eqs.iter().map(|&e| b[e][m]).collect();
+                let mut v: Vec<f64> = rows.iter().map(|&e| b[e][m]).collect();
                 let norm0 = v.iter().map(|x| x * x).sum::<f64>().sqrt();
                 if norm0 == 0.0 {
                     continue;
                 }
+                let mut c_m = [0.0f64; 6];
                 for _ in 0..2 {
                     for (qi, q) in qs.iter().enumerate() {
                         let c: f64 = q.iter().zip(&v).map(|(a, b)| a * b).sum();
-                        coef[qi][m] += c;
+                        c_m[qi] += c;
                         v.iter_mut().zip(q).for_each(|(x, y)| *x -= c * y);
                     }
                 }
                 let nv = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                for (qi, c) in c_m.iter().enumerate().take(qs.len()) {
+                    coef[qi][m] = *c;
+                }
                 if nv > 1e-8 * norm0 {
                     v.iter_mut().for_each(|x| *x /= nv);
                     coef[qs.len()][m] = nv;
                     qs.push(v);
                 }
             }
-            for qi in 0..qs.len() {
-                rs.push(coef[qi]);
-            }
-            (qs, rs)
+            (qs, coef)
         })
         .collect();
-    let mut cptr = vec![0usize];
-    let mut bc = Vec::new();
-    let mut col0 = Vec::with_capacity(n_agg);
-    for (_, rs) in &qr {
-        col0.push(bc.len());
-        bc.extend_from_slice(rs);
-        cptr.push(bc.len());
+    let mut bc = vec![[0.0f64; 6]; n_agg * 6];
+    for (a, (_, coef)) in qr.iter().enumerate() {
+        bc[a * 6..(a + 1) * 6].copy_from_slice(coef);
     }
-    let mut tri = sprs::TriMatI::<f64, u32>::with_capacity((n, bc.len()), n * 6);
-    for (a, eqs) in members.iter().enumerate() {
-        for (k, q) in qr[a].0.iter().enumerate() {
-            for (&e, &v) in eqs.iter().zip(q) {
-                if v != 0.0 {
-                    tri.add_triplet(e, col0[a] + k, v);
+    let mut rows: Vec<(Vec<u32>, Vec<f64>)> = vec![(Vec::new(), Vec::new()); nb];
+    for (a, blks) in members.iter().enumerate() {
+        let qs = &qr[a].0;
+        for (mi, &blk) in blks.iter().enumerate() {
+            let mut val = vec![0.0; r * 6];
+            for li in 0..r {
+                for (q, col) in qs.iter().enumerate() {
+                    val[li * 6 + q] = col[mi * r + li];
                 }
             }
+            rows[blk] = (vec![a as u32], val);
         }
     }
-    (tri.to_csr(), bc, cptr)
+    (Bsr::from_rows(nb, n_agg, r, 6, rows), bc)
+}
+
+/// The filtered matrix of `a` on the strength graph: strong blocks kept, weak off-diagonal blocks added to
+/// the diagonal block (so the filtered matrix maps the translations as `a` does).
+fn filtered(a: &Bsr, gptr: &[usize], gind: &[u32]) -> Bsr {
+    let bs = a.r * a.c;
+    let rows: Vec<(Vec<u32>, Vec<f64>)> = (0..a.nbr)
+        .into_par_iter()
+        .with_min_len(256)
+        .map(|i| {
+            let strong = &gind[gptr[i]..gptr[i + 1]];
+            let (mut ind, mut val) = (Vec::new(), Vec::new());
+            let mut lumped = vec![0.0; bs];
+            let mut kd = usize::MAX;
+            for k in a.ptr[i]..a.ptr[i + 1] {
+                let j = a.ind[k];
+                if j as usize == i {
+                    kd = ind.len();
+                    ind.push(j);
+                    val.extend_from_slice(a.block(k));
+                } else if strong.binary_search(&j).is_ok() {
+                    ind.push(j);
+                    val.extend_from_slice(a.block(k));
+                } else {
+                    lumped.iter_mut().zip(a.block(k)).for_each(|(x, y)| *x += y);
+                }
+            }
+            if kd != usize::MAX {
+                val[kd * bs..(kd + 1) * bs]
+                    .iter_mut()
+                    .zip(&lumped)
+                    .for_each(|(x, y)| *x += y);
+            }
+            (ind, val)
+        })
+        .collect();
+    Bsr::from_rows(a.nbr, a.nbc, a.r, a.c, rows)
+}
+
+/// P = T − ω D⁻¹ (A T): the pattern of A T (which holds T's block in each row), T added in place.
+fn smooth_prolongator(t: &Bsr, at: Bsr, dinv: &[f64], omega: f64) -> Bsr {
+    let (r, c) = (at.r, at.c);
+    let bs = r * c;
+    let mut p = at;
+    for i in 0..p.nbr {
+        for k in p.ptr[i]..p.ptr[i + 1] {
+            for li in 0..r {
+                let w = -omega * dinv[i * r + li];
+                p.val[k * bs + li * c..k * bs + (li + 1) * c]
+                    .iter_mut()
+                    .for_each(|v| *v *= w);
+            }
+        }
+        for kt in t.ptr[i]..t.ptr[i + 1] {
+            let j = t.ind[kt];
+            let kp = p.ptr[i]
+                + p.ind[p.ptr[i]..p.ptr[i + 1]]
+                    .binary_search(&j)
+                    .expect("A T holds T's pattern");
+            p.val[kp * bs..(kp + 1) * bs]
+                .iter_mut()
+                .zip(t.block(kt))
+                .for_each(|(x, y)| *x += y);
+        }
+    }
+    p
 }
 
 /// Chebyshev smoothing of `z` for A z = r on D⁻¹A over [λmax·ratio, λmax]; `zero` says z = 0 on entry.
 #[allow(clippy::too_many_arguments)]
 fn chebyshev(
-    a: &Csr,
+    op: &dyn Fn(&[f64], &mut [f64]),
     dinv: &[f64],
     lmax: f64,
     ratio: f64,
@@ -423,7 +413,7 @@ fn chebyshev(
     let sigma = theta / delta;
     let mut rho = 1.0 / sigma;
     let residual = |z: &[f64], res: &mut [f64]| {
-        spmv(a, z, res);
+        op(z, res);
         res.par_iter_mut()
             .zip(r)
             .zip(dinv)
@@ -470,16 +460,25 @@ impl Amg {
         phase: &mut dyn FnMut(&str),
     ) -> Result<Self> {
         let n = k.rows();
-        // Fine nodal blocks (equations of a node are consecutive) and the rigid-body modes.
-        let mut ptr = vec![0usize];
-        for e in 1..n {
-            if dofs.eq_owner[e].0 != dofs.eq_owner[e - 1].0 {
-                ptr.push(e);
+        let t = Instant::now();
+        // Fine nodal blocks (equations of a node are consecutive), padded to r0 entries by DOF index.
+        let r0 = if dofs.eq_owner.iter().any(|&(_, d)| d >= 3) {
+            6
+        } else {
+            3
+        };
+        let mut pad0 = Vec::with_capacity(n);
+        let mut nb0 = 0usize;
+        for e in 0..n {
+            if e > 0 && dofs.eq_owner[e].0 != dofs.eq_owner[e - 1].0 {
+                nb0 += 1;
             }
+            pad0.push((nb0 * r0 + dofs.eq_owner[e].1) as u32);
         }
         if n > 0 {
-            ptr.push(n);
+            nb0 += 1;
         }
+        let n_pad0 = nb0 * r0;
         let (mut lo, mut hi) = (
             Vector3::repeat(f64::INFINITY),
             Vector3::repeat(f64::NEG_INFINITY),
@@ -490,72 +489,134 @@ impl Amg {
         }
         let c = (lo + hi) / 2.0;
         let size = ((hi - lo).norm() / 2.0).max(1e-12);
-        let mut b: Vec<[f64; 6]> = dofs
-            .eq_owner
-            .iter()
-            .map(|&(node, d)| {
-                let x = (nodes[node] - c) / size;
-                let mut row = [0.0; 6];
-                if d < 3 {
-                    row[d] = 1.0;
-                    for (j, axis) in [Vector3::x(), Vector3::y(), Vector3::z()]
-                        .iter()
-                        .enumerate()
-                    {
-                        row[3 + j] = axis.cross(&x)[d];
-                    }
-                } else {
-                    row[d] = 1.0 / size;
+        let mut b = vec![[0.0f64; 6]; n_pad0];
+        for (e, &(node, d)) in dofs.eq_owner.iter().enumerate() {
+            let x = (nodes[node] - c) / size;
+            let row = &mut b[pad0[e] as usize];
+            if d < 3 {
+                row[d] = 1.0;
+                for (j, axis) in [Vector3::x(), Vector3::y(), Vector3::z()]
+                    .iter()
+                    .enumerate()
+                {
+                    row[3 + j] = axis.cross(&x)[d];
                 }
-                row
-            })
-            .collect();
+            } else {
+                row[d] = 1.0 / size;
+            }
+        }
         let mut levels: Vec<Level> = Vec::new();
         let mut info: Vec<LevelInfo> = Vec::new();
-        let mut cur: Option<Csr> = None;
+        let mut cur: Option<Bsr> = None;
+        let mut t_block = t.elapsed().as_secs_f64();
         loop {
             let t = Instant::now();
-            let a = cur.as_ref().unwrap_or(k);
-            let na = a.rows();
-            if na <= params.coarse_size || levels.len() + 1 >= params.max_levels {
+            let lv = levels.len();
+            let na = if lv == 0 {
+                n
+            } else {
+                cur.as_ref().unwrap().rows()
+            };
+            if na <= params.coarse_size || lv + 1 >= params.max_levels {
                 break;
             }
-            let lv = levels.len();
+            let mut steps = Vec::new();
+            let mut ts = Instant::now();
+            let mut lap = |name: &'static str, steps: &mut Vec<(&'static str, f64)>| {
+                steps.push((name, ts.elapsed().as_secs_f64()));
+                ts = Instant::now();
+            };
             phase(&format!(
                 "multigrid level {lv}: {na} equations, aggregation"
             ));
-            let dinv = inverse_diagonal(a);
-            let lmax = params.lmax_safety * lambda_max(a, &dinv);
-            let (gptr, gind, gval) = strength_graph(a, &ptr, params.theta, params.max_neighbours);
+            if lv == 0 {
+                cur = Some(Bsr::from_csr(k, &pad0, nb0, r0));
+                lap("blocks", &mut steps);
+            }
+            let a = cur.as_ref().unwrap();
+            let dinv = invert(&a.diagonal());
+            let lmax = params.lmax_safety * lambda_max(&|x, y| a.spmv(x, y), &dinv);
+            lap("λmax", &mut steps);
+            let (gptr, gind, gval) = strength_graph(a, params.theta, params.max_neighbours);
+            lap("strength", &mut steps);
             let (agg, n_agg) = aggregate(&gptr, &gind, &gval);
-            let (t_p, bc, cptr) = tentative(&ptr, &agg, n_agg, &b);
-            if t_p.cols() as f64 > 0.8 * na as f64 {
+            lap("aggregation", &mut steps);
+            if (n_agg * 6) as f64 > 0.8 * na as f64 {
                 // Coarsening has stalled: solve this level directly.
                 break;
             }
-            // P = T − ω D⁻¹ A T.
-            let omega = 4.0 / 3.0 / lmax * params.lmax_safety;
+            let (t_p, bc) = tentative(a.r, &agg, n_agg, &b);
+            lap("tentative", &mut steps);
             phase(&format!(
                 "multigrid level {lv}: smoothed prolongator and Galerkin product ({} coarse equations)",
                 t_p.cols()
             ));
-            let at = spgemm(a, &t_p);
-            let p = smooth_prolongator(&t_p, &at, &dinv, omega);
-            drop(at);
-            let pt = transpose(&p);
+            // P = T − ω D_F⁻¹ A_F T with ω = 4 / (3 λmax(D_F⁻¹ A_F)).
+            let af;
+            let (af, dinv_f) = if params.filter {
+                af = filtered(a, &gptr, &gind);
+                let (d, dfull) = (af.diagonal(), a.diagonal());
+                let dinv_f: Vec<f64> = d
+                    .iter()
+                    .zip(&dfull)
+                    .map(|(&x, &y)| {
+                        if x > 0.0 {
+                            1.0 / x
+                        } else {
+                            1.0 / y.max(f64::MIN_POSITIVE)
+                        }
+                    })
+                    .collect();
+                (&af, dinv_f)
+            } else {
+                (a, dinv.clone())
+            };
+            let lf = if params.filter {
+                params.lmax_safety * lambda_max(&|x, y| af.spmv(x, y), &dinv_f)
+            } else {
+                lmax
+            };
+            let omega = 4.0 / 3.0 / lf;
+            lap("filter", &mut steps);
+            let at = spgemm(af, &t_p);
+            let p = smooth_prolongator(&t_p, at, &dinv_f, omega);
+            drop(t_p);
+            lap("smoothing P", &mut steps);
+            let pt = p.transpose();
             let ap = spgemm(a, &p);
-            let ac = spgemm(&pt, &ap);
+            lap("A·P", &mut steps);
+            let mut ac = spgemm(&pt, &ap);
             drop(ap);
+            // Coarse equations of missing modes (zero columns of P): unit diagonal, decoupled.
+            let bs = ac.r * ac.c;
+            for i in 0..ac.nbr {
+                if let Ok(q) = ac.ind[ac.ptr[i]..ac.ptr[i + 1]].binary_search(&(i as u32)) {
+                    let kd = ac.ptr[i] + q;
+                    for l in 0..ac.r {
+                        let v = &mut ac.val[kd * bs + l * ac.c + l];
+                        if *v == 0.0 {
+                            *v = 1.0;
+                        }
+                    }
+                }
+            }
+            lap("Pᵀ·(AP)", &mut steps);
+            if lv == 0 {
+                steps[0].1 += t_block;
+                t_block = 0.0;
+            }
             info.push(LevelInfo {
                 equations: na,
-                nonzeros: a.nnz(),
-                blocks: ptr.len() - 1,
-                setup_s: t.elapsed().as_secs_f64(),
+                nonzeros: if lv == 0 { k.nnz() } else { a.nnz() },
+                blocks: a.nbr,
+                setup_s: t.elapsed().as_secs_f64() + t_block,
                 lmax,
                 apply_s: 0.0.into(),
+                visits: 0.into(),
+                steps,
             });
             levels.push(Level {
-                a: cur.take(),
+                a: cur.take().unwrap(),
                 dinv,
                 lmax,
                 p,
@@ -563,12 +624,11 @@ impl Amg {
             });
             cur = Some(ac);
             b = bc;
-            ptr = cptr;
         }
         let t = Instant::now();
-        let coarse_a = match cur.take() {
-            Some(a) => a,
-            None => k.clone(),
+        let (coarse_a, blocks) = match (levels.is_empty(), cur.take()) {
+            (false, Some(a)) => (a.to_csr(), a.nbr),
+            _ => (k.clone(), nb0),
         };
         phase(&format!(
             "multigrid coarsest level: Cholesky of {} equations",
@@ -578,12 +638,16 @@ impl Amg {
         info.push(LevelInfo {
             equations: coarse_a.rows(),
             nonzeros: coarse_a.nnz(),
-            blocks: ptr.len() - 1,
+            blocks,
             setup_s: t.elapsed().as_secs_f64(),
             lmax: 0.0,
             apply_s: 0.0.into(),
+            visits: 0.into(),
+            steps: vec![("Cholesky", t.elapsed().as_secs_f64())],
         });
         Ok(Amg {
+            pad0,
+            n_pad0,
             levels,
             coarse_a,
             coarse,
@@ -603,25 +667,29 @@ impl Amg {
         total as f64 / self.info[0].nonzeros.max(1) as f64
     }
 
-    /// One V-cycle z = M⁻¹ r from level `l` (`k` is the fine matrix).
-    fn vcycle(&self, k: &Csr, l: usize, r: &[f64], z: &mut [f64]) {
+    /// One V-cycle z = M⁻¹ r from level `l`, on the padded equations of that level (on the coarsest
+    /// without levels above it, the caller's equations).
+    fn vcycle(&self, l: usize, r: &[f64], z: &mut [f64]) {
         let t = Instant::now();
+        let inf = &self.info[l];
+        inf.visits.set(inf.visits.get() + 1);
         if l == self.levels.len() {
             z.copy_from_slice(r);
             let n = z.len();
             self.coarse
                 .solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(z, n, 1));
-            let c = &self.info[l].apply_s;
-            c.set(c.get() + t.elapsed().as_secs_f64());
+            inf.apply_s
+                .set(inf.apply_s.get() + t.elapsed().as_secs_f64());
             return;
         }
         let lev = &self.levels[l];
-        let a = lev.a.as_ref().unwrap_or(k);
-        let n = a.rows();
+        let op = |x: &[f64], y: &mut [f64]| lev.a.spmv(x, y);
+        z.par_iter_mut().for_each(|v| *v = 0.0);
+        let n = r.len();
         let (mut res, mut d) = (vec![0.0; n], vec![0.0; n]);
         let pr = &self.params;
         chebyshev(
-            a,
+            &op,
             &lev.dinv,
             lev.lmax,
             pr.cheb_ratio,
@@ -632,19 +700,19 @@ impl Amg {
             &mut res,
             &mut d,
         );
-        spmv(a, z, &mut res);
+        op(z, &mut res);
         res.par_iter_mut().zip(r).for_each(|(x, ri)| *x = ri - *x);
         let nc = lev.p.cols();
         let mut rc = vec![0.0; nc];
-        spmv(&lev.pt, &res, &mut rc);
+        lev.pt.spmv(&res, &mut rc);
         let mut zc = vec![0.0; nc];
         let own = t.elapsed().as_secs_f64();
-        self.vcycle(k, l + 1, &rc, &mut zc);
+        self.vcycle(l + 1, &rc, &mut zc);
         let t = Instant::now();
-        spmv(&lev.p, &zc, &mut res);
+        lev.p.spmv(&zc, &mut res);
         z.par_iter_mut().zip(&res).for_each(|(zi, ci)| *zi += ci);
         chebyshev(
-            a,
+            &op,
             &lev.dinv,
             lev.lmax,
             pr.cheb_ratio,
@@ -655,32 +723,72 @@ impl Amg {
             &mut res,
             &mut d,
         );
-        let c = &self.info[l].apply_s;
-        c.set(c.get() + own + t.elapsed().as_secs_f64());
+        inf.apply_s
+            .set(inf.apply_s.get() + own + t.elapsed().as_secs_f64());
     }
 
-    /// Applies the preconditioner: z = M⁻¹ r.
-    pub fn apply(&self, k: &Csr, r: &[f64], z: &mut [f64]) {
-        z.iter_mut().for_each(|v| *v = 0.0);
-        self.vcycle(k, 0, r, z);
+    /// The fine equations' vector in the padded nodal blocks of level 0.
+    fn pad(&self, x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; self.n_pad0];
+        for (e, &p) in self.pad0.iter().enumerate() {
+            y[p as usize] = x[e];
+        }
+        y
     }
 
-    /// One line per level: equations, non-zeros, blocks, setup and solve time.
+    /// The fine equations of a padded vector.
+    fn unpad(&self, y: &[f64], x: &mut [f64]) {
+        x.par_iter_mut()
+            .zip(&self.pad0)
+            .for_each(|(xi, &p)| *xi = y[p as usize]);
+    }
+
+    /// Applies the preconditioner: z = M⁻¹ r (fine equations).
+    pub fn apply(&self, r: &[f64], z: &mut [f64]) {
+        if self.levels.is_empty() {
+            self.vcycle(0, r, z);
+            return;
+        }
+        let rp = self.pad(r);
+        let mut zp = vec![0.0; self.n_pad0];
+        self.vcycle(0, &rp, &mut zp);
+        self.unpad(&zp, z);
+    }
+
+    /// Set-up seconds of all levels.
+    pub fn setup_seconds(&self) -> f64 {
+        self.info.iter().map(|l| l.setup_s).sum()
+    }
+
+    /// One line per level: equations, non-zeros, blocks, coarsening ratio, set-up time (by step) and the time
+    /// spent in the level during the solves.
     pub fn report(&self) -> String {
         let mut s = format!(
-            "smoothed-aggregation AMG: {} levels, operator complexity {:.2}\n",
+            "smoothed-aggregation AMG: {} levels, operator complexity {:.2}, set-up {:.2} s\n",
             self.n_levels(),
-            self.operator_complexity()
+            self.operator_complexity(),
+            self.setup_seconds()
         );
         for (i, l) in self.info.iter().enumerate() {
+            let ratio = match self.info.get(i + 1) {
+                Some(c) => format!(
+                    ", coarsening {:.1}:1",
+                    l.equations as f64 / c.equations.max(1) as f64
+                ),
+                None => String::new(),
+            };
+            let steps: Vec<String> = l.steps.iter().map(|(n, t)| format!("{n} {t:.2}")).collect();
             s += &format!(
-                "  level {i}: {} equations, {} non-zeros, {} blocks, λmax(D⁻¹A) {:.3}, setup {:.2} s, solve {:.2} s{}\n",
+                "  level {i}: {} equations, {} non-zeros ({:.0}/row), {} blocks{ratio}, λmax(D⁻¹A) {:.3}, set-up {:.2} s [{}], solve {:.2} s in {} visits{}\n",
                 l.equations,
                 l.nonzeros,
+                l.nonzeros as f64 / l.equations.max(1) as f64,
                 l.blocks,
                 l.lmax,
                 l.setup_s,
+                steps.join(", "),
                 l.apply_s.get(),
+                l.visits.get(),
                 if i == self.levels.len() { " (direct)" } else { "" }
             );
         }
@@ -703,51 +811,8 @@ fn factor(a: &Csr) -> Result<faer::sparse::linalg::solvers::Llt<u32, f64>> {
     })
 }
 
-/// P = T − ω D⁻¹ (A T), merged row by row (both CSR with sorted columns).
-fn smooth_prolongator(t: &Csr, at: &Csr, dinv: &[f64], omega: f64) -> Csr {
-    let n = t.rows();
-    let rows: Vec<(Vec<u32>, Vec<f64>)> = (0..n)
-        .into_par_iter()
-        .with_min_len(1024)
-        .map(|i| {
-            let (tr, ar) = (t.outer_view(i).unwrap(), at.outer_view(i).unwrap());
-            let (ti, tv, ai, av) = (tr.indices(), tr.data(), ar.indices(), ar.data());
-            let (mut ind, mut val) = (Vec::new(), Vec::new());
-            let (mut p, mut q) = (0, 0);
-            let w = omega * dinv[i];
-            while p < ti.len() || q < ai.len() {
-                let cp = ti.get(p).copied().unwrap_or(u32::MAX);
-                let cq = ai.get(q).copied().unwrap_or(u32::MAX);
-                let (c, v) = if cp < cq {
-                    p += 1;
-                    (cp, tv[p - 1])
-                } else if cq < cp {
-                    q += 1;
-                    (cq, -w * av[q - 1])
-                } else {
-                    p += 1;
-                    q += 1;
-                    (cp, tv[p - 1] - w * av[q - 1])
-                };
-                if v != 0.0 {
-                    ind.push(c);
-                    val.push(v);
-                }
-            }
-            (ind, val)
-        })
-        .collect();
-    let mut indptr = vec![0u32];
-    let (mut ind, mut val) = (Vec::new(), Vec::new());
-    for (i, v) in rows {
-        ind.extend_from_slice(&i);
-        val.extend_from_slice(&v);
-        indptr.push(ind.len() as u32);
-    }
-    CsMatI::new((n, t.cols()), indptr, ind, val)
-}
-
-/// CG on `k x = b` preconditioned by the hierarchy `amg` (from x = 0, relative residual `tol`);
+/// CG on `k x = b` preconditioned by the hierarchy `amg` (from x = 0, relative residual `tol`), run on the
+/// padded nodal blocks of the hierarchy's fine level (the same matrix as `k`, stored blockwise);
 /// `progress` gets (iteration, relative residual) every iteration. Returns the solution and the iterations.
 pub fn pcg_amg(
     k: &Csr,
@@ -757,5 +822,29 @@ pub fn pcg_amg(
     max_iter: usize,
     progress: &mut dyn FnMut(usize, f64),
 ) -> Result<(Vec<f64>, usize)> {
-    crate::solver::pcg_core(k, b, tol, max_iter, 1, progress, |r, z| amg.apply(k, r, z))
+    let Some(fine) = amg.levels.first() else {
+        return crate::solver::pcg_core(
+            |x, y| spmv(k, x, y),
+            b,
+            tol,
+            max_iter,
+            1,
+            progress,
+            |r, z| amg.apply(r, z),
+        );
+    };
+    assert_eq!(b.len(), amg.pad0.len(), "pcg_amg: right-hand side length");
+    let bp = amg.pad(b);
+    let (xp, its) = crate::solver::pcg_core(
+        |x, y| fine.a.spmv(x, y),
+        &bp,
+        tol,
+        max_iter,
+        1,
+        progress,
+        |r, z| amg.vcycle(0, r, z),
+    )?;
+    let mut x = vec![0.0; b.len()];
+    amg.unpad(&xp, &mut x);
+    Ok((x, its))
 }

@@ -22,6 +22,7 @@ pub mod amg;
 pub mod analysis;
 pub mod assembly;
 pub mod beam;
+pub mod bsr;
 pub mod error;
 pub mod generate;
 pub mod io;

@@ -131,11 +131,11 @@ pub(crate) fn inverse_diagonal(k: &CsMatI<f64, u32>) -> Vec<f64> {
     diag
 }
 
-/// Preconditioned conjugate gradient from x = 0, shared by [`pcg`] and [`crate::amg`]:
-/// `precondition(r, z)` sets z = M⁻¹ r; `progress` gets (iteration, relative residual) every
+/// Preconditioned conjugate gradient from x = 0, shared by [`pcg`] and [`crate::amg`]: `op(x, y)` sets
+/// y = K x, `precondition(r, z)` sets z = M⁻¹ r; `progress` gets (iteration, relative residual) every
 /// `progress_every` steps. Returns the solution and the number of iterations.
 pub(crate) fn pcg_core(
-    k: &CsMatI<f64, u32>,
+    op: impl Fn(&[f64], &mut [f64]),
     b: &[f64],
     tol: f64,
     max_iter: usize,
@@ -157,7 +157,7 @@ pub(crate) fn pcg_core(
     let mut rz = dot(&r, &z);
     let mut res = 1.0;
     for it in 0..max_iter {
-        spmv(k, &p, &mut q);
+        op(&p, &mut q);
         let pq = dot(&p, &q);
         if !(pq > 0.0) {
             return Err(FeaError::NoConvergence {
@@ -210,7 +210,16 @@ pub fn pcg(
             .zip(&diag)
             .for_each(|((zi, ri), di)| *zi = ri * di);
     };
-    pcg_core(k, b, tol, max_iter, 100, progress, jacobi).map(|(x, _)| x)
+    pcg_core(
+        |x, y| spmv(k, x, y),
+        b,
+        tol,
+        max_iter,
+        100,
+        progress,
+        jacobi,
+    )
+    .map(|(x, _)| x)
 }
 
 /// Component `d` (0..3) of the displacement θ × x of a point at `x` under a unit rotation θ about global

@@ -93,8 +93,8 @@ fn v_cycle_is_symmetric_and_multilevel() {
         .map(|i| ((i * 53) % 97) as f64 / 97.0 - 0.5)
         .collect();
     let (mut mx, mut my) = (vec![0.0; n], vec![0.0; n]);
-    amg.apply(&asm.k, &x, &mut mx);
-    amg.apply(&asm.k, &y, &mut my);
+    amg.apply(&x, &mut mx);
+    amg.apply(&y, &mut my);
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
     let (a, b) = (dot(&mx, &y), dot(&x, &my));
     assert!((a - b).abs() < 1e-10 * a.abs().max(b.abs()), "{a} vs {b}");

@@ -1,0 +1,349 @@
+//! Block compressed sparse rows with one fixed block shape (r × c, dense row-major blocks), the storage of the
+//! multigrid set-up and coarse levels ([`crate::amg`]): the stiffness of solids is made of 3 × 3 nodal blocks and
+//! the coarse operators of 6 × 6 aggregate blocks, so one column index serves r·c values and the products run
+//! on small dense blocks (the value types of AMGCL's `static_matrix` serve the same purpose).
+use rayon::prelude::*;
+use sprs::CsMatI;
+
+/// A block sparse matrix: `nbr` × `nbc` blocks of `r` × `c` scalars; block row `i` holds the blocks
+/// `ptr[i]..ptr[i+1]` with block columns `ind` (sorted) and values `val[k·r·c ..][..r·c]` (row-major).
+#[derive(Debug, Clone)]
+pub struct Bsr {
+    pub nbr: usize,
+    pub nbc: usize,
+    pub r: usize,
+    pub c: usize,
+    pub ptr: Vec<usize>,
+    pub ind: Vec<u32>,
+    pub val: Vec<f64>,
+}
+
+/// out += a · b for dense row-major a (r × m) and b (m × c).
+#[inline(always)]
+fn gemm_fixed<const R: usize, const M: usize, const C: usize>(
+    a: &[f64],
+    b: &[f64],
+    out: &mut [f64],
+) {
+    let (a, b, out) = (&a[..R * M], &b[..M * C], &mut out[..R * C]);
+    for i in 0..R {
+        for k in 0..M {
+            let aik = a[i * M + k];
+            for j in 0..C {
+                out[i * C + j] += aik * b[k * C + j];
+            }
+        }
+    }
+}
+
+/// out += a · b (r × m times m × c), with the shapes of elasticity unrolled.
+#[inline]
+fn gemm_acc(r: usize, m: usize, c: usize, a: &[f64], b: &[f64], out: &mut [f64]) {
+    match (r, m, c) {
+        (3, 3, 3) => gemm_fixed::<3, 3, 3>(a, b, out),
+        (3, 3, 6) => gemm_fixed::<3, 3, 6>(a, b, out),
+        (6, 3, 6) => gemm_fixed::<6, 3, 6>(a, b, out),
+        (6, 6, 6) => gemm_fixed::<6, 6, 6>(a, b, out),
+        _ => {
+            for i in 0..r {
+                for k in 0..m {
+                    let aik = a[i * m + k];
+                    for j in 0..c {
+                        out[i * c + j] += aik * b[k * c + j];
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl Bsr {
+    /// Scalar rows and columns.
+    pub fn rows(&self) -> usize {
+        self.nbr * self.r
+    }
+    pub fn cols(&self) -> usize {
+        self.nbc * self.c
+    }
+    /// Stored scalars (explicit zeros of the blocks included).
+    pub fn nnz(&self) -> usize {
+        self.ind.len() * self.r * self.c
+    }
+    /// Values of block `k` (storage index).
+    pub fn block(&self, k: usize) -> &[f64] {
+        let bs = self.r * self.c;
+        &self.val[k * bs..(k + 1) * bs]
+    }
+
+    /// The scalar CSR matrix from a scalar CSR `a` grouped into blocks: scalar row/column `i` goes to padded
+    /// position `pos[i]` (block `pos[i] / r`, entry `pos[i] % r`); padded rows that no scalar maps to get a
+    /// unit diagonal (they stay decoupled). Square blocks (r × r).
+    pub fn from_csr(a: &CsMatI<f64, u32>, pos: &[u32], nb: usize, r: usize) -> Bsr {
+        assert_eq!(a.rows(), pos.len(), "from_csr: one position per row");
+        // Scalar rows of each block row.
+        let mut rows_of: Vec<Vec<u32>> = vec![Vec::new(); nb];
+        for (i, &p) in pos.iter().enumerate() {
+            rows_of[p as usize / r].push(i as u32);
+        }
+        let bs = r * r;
+        let parts: Vec<(Vec<u32>, Vec<f64>)> = (0..nb)
+            .into_par_iter()
+            .with_min_len(256)
+            .map_init(
+                || (vec![u32::MAX; nb], Vec::<u32>::new()),
+                |(mark, cols), ib| {
+                    cols.clear();
+                    for &i in &rows_of[ib] {
+                        for &j in a.outer_view(i as usize).unwrap().indices() {
+                            let jb = pos[j as usize] / r as u32;
+                            if mark[jb as usize] != ib as u32 {
+                                mark[jb as usize] = ib as u32;
+                                cols.push(jb);
+                            }
+                        }
+                    }
+                    if mark[ib] != ib as u32 {
+                        cols.push(ib as u32);
+                    }
+                    cols.sort_unstable();
+                    let mut val = vec![0.0; cols.len() * bs];
+                    for &i in &rows_of[ib] {
+                        let li = pos[i as usize] as usize % r;
+                        let row = a.outer_view(i as usize).unwrap();
+                        for (j, &v) in row.indices().iter().zip(row.data()) {
+                            let pj = pos[*j as usize] as usize;
+                            let k = cols.binary_search(&((pj / r) as u32)).unwrap();
+                            val[k * bs + li * r + pj % r] += v;
+                        }
+                    }
+                    // Unit diagonal on padding.
+                    let kd = cols.binary_search(&(ib as u32)).unwrap();
+                    let mut used = vec![false; r];
+                    for &i in &rows_of[ib] {
+                        used[pos[i as usize] as usize % r] = true;
+                    }
+                    for (l, u) in used.iter().enumerate() {
+                        if !u {
+                            val[kd * bs + l * r + l] = 1.0;
+                        }
+                    }
+                    (cols.clone(), val)
+                },
+            )
+            .collect();
+        Self::from_rows(nb, nb, r, r, parts)
+    }
+
+    /// Assembles block rows (sorted columns, values) into one matrix.
+    pub fn from_rows(
+        nbr: usize,
+        nbc: usize,
+        r: usize,
+        c: usize,
+        rows: Vec<(Vec<u32>, Vec<f64>)>,
+    ) -> Bsr {
+        let nnz: usize = rows.iter().map(|x| x.0.len()).sum();
+        let mut ptr = Vec::with_capacity(nbr + 1);
+        ptr.push(0);
+        let (mut ind, mut val) = (Vec::with_capacity(nnz), Vec::with_capacity(nnz * r * c));
+        for (i, v) in rows {
+            ind.extend_from_slice(&i);
+            val.extend_from_slice(&v);
+            ptr.push(ind.len());
+        }
+        Bsr {
+            nbr,
+            nbc,
+            r,
+            c,
+            ptr,
+            ind,
+            val,
+        }
+    }
+
+    /// y = A x, parallel over block rows.
+    pub fn spmv(&self, x: &[f64], y: &mut [f64]) {
+        match (self.r, self.c) {
+            (3, 3) => self.spmv_fixed::<3, 3>(x, y),
+            (6, 6) => self.spmv_fixed::<6, 6>(x, y),
+            (3, 6) => self.spmv_fixed::<3, 6>(x, y),
+            (6, 3) => self.spmv_fixed::<6, 3>(x, y),
+            _ => self.spmv_any(x, y),
+        }
+    }
+
+    fn spmv_fixed<const R: usize, const C: usize>(&self, x: &[f64], y: &mut [f64]) {
+        assert_eq!(
+            (x.len(), y.len()),
+            (self.cols(), self.rows()),
+            "spmv: lengths"
+        );
+        y.par_chunks_mut(R)
+            .enumerate()
+            .with_min_len(256)
+            .for_each(|(ib, yb)| {
+                let mut acc = [0.0f64; R];
+                for k in self.ptr[ib]..self.ptr[ib + 1] {
+                    let j = self.ind[k] as usize;
+                    let blk = &self.val[k * R * C..(k + 1) * R * C];
+                    let xb = &x[j * C..(j + 1) * C];
+                    for li in 0..R {
+                        let mut s = 0.0;
+                        for lj in 0..C {
+                            s += blk[li * C + lj] * xb[lj];
+                        }
+                        acc[li] += s;
+                    }
+                }
+                yb.copy_from_slice(&acc);
+            });
+    }
+
+    fn spmv_any(&self, x: &[f64], y: &mut [f64]) {
+        let (r, c) = (self.r, self.c);
+        let bs = r * c;
+        y.par_chunks_mut(r)
+            .enumerate()
+            .with_min_len(128)
+            .for_each(|(ib, yb)| {
+                yb.iter_mut().for_each(|v| *v = 0.0);
+                for k in self.ptr[ib]..self.ptr[ib + 1] {
+                    let j = self.ind[k] as usize;
+                    let blk = &self.val[k * bs..(k + 1) * bs];
+                    let xb = &x[j * c..(j + 1) * c];
+                    for (li, yv) in yb.iter_mut().enumerate() {
+                        let row = &blk[li * c..(li + 1) * c];
+                        *yv += row.iter().zip(xb).map(|(a, b)| a * b).sum::<f64>();
+                    }
+                }
+            });
+    }
+
+    /// The transpose (c × r blocks).
+    pub fn transpose(&self) -> Bsr {
+        let (r, c) = (self.r, self.c);
+        let bs = r * c;
+        let mut cnt = vec![0usize; self.nbc + 1];
+        for &j in &self.ind {
+            cnt[j as usize + 1] += 1;
+        }
+        for j in 0..self.nbc {
+            cnt[j + 1] += cnt[j];
+        }
+        let ptr = cnt.clone();
+        let mut next = cnt;
+        let mut ind = vec![0u32; self.ind.len()];
+        let mut val = vec![0.0; self.val.len()];
+        for i in 0..self.nbr {
+            for k in self.ptr[i]..self.ptr[i + 1] {
+                let j = self.ind[k] as usize;
+                let dst = next[j];
+                next[j] += 1;
+                ind[dst] = i as u32;
+                let (src, out) = (
+                    &self.val[k * bs..(k + 1) * bs],
+                    &mut val[dst * bs..(dst + 1) * bs],
+                );
+                for a in 0..r {
+                    for b in 0..c {
+                        out[b * r + a] = src[a * c + b];
+                    }
+                }
+            }
+        }
+        Bsr {
+            nbr: self.nbc,
+            nbc: self.nbr,
+            r: c,
+            c: r,
+            ptr,
+            ind,
+            val,
+        }
+    }
+
+    /// The scalar diagonal (square blocks).
+    pub fn diagonal(&self) -> Vec<f64> {
+        assert_eq!(self.r, self.c, "diagonal of non-square blocks");
+        let r = self.r;
+        let mut d = vec![0.0; self.rows()];
+        for i in 0..self.nbr {
+            if let Ok(p) = self.ind[self.ptr[i]..self.ptr[i + 1]].binary_search(&(i as u32)) {
+                let blk = self.block(self.ptr[i] + p);
+                for l in 0..r {
+                    d[i * r + l] = blk[l * r + l];
+                }
+            }
+        }
+        d
+    }
+
+    /// The scalar CSR matrix (every stored block entry, zeros included, so the pattern is blockwise).
+    pub fn to_csr(&self) -> CsMatI<f64, u32> {
+        let (r, c) = (self.r, self.c);
+        let bs = r * c;
+        let mut indptr = Vec::with_capacity(self.rows() + 1);
+        indptr.push(0u32);
+        let mut ind = Vec::with_capacity(self.nnz());
+        let mut val = Vec::with_capacity(self.nnz());
+        for i in 0..self.nbr {
+            for li in 0..r {
+                for k in self.ptr[i]..self.ptr[i + 1] {
+                    let j = self.ind[k] as usize;
+                    for lj in 0..c {
+                        ind.push((j * c + lj) as u32);
+                        val.push(self.val[k * bs + li * c + lj]);
+                    }
+                }
+                indptr.push(ind.len() as u32);
+            }
+        }
+        CsMatI::new((self.rows(), self.cols()), indptr, ind, val)
+    }
+}
+
+/// Row-parallel block Gustavson product C = A B (dense block accumulator per thread).
+pub fn spgemm(a: &Bsr, b: &Bsr) -> Bsr {
+    assert_eq!(a.c, b.r, "spgemm: block shapes");
+    assert_eq!(a.nbc, b.nbr, "spgemm: inner dimensions");
+    let (r, m, c) = (a.r, a.c, b.c);
+    let (abs, bbs, cbs) = (r * m, m * c, r * c);
+    let (n, nc) = (a.nbr, b.nbc);
+    let chunk = (n / (8 * rayon::current_num_threads().max(1))).clamp(16, 1 << 14);
+    let parts: Vec<Vec<(Vec<u32>, Vec<f64>)>> = (0..n.div_ceil(chunk))
+        .into_par_iter()
+        .map(|ch| {
+            let (r0, r1) = (ch * chunk, ((ch + 1) * chunk).min(n));
+            let mut acc = vec![0.0f64; nc * cbs];
+            let mut mark = vec![u32::MAX; nc];
+            let mut cols: Vec<u32> = Vec::new();
+            let mut out = Vec::with_capacity(r1 - r0);
+            for i in r0..r1 {
+                cols.clear();
+                for p in a.ptr[i]..a.ptr[i + 1] {
+                    let k = a.ind[p] as usize;
+                    let ab = &a.val[p * abs..(p + 1) * abs];
+                    for q in b.ptr[k]..b.ptr[k + 1] {
+                        let j = b.ind[q] as usize;
+                        let dst = &mut acc[j * cbs..(j + 1) * cbs];
+                        if mark[j] != i as u32 {
+                            mark[j] = i as u32;
+                            dst.iter_mut().for_each(|v| *v = 0.0);
+                            cols.push(j as u32);
+                        }
+                        gemm_acc(r, m, c, ab, &b.val[q * bbs..(q + 1) * bbs], dst);
+                    }
+                }
+                cols.sort_unstable();
+                let mut val = Vec::with_capacity(cols.len() * cbs);
+                for &j in &cols {
+                    val.extend_from_slice(&acc[j as usize * cbs..(j as usize + 1) * cbs]);
+                }
+                out.push((cols.clone(), val));
+            }
+            out
+        })
+        .collect();
+    Bsr::from_rows(n, nc, r, c, parts.into_iter().flatten().collect())
+}
