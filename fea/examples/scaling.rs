@@ -70,7 +70,7 @@ fn main() {
         std::fs::write(format!("{p}.tip.txt"), eqs.join("\n") + "\n").unwrap();
     }
     let mut amg = fea::amg::AmgParams::default();
-    // FEA_AMG="theta,degree,cheb_ratio,lmax_safety,coarse_size,max_neighbours[,filter 0|1]" overrides the multigrid parameters (tuning).
+    // FEA_AMG="theta,degree,cheb_ratio,lmax_safety,coarse_size,max_neighbours[,filter 0|1[,f32 smoother 0|1[,block Jacobi 0|1]]]" overrides the multigrid parameters (tuning).
     if let Ok(v) = std::env::var("FEA_AMG") {
         let f: Vec<f64> = v.split(',').map(|x| x.parse().unwrap()).collect();
         amg.theta = f[0];
@@ -81,6 +81,12 @@ fn main() {
         amg.max_neighbours = f[5] as usize;
         if let Some(&x) = f.get(6) {
             amg.filter = x != 0.0;
+        }
+        if let Some(&x) = f.get(7) {
+            amg.f32_smoother = x != 0.0;
+        }
+        if let Some(&x) = f.get(8) {
+            amg.block_jacobi = x != 0.0;
         }
     }
     let s = solve(

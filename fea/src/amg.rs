@@ -18,8 +18,11 @@
 //!   to the diagonal block, as AMGCL's smoothed aggregation does), $P = (I - \tfrac{4}{3\lambda} D_F^{-1} A_F) T$,
 //!   which keeps $P$ and the coarse operators sparse;
 //! - Galerkin coarse operators $A_c = P^T A P$ (row-parallel block products);
-//! - Chebyshev smoothing on $D^{-1}A$ (same polynomial before and after the coarse correction, so the
-//!   V-cycle is a symmetric positive definite operator and CG stays valid);
+//! - Chebyshev smoothing on $D^{-1}A$ with $D$ the diagonal blocks of the level (3 × 3 nodal, 6 × 6 aggregate;
+//!   Adams, Brezina, Hu & Tuminaro, "Parallel multigrid smoothing: polynomial versus Gauss–Seidel", J. Comput.
+//!   Phys. 188, 2003) (same polynomial before and after the coarse correction, so the
+//!   V-cycle is a symmetric positive definite operator and CG stays valid), with the level matrices rounded
+//!   to f32 inside the cycle (the SpMV is memory-bound; CG's own products and residuals stay f64);
 //! - sparse Cholesky (faer) on the coarsest level.
 use crate::assembly::DofMap;
 use crate::bsr::{spgemm, Bsr};
@@ -56,6 +59,11 @@ pub struct AmgParams {
     /// Smooth the prolongator with the filtered matrix (strong blocks only, weak ones lumped on the diagonal
     /// block) rather than the full one.
     pub filter: bool,
+    /// Chebyshev on the block-Jacobi matrix (nodal 3 × 3 / aggregate 6 × 6 diagonal blocks) rather than the
+    /// point diagonal: the coarse equations of an aggregate (translations and rotations) are strongly coupled.
+    pub block_jacobi: bool,
+    /// Smooth with the level matrices rounded to f32 (half the memory traffic; the CG residuals stay f64).
+    pub f32_smoother: bool,
 }
 
 impl Default for AmgParams {
@@ -69,6 +77,8 @@ impl Default for AmgParams {
             lmax_safety: 1.1,
             max_neighbours: 16,
             filter: false,
+            block_jacobi: true,
+            f32_smoother: true,
         }
     }
 }
@@ -76,7 +86,7 @@ impl Default for AmgParams {
 struct Level {
     /// Operator of this level (on level 0 the caller's matrix in padded nodal blocks).
     a: Bsr,
-    dinv: Vec<f64>,
+    jac: Jacobi,
     lmax: f64,
     /// Prolongator from the next level (padded rows of this level × coarse equations) and its transpose.
     p: Bsr,
@@ -116,26 +126,107 @@ pub struct Amg {
     params: AmgParams,
 }
 
-/// Power-iteration estimate of λmax(D⁻¹A) for the operator `op` (15 steps; Rayleigh quotient, a lower bound).
-fn lambda_max(op: &dyn Fn(&[f64], &mut [f64]), dinv: &[f64]) -> f64 {
-    let n = dinv.len();
+/// The Jacobi part of the smoother: the diagonal (r = 1) or the r × r diagonal blocks of a level and their
+/// inverses (row-major blocks).
+struct Jacobi {
+    r: usize,
+    d: Vec<f64>,
+    inv: Vec<f64>,
+}
+
+impl Jacobi {
+    /// Point Jacobi on the scalar diagonal of `a`.
+    fn point(a: &Bsr) -> Self {
+        let d = a.diagonal();
+        Jacobi {
+            r: 1,
+            inv: invert(&d),
+            d,
+        }
+    }
+
+    /// Block Jacobi on the diagonal blocks of `a` (Cholesky-inverted; a block that is not positive definite
+    /// falls back to its diagonal).
+    fn block(a: &Bsr) -> Self {
+        let r = a.r;
+        let bs = r * r;
+        let mut d = vec![0.0; a.nbr * bs];
+        let mut inv = vec![0.0; a.nbr * bs];
+        d.par_chunks_mut(bs)
+            .zip(inv.par_chunks_mut(bs))
+            .enumerate()
+            .for_each(|(i, (db, ib))| {
+                if let Ok(p) = a.ind[a.ptr[i]..a.ptr[i + 1]].binary_search(&(i as u32)) {
+                    db.copy_from_slice(a.block(a.ptr[i] + p));
+                }
+                let m = nalgebra::DMatrix::from_row_slice(r, r, db);
+                match m.clone().cholesky() {
+                    Some(c) => ib.copy_from_slice(c.inverse().transpose().as_slice()),
+                    None => {
+                        for l in 0..r {
+                            let x = m[(l, l)];
+                            ib[l * r + l] = if x > 0.0 { 1.0 / x } else { 1.0 };
+                        }
+                    }
+                }
+            });
+        Jacobi { r, d, inv }
+    }
+
+    fn apply(blocks: &[f64], r: usize, x: &[f64], y: &mut [f64]) {
+        if r == 1 {
+            y.par_iter_mut()
+                .zip(x)
+                .zip(blocks)
+                .with_min_len(4096)
+                .for_each(|((yi, xi), di)| *yi = di * xi);
+            return;
+        }
+        y.par_chunks_mut(r)
+            .zip(x.par_chunks(r))
+            .zip(blocks.par_chunks(r * r))
+            .with_min_len(512)
+            .for_each(|((yb, xb), m)| {
+                for (li, yv) in yb.iter_mut().enumerate() {
+                    *yv = m[li * r..(li + 1) * r]
+                        .iter()
+                        .zip(xb)
+                        .map(|(a, b)| a * b)
+                        .sum();
+                }
+            });
+    }
+
+    /// y = D⁻¹ x.
+    fn solve(&self, x: &[f64], y: &mut [f64]) {
+        Self::apply(&self.inv, self.r, x, y)
+    }
+
+    /// y = D x.
+    fn mul(&self, x: &[f64], y: &mut [f64]) {
+        Self::apply(&self.d, self.r, x, y)
+    }
+}
+
+/// Power-iteration estimate of λmax(D⁻¹A) for the operator `op` (15 steps; Rayleigh quotient in the D inner
+/// product, a lower bound).
+fn lambda_max(op: &dyn Fn(&[f64], &mut [f64]), jac: &Jacobi) -> f64 {
+    let n = if jac.r == 1 {
+        jac.d.len()
+    } else {
+        jac.d.len() / jac.r
+    };
     let mut v: Vec<f64> = (0..n)
         .map(|i| 1.0 + ((i * 7919) % 13) as f64 / 13.0)
         .collect();
-    let mut w = vec![0.0; n];
+    let (mut av, mut w, mut dv) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut lam = 1.0;
     for _ in 0..15 {
-        op(&v, &mut w);
-        w.par_iter_mut().zip(dinv).for_each(|(x, d)| *x *= d);
-        // Rayleigh quotient in the D-inner product: (v, D⁻¹Av)_D / (v, v)_D.
-        let num: f64 = v
-            .par_iter()
-            .zip(&w)
-            .zip(dinv)
-            .map(|((a, b), d)| a * b / d)
-            .sum();
-        let den: f64 = v.par_iter().zip(dinv).map(|(a, d)| a * a / d).sum();
-        lam = num / den;
+        op(&v, &mut av);
+        jac.solve(&av, &mut w);
+        // (v, D⁻¹Av)_D / (v, v)_D = vᵀAv / vᵀDv.
+        jac.mul(&v, &mut dv);
+        lam = dot(&v, &av) / dot(&v, &dv);
         let nw = dot(&w, &w).sqrt();
         if !(nw > 0.0) {
             break;
@@ -398,7 +489,7 @@ fn smooth_prolongator(t: &Bsr, at: Bsr, dinv: &[f64], omega: f64) -> Bsr {
 #[allow(clippy::too_many_arguments)]
 fn chebyshev(
     op: &dyn Fn(&[f64], &mut [f64]),
-    dinv: &[f64],
+    jac: &Jacobi,
     lmax: f64,
     ratio: f64,
     degree: usize,
@@ -412,18 +503,14 @@ fn chebyshev(
     let (theta, delta) = ((hi + lo) / 2.0, (hi - lo) / 2.0);
     let sigma = theta / delta;
     let mut rho = 1.0 / sigma;
-    let residual = |z: &[f64], res: &mut [f64]| {
-        op(z, res);
-        res.par_iter_mut()
-            .zip(r)
-            .zip(dinv)
-            .for_each(|((x, ri), di)| *x = di * (ri - *x));
+    let mut tmp = vec![0.0; r.len()];
+    let mut residual = |z: &[f64], res: &mut [f64]| {
+        op(z, &mut tmp);
+        tmp.par_iter_mut().zip(r).for_each(|(x, ri)| *x = ri - *x);
+        jac.solve(&tmp, res);
     };
     if zero {
-        res.par_iter_mut()
-            .zip(r)
-            .zip(dinv)
-            .for_each(|((x, ri), di)| *x = di * ri);
+        jac.solve(r, res);
     } else {
         residual(z, res);
     }
@@ -534,8 +621,20 @@ impl Amg {
                 lap("blocks", &mut steps);
             }
             let a = cur.as_ref().unwrap();
-            let dinv = invert(&a.diagonal());
-            let lmax = params.lmax_safety * lambda_max(&|x, y| a.spmv(x, y), &dinv);
+            let jac = if params.block_jacobi {
+                Jacobi::block(a)
+            } else {
+                Jacobi::point(a)
+            };
+            let lmax = params.lmax_safety * lambda_max(&|x, y| a.spmv(x, y), &jac);
+            let point = Jacobi::point(a);
+            // λmax(D⁻¹A) of the point diagonal, for the prolongator smoothing.
+            let lmax_point = if params.block_jacobi {
+                params.lmax_safety * lambda_max(&|x, y| a.spmv(x, y), &point)
+            } else {
+                lmax
+            };
+            let dinv = point.inv;
             lap("λmax", &mut steps);
             let (gptr, gind, gval) = strength_graph(a, params.theta, params.max_neighbours);
             lap("strength", &mut steps);
@@ -569,12 +668,17 @@ impl Amg {
                     .collect();
                 (&af, dinv_f)
             } else {
-                (a, dinv.clone())
+                (a, dinv)
             };
             let lf = if params.filter {
-                params.lmax_safety * lambda_max(&|x, y| af.spmv(x, y), &dinv_f)
+                let jf = Jacobi {
+                    r: 1,
+                    d: dinv_f.iter().map(|x| 1.0 / x).collect(),
+                    inv: dinv_f.clone(),
+                };
+                params.lmax_safety * lambda_max(&|x, y| af.spmv(x, y), &jf)
             } else {
-                lmax
+                lmax_point
             };
             let omega = 4.0 / 3.0 / lf;
             lap("filter", &mut steps);
@@ -615,9 +719,13 @@ impl Amg {
                 visits: 0.into(),
                 steps,
             });
+            let mut a = cur.take().unwrap();
+            if params.f32_smoother {
+                a.make_f32();
+            }
             levels.push(Level {
-                a: cur.take().unwrap(),
-                dinv,
+                a,
+                jac,
                 lmax,
                 p,
                 pt,
@@ -683,14 +791,14 @@ impl Amg {
             return;
         }
         let lev = &self.levels[l];
-        let op = |x: &[f64], y: &mut [f64]| lev.a.spmv(x, y);
+        let op = |x: &[f64], y: &mut [f64]| lev.a.spmv_f32(x, y);
         z.par_iter_mut().for_each(|v| *v = 0.0);
         let n = r.len();
         let (mut res, mut d) = (vec![0.0; n], vec![0.0; n]);
         let pr = &self.params;
         chebyshev(
             &op,
-            &lev.dinv,
+            &lev.jac,
             lev.lmax,
             pr.cheb_ratio,
             pr.degree,
@@ -713,7 +821,7 @@ impl Amg {
         z.par_iter_mut().zip(&res).for_each(|(zi, ci)| *zi += ci);
         chebyshev(
             &op,
-            &lev.dinv,
+            &lev.jac,
             lev.lmax,
             pr.cheb_ratio,
             pr.degree,
@@ -847,4 +955,61 @@ pub fn pcg_amg(
     let mut x = vec![0.0; b.len()];
     amg.unpad(&xp, &mut x);
     Ok((x, its))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tentative prolongator has orthonormal columns and reproduces the near-null space exactly:
+    /// T · B_c = B (the coarse space holds the six rigid-body modes).
+    #[test]
+    fn tentative_prolongator_reproduces_the_rigid_body_modes() {
+        // 12 nodes of 3 DOFs on a line and off it, in 3 aggregates (one of a single node: rank 3 of 6).
+        let x: Vec<[f64; 3]> = (0..12)
+            .map(|i| [i as f64 * 0.1, (i % 3) as f64 * 0.05, (i % 2) as f64 * 0.07])
+            .collect();
+        let mut b = vec![[0.0f64; 6]; 36];
+        for (n, p) in x.iter().enumerate() {
+            let p = Vector3::new(p[0], p[1], p[2]);
+            for d in 0..3 {
+                b[n * 3 + d][d] = 1.0;
+                for (j, axis) in [Vector3::x(), Vector3::y(), Vector3::z()]
+                    .iter()
+                    .enumerate()
+                {
+                    b[n * 3 + d][3 + j] = axis.cross(&p)[d];
+                }
+            }
+        }
+        let agg: Vec<u32> = (0..12)
+            .map(|i| if i == 11 { 2 } else { (i / 6) as u32 })
+            .collect();
+        let (t, bc) = tentative(3, &agg, 3, &b);
+        assert_eq!((t.rows(), t.cols()), (36, 18));
+        for m in 0..6 {
+            let v: Vec<f64> = bc.iter().map(|row| row[m]).collect();
+            let mut tv = vec![0.0; 36];
+            t.spmv(&v, &mut tv);
+            for e in 0..36 {
+                assert!(
+                    (tv[e] - b[e][m]).abs() < 1e-12,
+                    "mode {m}, row {e}: {} vs {}",
+                    tv[e],
+                    b[e][m]
+                );
+            }
+        }
+        // Orthonormal columns: Tᵀ T is the identity on the kept modes, zero on the missing ones.
+        let tt = spgemm(&t.transpose(), &t).to_csr();
+        for i in 0..18 {
+            for j in 0..18 {
+                let v = tt.get(i, j).copied().unwrap_or(0.0);
+                // Aggregate 2 (a single node) keeps 3 translations + 0 independent rotations beyond them.
+                let kept = i < 12 || i % 6 < 3;
+                let want = if i == j && kept { 1.0 } else { 0.0 };
+                assert!((v - want).abs() < 1e-12, "TᵀT ({i}, {j}) = {v}");
+            }
+        }
+    }
 }

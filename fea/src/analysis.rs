@@ -233,12 +233,14 @@ fn nodal_von_mises(m: &Model, u: &[[f64; 6]]) -> Vec<Option<f64>> {
         .collect()
 }
 
-/// Solver speeds measured on this shared 2-core machine (tet10 tube cantilevers, `fea/examples/scaling.rs`,
-/// December 2026): faer's supernodal Cholesky ran 3.4e10 estimated flops in 8.1 s (76,800 equations, ordering
-/// included), the multigrid-preconditioned CG 3.8e-6 to 6.5e-6 s per stiffness non-zero (set-up and 42–65
-/// iterations to 1e-8, 76,800 and 270,000 equations).
-const DIRECT_FLOPS_PER_S: f64 = 4.0e9;
-const AMG_S_PER_NNZ: f64 = 5.0e-6;
+/// Solver speeds measured on this shared 2-core machine (tet10 tube cantilevers of `fea/examples/scaling.rs`,
+/// 90,300 nodes / 270,000 equations / 2.04e7 non-zeros, load average 4.6–5.6, December 2026): faer's supernodal
+/// Cholesky (both threads) ran the estimated 2.54e11 flops in 26.4 s, ordering included (≈ 1e10 flop/s); the
+/// multigrid CG (block set-up, f32 smoothing, 35 iterations to 1e-8) took 6.7–10.4 s set-up and solve, about
+/// 4.5e-7 s per stiffness non-zero; its peak memory, assembly included, about 60 bytes per non-zero.
+const DIRECT_FLOPS_PER_S: f64 = 1.0e10;
+const AMG_S_PER_NNZ: f64 = 4.5e-7;
+const AMG_BYTES_PER_NNZ: f64 = 60.0;
 
 /// Available memory (bytes) from /proc/meminfo, if known.
 fn mem_available() -> Option<f64> {
@@ -260,6 +262,7 @@ pub fn choose_solver(
     let t_direct = flops / DIRECT_FLOPS_PER_S;
     let mem_direct = 8.0 * 1.3 * nnz_l;
     let t_amg = AMG_S_PER_NNZ * k.nnz() as f64;
+    let mem_amg = AMG_BYTES_PER_NNZ * k.nnz() as f64;
     let avail = mem_available();
     let gib = |b: f64| b / (1u64 << 30) as f64;
     let too_big = avail.is_some_and(|a| mem_direct > 0.8 * a);
@@ -269,10 +272,11 @@ pub fn choose_solver(
         SolverKind::Direct
     };
     let why = format!(
-        "{kind:?}: direct estimated {t_direct:.1} s and {:.2} GiB ({:.2e} flops, {:.2e} factor entries), multigrid CG {t_amg:.1} s{}",
+        "{kind:?}: direct estimated {t_direct:.1} s and {:.2} GiB ({:.2e} flops, {:.2e} factor entries), multigrid CG {t_amg:.1} s and {:.2} GiB{}",
         gib(mem_direct),
         flops,
         nnz_l,
+        gib(mem_amg),
         match avail {
             Some(a) => format!(", {:.1} GiB available", gib(a)),
             None => String::new(),

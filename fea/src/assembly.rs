@@ -257,21 +257,33 @@ impl Assembly {
                 "model has no free degrees of freedom".into(),
             ));
         }
-        let mut rows: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let mut last_dedup: Vec<usize> = vec![0; n];
+        // The pattern on the graph of nodal blocks (the equations of a node are consecutive): an element
+        // couples every equation of the blocks it touches, a ninth (solids) of the scalar work.
+        let mut blk = vec![0u32; n];
+        let mut start = vec![0usize];
+        for e in 1..n {
+            if dofs.eq_owner[e].0 != dofs.eq_owner[e - 1].0 {
+                start.push(e);
+            }
+            blk[e] = (start.len() - 1) as u32;
+        }
+        let nb = start.len();
+        start.push(n);
+        let mut rows: Vec<Vec<u32>> = vec![Vec::new(); nb];
+        let mut last_dedup: Vec<usize> = vec![0; nb];
         for e in &m.elements {
-            let mut eqs: Vec<u32> = dofs
+            let mut bl: Vec<u32> = dofs
                 .element_terms(e)
                 .into_iter()
                 .flatten()
-                .map(|(q, _)| q as u32)
+                .map(|(q, _)| blk[q])
                 .collect();
-            eqs.sort_unstable();
-            eqs.dedup();
-            for &a in &eqs {
+            bl.sort_unstable();
+            bl.dedup();
+            for &a in &bl {
                 let r = &mut rows[a as usize];
-                r.extend_from_slice(&eqs);
-                if r.len() > 2 * last_dedup[a as usize] + 512 {
+                r.extend_from_slice(&bl);
+                if r.len() > 2 * last_dedup[a as usize] + 256 {
                     r.sort_unstable();
                     r.dedup();
                     last_dedup[a as usize] = r.len();
@@ -281,18 +293,23 @@ impl Assembly {
         let mut indptr = Vec::with_capacity(n + 1);
         indptr.push(0u32);
         let mut indices: Vec<u32> = Vec::new();
-        for (i, r) in rows.iter_mut().enumerate() {
+        for (b, r) in rows.iter_mut().enumerate() {
             r.sort_unstable();
             r.dedup();
-            if r.binary_search(&(i as u32)).is_err() {
-                // An equation with no stiffness at all (e.g. a coupling master with nothing attached).
-                r.push(i as u32);
+            if r.binary_search(&(b as u32)).is_err() {
+                // A block with no stiffness at all (e.g. a coupling master with nothing attached).
+                r.push(b as u32);
                 r.sort_unstable();
             }
-            indices.extend_from_slice(r);
-            let len = u32::try_from(indices.len())
-                .map_err(|_| FeaError::Invalid(format!("more than {} matrix entries", u32::MAX)))?;
-            indptr.push(len);
+            for _ in start[b]..start[b + 1] {
+                for &c in r.iter() {
+                    indices.extend((start[c as usize]..start[c as usize + 1]).map(|q| q as u32));
+                }
+                let len = u32::try_from(indices.len()).map_err(|_| {
+                    FeaError::Invalid(format!("more than {} matrix entries", u32::MAX))
+                })?;
+                indptr.push(len);
+            }
             *r = Vec::new();
         }
         let data = vec![0.0; indices.len()];

@@ -16,6 +16,8 @@ pub struct Bsr {
     pub ptr: Vec<usize>,
     pub ind: Vec<u32>,
     pub val: Vec<f64>,
+    /// The values rounded to f32 for [`Bsr::spmv_f32`] (empty until [`Bsr::make_f32`]).
+    pub val32: Vec<f32>,
 }
 
 /// out += a · b for dense row-major a (r × m) and b (m × c).
@@ -90,8 +92,8 @@ impl Bsr {
             .into_par_iter()
             .with_min_len(256)
             .map_init(
-                || (vec![u32::MAX; nb], Vec::<u32>::new()),
-                |(mark, cols), ib| {
+                || (vec![u32::MAX; nb], Vec::<u32>::new(), vec![0u32; nb]),
+                |(mark, cols, slot), ib| {
                     cols.clear();
                     for &i in &rows_of[ib] {
                         for &j in a.outer_view(i as usize).unwrap().indices() {
@@ -106,18 +108,21 @@ impl Bsr {
                         cols.push(ib as u32);
                     }
                     cols.sort_unstable();
+                    for (k, &jb) in cols.iter().enumerate() {
+                        slot[jb as usize] = k as u32;
+                    }
                     let mut val = vec![0.0; cols.len() * bs];
                     for &i in &rows_of[ib] {
                         let li = pos[i as usize] as usize % r;
                         let row = a.outer_view(i as usize).unwrap();
                         for (j, &v) in row.indices().iter().zip(row.data()) {
                             let pj = pos[*j as usize] as usize;
-                            let k = cols.binary_search(&((pj / r) as u32)).unwrap();
+                            let k = slot[pj / r] as usize;
                             val[k * bs + li * r + pj % r] += v;
                         }
                     }
                     // Unit diagonal on padding.
-                    let kd = cols.binary_search(&(ib as u32)).unwrap();
+                    let kd = slot[ib] as usize;
                     let mut used = vec![false; r];
                     for &i in &rows_of[ib] {
                         used[pos[i as usize] as usize % r] = true;
@@ -159,21 +164,45 @@ impl Bsr {
             ptr,
             ind,
             val,
+            val32: Vec::new(),
         }
     }
 
     /// y = A x, parallel over block rows.
     pub fn spmv(&self, x: &[f64], y: &mut [f64]) {
-        match (self.r, self.c) {
-            (3, 3) => self.spmv_fixed::<3, 3>(x, y),
-            (6, 6) => self.spmv_fixed::<6, 6>(x, y),
-            (3, 6) => self.spmv_fixed::<3, 6>(x, y),
-            (6, 3) => self.spmv_fixed::<6, 3>(x, y),
-            _ => self.spmv_any(x, y),
+        self.spmv_vals(&self.val, x, y)
+    }
+
+    /// Stores the values rounded to f32 (half the memory traffic of [`Bsr::spmv`] for [`Bsr::spmv_f32`]).
+    pub fn make_f32(&mut self) {
+        self.val32 = self.val.iter().map(|&v| v as f32).collect();
+    }
+
+    /// y = A x with the f32 values (accumulated in f64); the f64 ones if [`Bsr::make_f32`] was not called.
+    pub fn spmv_f32(&self, x: &[f64], y: &mut [f64]) {
+        if self.val32.is_empty() {
+            self.spmv(x, y)
+        } else {
+            self.spmv_vals(&self.val32, x, y)
         }
     }
 
-    fn spmv_fixed<const R: usize, const C: usize>(&self, x: &[f64], y: &mut [f64]) {
+    fn spmv_vals<V: Copy + Into<f64> + Sync>(&self, val: &[V], x: &[f64], y: &mut [f64]) {
+        match (self.r, self.c) {
+            (3, 3) => self.spmv_fixed::<V, 3, 3>(val, x, y),
+            (6, 6) => self.spmv_fixed::<V, 6, 6>(val, x, y),
+            (3, 6) => self.spmv_fixed::<V, 3, 6>(val, x, y),
+            (6, 3) => self.spmv_fixed::<V, 6, 3>(val, x, y),
+            _ => self.spmv_any(val, x, y),
+        }
+    }
+
+    fn spmv_fixed<V: Copy + Into<f64> + Sync, const R: usize, const C: usize>(
+        &self,
+        val: &[V],
+        x: &[f64],
+        y: &mut [f64],
+    ) {
         assert_eq!(
             (x.len(), y.len()),
             (self.cols(), self.rows()),
@@ -186,12 +215,12 @@ impl Bsr {
                 let mut acc = [0.0f64; R];
                 for k in self.ptr[ib]..self.ptr[ib + 1] {
                     let j = self.ind[k] as usize;
-                    let blk = &self.val[k * R * C..(k + 1) * R * C];
+                    let blk = &val[k * R * C..(k + 1) * R * C];
                     let xb = &x[j * C..(j + 1) * C];
                     for li in 0..R {
                         let mut s = 0.0;
                         for lj in 0..C {
-                            s += blk[li * C + lj] * xb[lj];
+                            s += blk[li * C + lj].into() * xb[lj];
                         }
                         acc[li] += s;
                     }
@@ -200,7 +229,7 @@ impl Bsr {
             });
     }
 
-    fn spmv_any(&self, x: &[f64], y: &mut [f64]) {
+    fn spmv_any<V: Copy + Into<f64> + Sync>(&self, val: &[V], x: &[f64], y: &mut [f64]) {
         let (r, c) = (self.r, self.c);
         let bs = r * c;
         y.par_chunks_mut(r)
@@ -210,11 +239,15 @@ impl Bsr {
                 yb.iter_mut().for_each(|v| *v = 0.0);
                 for k in self.ptr[ib]..self.ptr[ib + 1] {
                     let j = self.ind[k] as usize;
-                    let blk = &self.val[k * bs..(k + 1) * bs];
+                    let blk = &val[k * bs..(k + 1) * bs];
                     let xb = &x[j * c..(j + 1) * c];
                     for (li, yv) in yb.iter_mut().enumerate() {
                         let row = &blk[li * c..(li + 1) * c];
-                        *yv += row.iter().zip(xb).map(|(a, b)| a * b).sum::<f64>();
+                        *yv += row
+                            .iter()
+                            .zip(xb)
+                            .map(|(a, b)| (*a).into() * b)
+                            .sum::<f64>();
                     }
                 }
             });
@@ -260,6 +293,7 @@ impl Bsr {
             ptr,
             ind,
             val,
+            val32: Vec::new(),
         }
     }
 
@@ -346,4 +380,105 @@ pub fn spgemm(a: &Bsr, b: &Bsr) -> Bsr {
         })
         .collect();
     Bsr::from_rows(n, nc, r, c, parts.into_iter().flatten().collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A scalar CSR with a pseudo-random pattern and values (n × m).
+    fn random_csr(n: usize, m: usize, seed: usize) -> CsMatI<f64, u32> {
+        let mut tri = sprs::TriMatI::<f64, u32>::new((n, m));
+        for i in 0..n {
+            for k in 0..5 {
+                let j = (i * 7 + k * 13 + seed * 31 + (i * k) % 11) % m;
+                tri.add_triplet(i, j, ((i + 3 * j + seed) % 17) as f64 - 8.0);
+            }
+        }
+        tri.to_csr()
+    }
+
+    fn dense(a: &CsMatI<f64, u32>) -> Vec<Vec<f64>> {
+        let mut d = vec![vec![0.0; a.cols()]; a.rows()];
+        for (i, row) in a.outer_iterator().enumerate() {
+            for (j, v) in row.iter() {
+                d[i][j] += v;
+            }
+        }
+        d
+    }
+
+    #[test]
+    fn block_products_transpose_and_spmv_match_scalar_ones() {
+        // 12 × 18 scalars as 4 × 3 blocks of 3 × 6, times 18 × 12 as 3 × 2 blocks of 6 × 6.
+        let (a, b) = (random_csr(12, 18, 1), random_csr(18, 12, 2));
+        let to_bsr = |m: &CsMatI<f64, u32>, r: usize, c: usize| {
+            let dm = dense(m);
+            let rows = (0..m.rows() / r)
+                .map(|ib| {
+                    let (mut ind, mut val) = (Vec::new(), Vec::new());
+                    for jb in 0..m.cols() / c {
+                        let blk: Vec<f64> = (0..r)
+                            .flat_map(|li| (0..c).map(move |lj| (li, lj)))
+                            .map(|(li, lj)| dm[ib * r + li][jb * c + lj])
+                            .collect();
+                        if blk.iter().any(|&v| v != 0.0) {
+                            ind.push(jb as u32);
+                            val.extend(blk);
+                        }
+                    }
+                    (ind, val)
+                })
+                .collect();
+            Bsr::from_rows(m.rows() / r, m.cols() / c, r, c, rows)
+        };
+        let (ab, bb) = (to_bsr(&a, 3, 6), to_bsr(&b, 6, 6));
+        let want = dense(&(&a * &b));
+        let got = dense(&spgemm(&ab, &bb).to_csr());
+        assert_eq!(got.len(), 12);
+        for i in 0..12 {
+            for j in 0..12 {
+                assert!((got[i][j] - want[i][j]).abs() < 1e-12, "({i}, {j})");
+            }
+        }
+        let t = dense(&ab.transpose().to_csr());
+        let da = dense(&a);
+        for i in 0..12 {
+            for j in 0..18 {
+                assert_eq!(t[j][i], da[i][j]);
+            }
+        }
+        let x: Vec<f64> = (0..18).map(|i| i as f64 * 0.25 - 1.0).collect();
+        let mut y = vec![0.0; 12];
+        ab.spmv(&x, &mut y);
+        for i in 0..12 {
+            let w: f64 = (0..18).map(|j| da[i][j] * x[j]).sum();
+            assert!((y[i] - w).abs() < 1e-12);
+        }
+        let mut ab32 = ab.clone();
+        ab32.make_f32();
+        let mut y32 = vec![0.0; 12];
+        ab32.spmv_f32(&x, &mut y32);
+        // Small integers are exact in f32.
+        assert_eq!(y32, y);
+    }
+
+    #[test]
+    fn from_csr_groups_by_position_and_pads_with_a_unit_diagonal() {
+        // 5 scalar equations in 2 blocks of 3: block 0 holds equations 0, 1, 2, block 1 equations 3, 4 at
+        // entries 0 and 2 (entry 1 padded).
+        let a = random_csr(5, 5, 3);
+        let pos = [0u32, 1, 2, 3, 5];
+        let b = Bsr::from_csr(&a, &pos, 2, 3);
+        let (da, db) = (dense(&a), dense(&b.to_csr()));
+        for i in 0..5 {
+            for j in 0..5 {
+                assert_eq!(db[pos[i] as usize][pos[j] as usize], da[i][j]);
+            }
+        }
+        assert_eq!(db[4][4], 1.0);
+        assert!((0..6)
+            .filter(|&j| j != 4)
+            .all(|j| db[4][j] == 0.0 && db[j][4] == 0.0));
+    }
 }

@@ -174,3 +174,64 @@ fn progress_line_shows_phase_iteration_residual_and_elapsed() {
     let done = Progress::line("x", 1, 1e-11, 1e-10, 0.0);
     assert!(done.contains(&"#".repeat(24)), "{done}");
 }
+
+#[test]
+fn aggregation_coarsens_and_the_report_gives_every_level() {
+    let m = tube(GenElement::Tet10, [32, 12, 2]);
+    let asm = Assembly::new(&m).unwrap();
+    let b = asm.load_vector(&asm.nodal_loads(&m).unwrap());
+    let amg = Amg::new(&asm.k, &asm.dofs, &m.nodes, small_coarse()).unwrap();
+    // Each coarsening divides the equations by at least 5 (aggregates of ≥ 10 tet10 nodes, 6 modes each).
+    for w in amg.info.windows(2) {
+        let ratio = w[0].equations as f64 / w[1].equations as f64;
+        assert!(ratio >= 5.0, "coarsening {ratio:.1}:1\n{}", amg.report());
+    }
+    assert!(
+        amg.operator_complexity() < 2.0,
+        "{:.2}",
+        amg.operator_complexity()
+    );
+    let (_, its) = pcg_amg(&asm.k, &b, &amg, 1e-10, 500, &mut |_, _| {}).unwrap();
+    let report = amg.report();
+    assert_eq!(report.lines().count(), amg.n_levels() + 1, "{report}");
+    for (i, l) in amg.info.iter().enumerate() {
+        // One V-cycle per CG iteration (the initial one, none after the last), each visiting every level once.
+        assert_eq!(l.visits.get(), its, "level {i}\n{report}");
+        assert!(l.setup_s > 0.0 && l.apply_s.get() > 0.0, "level {i}");
+        let line = report.lines().nth(i + 1).unwrap();
+        assert!(
+            line.starts_with(&format!(
+                "  level {i}: {} equations, {} non-zeros",
+                l.equations, l.nonzeros
+            )) && line.contains("set-up")
+                && line.contains(&format!("in {its} visits")),
+            "{line}"
+        );
+    }
+}
+
+#[test]
+fn f32_smoothing_keeps_the_agreement_and_the_iterations() {
+    let m = tube(GenElement::Hex20, [24, 12, 1]);
+    let asm = Assembly::new(&m).unwrap();
+    let b = asm.load_vector(&asm.nodal_loads(&m).unwrap());
+    let run = |f32_smoother| {
+        let p = AmgParams {
+            f32_smoother,
+            ..small_coarse()
+        };
+        let amg = Amg::new(&asm.k, &asm.dofs, &m.nodes, p).unwrap();
+        pcg_amg(&asm.k, &b, &amg, 1e-11, 500, &mut |_, _| {}).unwrap()
+    };
+    let ((x64, i64), (x32, i32)) = (run(false), run(true));
+    let scale = x64.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let diff = x64
+        .iter()
+        .zip(&x32)
+        .fold(0.0f64, |a, (p, q)| a.max((p - q).abs()));
+    assert!(diff < 1e-9 * scale, "{diff:e} of {scale:e}");
+    assert!(
+        i32 <= i64 + 2,
+        "f32 smoothing {i32} vs f64 {i64} iterations"
+    );
+}
