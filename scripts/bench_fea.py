@@ -8,7 +8,7 @@ CalculiX deck and the assembled system as Matrix Market), one process per run so
   ours, AMG-CG   smoothed-aggregation multigrid CG (solver.kind = "cg"), assembly + solve
   ours, direct   faer supernodal Cholesky, assembly + solve
   CHOLMOD        scikit-sparse on the exported matrix (factor + solve only; reading the file not timed)
-  CalculiX       ccx (SPOOLES) on the exported deck, whole process wall time
+  CalculiX       ccx (SPOOLES, 2 threads) on the exported deck, whole process wall time
 
 Runs are interleaved (ours, peer, ours, peer, ...) and nice'd, and the median of --repeats runs is printed;
 the machine may be shared, so the ratios taken in the same round are the ones to read. It prints every
@@ -29,8 +29,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-# Tube 0.8 m x d 60 mm x 6 mm wall; divisions (axial, circumferential, wall) giving 90,300 and 225,200 nodes.
-DEFAULT_MESHES = ["tube-tet10:150x30x2", "tube-tet10:281x40x2"]
+# Tube 0.8 m x d 60 mm x 6 mm wall; divisions (axial, circumferential, wall) giving 90,300, 154,350 and
+# 225,200 nodes.
+DEFAULT_MESHES = ["tube-tet10:150x30x2", "tube-tet10:220x35x2", "tube-tet10:281x40x2"]
 
 
 def cholmod_child(mtx: str) -> None:
@@ -50,11 +51,12 @@ def cholmod_child(mtx: str) -> None:
     print(f"{t:.3f},{peak:.0f},{x[tip].mean():.9e},{res:.2e}")
 
 
-def run(cmd, cwd=None):
+def run(cmd, cwd=None, env=None):
     """Runs cmd under nice and GNU time; returns (stdout, wall_s, peak_mib)."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as tf:
         full = ["nice", "-n", "5", "/usr/bin/time", "-f", "%e %M", "-o", tf.name] + cmd
-        p = subprocess.run(full, cwd=cwd, capture_output=True, text=True)
+        p = subprocess.run(full, cwd=cwd, capture_output=True, text=True,
+                           env=None if env is None else {**os.environ, **env})
         if p.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
         wall, kb = tf.read().split()[-2:]
@@ -74,11 +76,15 @@ def ours(binary, mesh, divs, solver, inp=None, mtx=None):
         "mib": float(f[7]),
         "tip": float(f[8]),
         "iters": int(f[9]) if len(f) > 9 and f[9] else None,
+        "setup": float(f[10]) if len(f) > 10 and f[10] else None,
+        "assembly": float(f[5]),
     }
 
 
 def calculix(workdir):
-    _, wall, mib = run(["ccx", "bar"], cwd=workdir)
+    # Both cores for SPOOLES, as ours and CHOLMOD use.
+    threads = {"OMP_NUM_THREADS": "2", "CCX_NPROC_EQUATION_SOLVER": "2"}
+    _, wall, mib = run(["ccx", "bar"], cwd=workdir, env=threads)
     s, n, on = 0.0, 0, False
     for line in (Path(workdir) / "bar.dat").read_text().splitlines():
         if "displacements" in line:
@@ -119,6 +125,7 @@ def main():
     iters = []
     for spec in a.meshes:
         mesh, divs = spec.split(":")
+        load0 = os.getloadavg()
         with tempfile.TemporaryDirectory() as w:
             inp, mtx = os.path.join(w, "bar.inp"), os.path.join(w, "k.mtx")
             runs = {"amg": [], "direct": [], "cholmod": [], "ccx": []}
@@ -133,7 +140,9 @@ def main():
                 if not a.no_cholmod:
                     runs["cholmod"].append(cholmod(mtx))
             amg = runs["amg"][0]
-            print(f"\n{spec}: {amg['nodes']} nodes, {amg['eq']} equations, {a.repeats} run(s) each, nice -n 5")
+            load1 = os.getloadavg()
+            print(f"\n{spec}: {amg['nodes']} nodes, {amg['eq']} equations, {a.repeats} run(s) each, nice -n 5; "
+                  f"load average (1 min) {load0[0]:.2f} before, {load1[0]:.2f} after")
             print(f"  {'code':<14}{'wall s':>9}{'peak MiB':>10}{'tip uy (m)':>17}{'rel. to AMG':>13}")
             tip0 = amg["tip"]
             for name, key in [("ours AMG-CG", "amg"), ("ours direct", "direct"), ("CHOLMOD", "cholmod"),
@@ -147,7 +156,9 @@ def main():
                 for y in names[i + 1:]:
                     print(f"  ratio wall {x}/{y} = {med(runs[x], 'wall') / med(runs[y], 'wall'):.3f}, "
                           f"memory {med(runs[x], 'mib') / med(runs[y], 'mib'):.3f}")
-            print(f"  AMG-CG iterations: {[r['iters'] for r in runs['amg']]}")
+            print(f"  AMG-CG iterations: {[r['iters'] for r in runs['amg']]}; assembly "
+                  f"{med(runs['amg'], 'assembly'):.2f} s, multigrid set-up {med(runs['amg'], 'setup'):.2f} s, "
+                  f"CG {med(runs['amg'], 'wall') - med(runs['amg'], 'assembly') - med(runs['amg'], 'setup'):.2f} s")
             iters.append((amg["nodes"], amg["iters"]))
     if len(iters) > 1:
         (n0, i0), (n1, i1) = iters[0], iters[-1]

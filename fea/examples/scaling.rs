@@ -4,7 +4,8 @@
 //! with MESH `hex20` / `tet10` (bar 1 × 0.1 × 0.1 m, divisions x y z) or `tube-hex20` / `tube-tet10` (round
 //! tube 0.8 m, d 60 mm, wall 6 mm, divisions axial, circumferential, wall).
 //! Prints one CSV line:
-//! element,nodes,equations,nonzeros,solver,assembly_s,solve_s,peak_rss_mib,tip_uy_m,cg_iterations.
+//! element,nodes,equations,nonzeros,solver,assembly_s,solve_s,peak_rss_mib,tip_uy_m,cg_iterations,amg_setup_s
+//! (the multigrid set-up is part of solve_s).
 //! With INP_PATH it also writes the identical CalculiX deck, with MTX_PATH the assembled stiffness and load
 //! vector in Matrix Market format (MTX_PATH and MTX_PATH with `.rhs.mtx`) and the tip's uy equations
 //! (`.tip.txt`), for `scripts/bench_fea.py`.
@@ -101,7 +102,7 @@ fn main() {
     )
     .unwrap();
     println!(
-        "{:?},{},{},{},{:?},{:.3},{:.3},{:.0},{:.9e},{}",
+        "{:?},{},{},{},{:?},{:.3},{:.3},{:.0},{:.9e},{},{}",
         el,
         m.nodes.len(),
         s.n_eq,
@@ -111,6 +112,7 @@ fn main() {
         s.t_solve,
         peak_rss_mib(),
         s.mean_translation(tip).y,
-        s.cg_iterations.map(|i| i.to_string()).unwrap_or_default()
+        s.cg_iterations.map(|i| i.to_string()).unwrap_or_default(),
+        s.t_amg_setup.map(|t| format!("{t:.3}")).unwrap_or_default()
     );
 }

@@ -2,9 +2,9 @@
 //! smoothed aggregation for second and fourth order elliptic problems", Computing 56, 1996), used as the
 //! preconditioner of CG:
 //!
-//! - block storage ([`crate::bsr`]): the fine stiffness grouped into nodal blocks (3 × 3 for solids, 6 × 6 with
-//!   beam nodes; constrained DOFs padded with a decoupled unit diagonal), the coarse levels in 6 × 6 aggregate
-//!   blocks, so that the set-up products run on small dense blocks;
+//! - block storage ([`crate::bsr`]): the fine stiffness grouped into 3 × 3 blocks (a node's translations; a beam
+//!   node's rotations as a second block; constrained DOFs padded with a decoupled unit diagonal), the coarse
+//!   levels in 6 × 6 aggregate blocks, so that the set-up products run on small dense blocks;
 //! - near-null space: the six rigid-body modes of the nodes (translations and rotations about the centroid;
 //!   a rotation DOF of a beam node carries its rotation mode);
 //! - strength of connection on nodal blocks: $s_{IJ} = \lVert K_{IJ}\rVert_F$, strong if
@@ -548,19 +548,20 @@ impl Amg {
     ) -> Result<Self> {
         let n = k.rows();
         let t = Instant::now();
-        // Fine nodal blocks (equations of a node are consecutive), padded to r0 entries by DOF index.
-        let r0 = if dofs.eq_owner.iter().any(|&(_, d)| d >= 3) {
-            6
-        } else {
-            3
-        };
+        // Fine blocks of 3 (equations of a node are consecutive): the translations of a node, and its
+        // rotations as a second block (beam nodes), padded by DOF index where some are constrained.
+        let r0 = 3;
         let mut pad0 = Vec::with_capacity(n);
         let mut nb0 = 0usize;
         for e in 0..n {
-            if e > 0 && dofs.eq_owner[e].0 != dofs.eq_owner[e - 1].0 {
-                nb0 += 1;
+            let (node, d) = dofs.eq_owner[e];
+            if e > 0 {
+                let (pn, pd) = dofs.eq_owner[e - 1];
+                if node != pn || (d >= 3) != (pd >= 3) {
+                    nb0 += 1;
+                }
             }
-            pad0.push((nb0 * r0 + dofs.eq_owner[e].1) as u32);
+            pad0.push((nb0 * r0 + d % 3) as u32);
         }
         if n > 0 {
             nb0 += 1;

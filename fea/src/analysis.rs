@@ -58,6 +58,8 @@ pub struct Solution {
     pub solver: SolverKind,
     /// CG iterations of this load case (multigrid-preconditioned CG only).
     pub cg_iterations: Option<usize>,
+    /// Seconds of the multigrid set-up, part of `t_solve` (multigrid-preconditioned CG only).
+    pub t_amg_setup: Option<f64>,
 }
 
 impl Solution {
@@ -105,6 +107,7 @@ pub fn solve_cases(
     }
     let mut rhs: Vec<Vec<f64>> = nodal.iter().map(|l| asm.load_vector(l)).collect();
     let mut cg_iterations = Vec::new();
+    let mut t_amg_setup = None;
     let t1 = Instant::now();
     let n = asm.dofs.n_eq();
     let mut bar = Progress::new(opts.progress);
@@ -123,6 +126,7 @@ pub fn solve_cases(
             let pre = Amg::new_with_progress(&asm.k, &asm.dofs, &m.nodes, opts.amg, &mut |p| {
                 bar.phase(p)
             })?;
+            t_amg_setup = Some(pre.setup_seconds());
             let mut iters = Vec::new();
             for (i, b) in rhs.iter_mut().enumerate() {
                 let phase = format!("AMG-CG load case {}/{}", i + 1, nodal.len());
@@ -196,6 +200,7 @@ pub fn solve_cases(
             t_solve,
             solver: kind,
             cg_iterations: cg_iterations.get(out.len()).copied(),
+            t_amg_setup,
         });
     }
     Ok(out)
