@@ -18,9 +18,9 @@
 //!   to the diagonal block, as AMGCL's smoothed aggregation does), $P = (I - \tfrac{4}{3\lambda} D_F^{-1} A_F) T$,
 //!   which keeps $P$ and the coarse operators sparse;
 //! - Galerkin coarse operators $A_c = P^T A P$ (row-parallel block products);
-//! - Chebyshev smoothing on $D^{-1}A$ with $D$ the diagonal blocks of the level (3 × 3 nodal, 6 × 6 aggregate;
-//!   Adams, Brezina, Hu & Tuminaro, "Parallel multigrid smoothing: polynomial versus Gauss–Seidel", J. Comput.
-//!   Phys. 188, 2003) (same polynomial before and after the coarse correction, so the
+//! - Chebyshev smoothing on $D^{-1}A$ (Adams, Brezina, Hu & Tuminaro, "Parallel multigrid smoothing: polynomial
+//!   versus Gauss–Seidel", J. Comput. Phys. 188, 2003; $D$ the diagonal, or optionally the diagonal blocks)
+//!   (same polynomial before and after the coarse correction, so the
 //!   V-cycle is a symmetric positive definite operator and CG stays valid), with the level matrices rounded
 //!   to f32 inside the cycle (the SpMV is memory-bound; CG's own products and residuals stay f64);
 //! - sparse Cholesky (faer) on the coarsest level.
@@ -60,7 +60,8 @@ pub struct AmgParams {
     /// block) rather than the full one.
     pub filter: bool,
     /// Chebyshev on the block-Jacobi matrix (nodal 3 × 3 / aggregate 6 × 6 diagonal blocks) rather than the
-    /// point diagonal: the coarse equations of an aggregate (translations and rotations) are strongly coupled.
+    /// point diagonal. Off by default: on the 225,200-node tet10 tube it took 52 CG iterations against 36 with
+    /// the point diagonal (129 against 139 on a 7,800-node tube with four levels).
     pub block_jacobi: bool,
     /// Smooth with the level matrices rounded to f32 (half the memory traffic; the CG residuals stay f64).
     pub f32_smoother: bool,
@@ -77,7 +78,7 @@ impl Default for AmgParams {
             lmax_safety: 1.1,
             max_neighbours: 16,
             filter: false,
-            block_jacobi: true,
+            block_jacobi: false,
             f32_smoother: true,
         }
     }
