@@ -7,6 +7,7 @@
 //!   parallel refill;
 //! - [`solver`]: sparse direct Cholesky (faer) and preconditioned CG, rigid-body-mode check;
 //! - [`amg`]: smoothed-aggregation algebraic multigrid for elasticity, the CG preconditioner;
+//! - [`bsr`]: block sparse rows (fixed block shape), the storage of the multigrid's set-up and cycle;
 //! - [`progress`]: the progress line of long solves on stderr;
 //! - [`analysis`]: one linear-static solve with displacements, reactions and von Mises stress;
 //! - [`generate`]: parametric meshes (bars, tubes);
