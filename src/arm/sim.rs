@@ -33,7 +33,7 @@ use super::model::Matrix5;
 use super::model::{ArmModel, Vector5, N, SCREW_DOFS};
 use super::params::IntegratorKind;
 use super::slider_crank::JointStroke;
-use crate::dynamics::{BaseMotion, ChainDynamics, Wrench};
+use crate::dynamics::{BaseMotion, ChainDynamics, ChainKernel, Wrench};
 use nalgebra::{SMatrix, SVector, Vector3};
 
 /// Inputs of one step.
@@ -191,6 +191,8 @@ type DriveOut = (Vector5, [JointStroke; 3], [f64; 3], [f64; 3], [f64; 3]);
 pub struct ArmSim {
     model: ArmModel,
     dynamics: ChainDynamics<N>,
+    /// `dynamics` prepared once per payload for the inverse dynamics and mass matrix of every internal step.
+    kernel: ChainKernel<N>,
     payload: f64,
     motor_damping: [f64; 3],
     q: Vector5,
@@ -248,6 +250,7 @@ impl ArmSim {
         Ok(ArmSim {
             payload: model.nominal_payload,
             model,
+            kernel: dynamics.kernel(),
             dynamics,
             motor_damping,
             q: q0,
@@ -351,6 +354,7 @@ impl ArmSim {
                 });
             }
             self.dynamics = self.model.dynamics(payload);
+            self.kernel = self.dynamics.kernel();
             self.motor_damping = motor_damping(&self.model, payload)?;
             self.payload = payload;
         }
@@ -396,7 +400,7 @@ impl ArmSim {
     }
 
     fn accel(&self, q: &Vector5, qd: &Vector5, tau: &Vector5, base: &BaseMotion) -> Vector5 {
-        self.dynamics
+        self.kernel
             .forward_dynamics(
                 q,
                 qd,
@@ -565,7 +569,7 @@ impl ArmSim {
         let no_ext = [Wrench::ZERO; N];
         let (tau, st, ..) = self.drive(q, qd, &inp.q_set, set_strokes)?;
         let (kk, cc) = self.drive_stiffness(&st);
-        let m0 = self.dynamics.mass_matrix(q);
+        let m0 = self.kernel.mass_matrix(q);
         let bias = self
             .dynamics
             .rnea(q, qd, &Vector5::zeros(), &inp.base, &gravity, &no_ext);
@@ -656,7 +660,7 @@ impl ArmSim {
     fn linearize(&self, q: &Vector5, h: f64) -> ArmResult<Linearization> {
         let st = self.strokes_in_screw(q)?;
         let (k, c) = self.drive_stiffness(&st);
-        let m = self.dynamics.mass_matrix(q);
+        let m = self.kernel.mass_matrix(q);
         let minv = nalgebra::Cholesky::new(m)
             .expect("arm mass matrix is positive definite")
             .inverse();

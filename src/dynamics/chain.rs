@@ -303,10 +303,8 @@ impl<const N: usize> ChainDynamics<N> {
         gravity: &Vector3<f64>,
         ext: &[Wrench; N],
     ) -> Option<SVector<f64, N>> {
-        let k = self.kernel();
-        let bias = k.rnea(q, qd, &SVector::zeros(), base, gravity, ext);
-        let chol = nalgebra::Cholesky::new(k.mass_matrix(q))?;
-        Some(chol.solve(&(tau - bias)))
+        self.kernel()
+            .forward_dynamics(q, qd, tau, base, gravity, ext)
     }
 }
 
@@ -822,6 +820,23 @@ impl<const N: usize> ChainKernel<N> {
             f[i] -= r.tr_mul(&e.force);
             n[i] -= r.tr_mul(&(e.moment - o.cross(&e.force)));
         }
+    }
+
+    /// [`ChainDynamics::forward_dynamics`]: $\ddot q = M^{-1}(\tau - c - g + \sum J^T f_{ext})$ from the bias of
+    /// [`ChainKernel::rnea`] at $\ddot q = 0$ and a Cholesky factorisation of [`ChainKernel::mass_matrix`]; `None`
+    /// when $M$ is not positive definite.
+    pub fn forward_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+        base: &BaseMotion,
+        gravity: &Vector3<f64>,
+        ext: &[Wrench; N],
+    ) -> Option<SVector<f64, N>> {
+        let bias = self.rnea(q, qd, &SVector::zeros(), base, gravity, ext);
+        let chol = nalgebra::Cholesky::new(self.mass_matrix(q))?;
+        Some(chol.solve(&(tau - bias)))
     }
 
     /// [`ChainDynamics::mass_matrix`]: the joint-space mass matrix $M(q)$ by the composite-rigid-body algorithm
