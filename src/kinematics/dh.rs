@@ -44,7 +44,7 @@ impl DhParam {
     #[inline]
     pub fn transform(&self, q: f64) -> Pose {
         let (st, ct) = (q + self.theta_offset).sin_cos();
-        let (sa, ca) = self.alpha.sin_cos();
+        let (sa, ca) = twist_sin_cos(self.alpha);
         let r = Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca);
         Pose::from_parts(
             Translation3::new(self.a * ct, self.a * st, self.d),
@@ -53,11 +53,42 @@ impl DhParam {
     }
 }
 
+/// `alpha.sin_cos()`, with the twists of every shipped robot (0 and ±π/2, Kim & Kim's Table 2 and Lim's arm) answered
+/// from constants: the same bits as the library's (tested), one `sin_cos` call less per transform.
+#[inline]
+fn twist_sin_cos(alpha: f64) -> (f64, f64) {
+    // cos(fl(π/2)) is fl(π/2)'s distance from π/2, correctly rounded
+    const COS_HALF_PI: f64 = 6.123_233_995_736_766e-17;
+    if alpha == 0.0 {
+        (alpha, 1.0)
+    } else if alpha == std::f64::consts::FRAC_PI_2 {
+        (1.0, COS_HALF_PI)
+    } else if alpha == -std::f64::consts::FRAC_PI_2 {
+        (-1.0, COS_HALF_PI)
+    } else {
+        alpha.sin_cos()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
     use nalgebra::{UnitQuaternion, Vector3};
+
+    #[test]
+    fn common_twists_give_the_library_bits() {
+        use std::f64::consts::FRAC_PI_2;
+        for a in [0.0, -0.0, FRAC_PI_2, -FRAC_PI_2, 0.7] {
+            let (s, c) = twist_sin_cos(a);
+            let (s0, c0) = a.sin_cos();
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (s0.to_bits(), c0.to_bits()),
+                "alpha = {a}"
+            );
+        }
+    }
 
     #[test]
     fn transform_equals_product_of_elementary_motions() {
