@@ -571,7 +571,7 @@ impl ArmSim {
         let (kk, cc) = self.drive_stiffness(&st);
         let m0 = self.kernel.mass_matrix(q);
         let bias = self
-            .dynamics
+            .kernel
             .rnea(q, qd, &Vector5::zeros(), &inp.base, &gravity, &no_ext);
         // M a = τ − bias, so M f_q̇ is τ − bias itself at the first stage
         let mut m_a = tau - bias;

@@ -1,7 +1,6 @@
 use super::{Body, Wrench};
-use crate::kinematics::{Chain, Pose};
+use crate::kinematics::{twist_sin_cos, Chain, Pose};
 use nalgebra::{Matrix3, Point3, SMatrix, SVector, Vector3};
-use std::f64::consts::FRAC_PI_2;
 
 /// Motion of the chain's base (frame 0), world frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -696,21 +695,15 @@ impl<const N: usize> ChainKernel<N> {
             base_origin: d.chain.base.translation.vector,
             joints: std::array::from_fn(|i| {
                 let j = &d.chain.joints[i];
-                // the two common twists without a sin_cos call (what makes preparing cheap enough to do at
-                // every ChainDynamics::rnea); the others classified from their sine and cosine
-                let (twist, sa, ca) = if j.alpha == 0.0 {
+                // classified from the twist's sine and cosine; the common twists cost no sin_cos call (what
+                // makes preparing cheap enough to do at every ChainDynamics::rnea)
+                let (sa, ca) = twist_sin_cos(j.alpha);
+                let (twist, sa, ca) = if sa.abs() <= 1e-15 && ca > 0.0 {
                     (Twist::None, 0.0, 1.0)
-                } else if (j.alpha.abs() - FRAC_PI_2).abs() <= 1e-15 {
-                    (Twist::Quarter, j.alpha.signum(), 0.0)
+                } else if ca.abs() <= 1e-15 {
+                    (Twist::Quarter, sa.signum(), 0.0)
                 } else {
-                    let (sa, ca) = j.alpha.sin_cos();
-                    if sa.abs() <= 1e-15 && ca > 0.0 {
-                        (Twist::None, 0.0, 1.0)
-                    } else if ca.abs() <= 1e-15 {
-                        (Twist::Quarter, sa.signum(), 0.0)
-                    } else {
-                        (Twist::General, sa, ca)
-                    }
+                    (Twist::General, sa, ca)
                 };
                 KernelJoint {
                     ca,
@@ -894,6 +887,7 @@ pub(crate) mod tests {
     use super::*;
     use crate::kinematics::DhParam;
     use approx::assert_relative_eq;
+    use std::f64::consts::FRAC_PI_2;
 
     /// A random-looking 5-DOF chain with full inertias on every body, base body included.
     pub(crate) fn sample_chain() -> ChainDynamics<5> {

@@ -54,9 +54,10 @@ impl DhParam {
 }
 
 /// `alpha.sin_cos()`, with the twists of every shipped robot (0 and ±π/2, Kim & Kim's Table 2 and Lim's arm) answered
-/// from constants: the same bits as the library's (tested), one `sin_cos` call less per transform.
+/// from constants: the same bits as the library's (tested), one `sin_cos` call less per transform (and per joint
+/// when the dynamics kernels are prepared).
 #[inline]
-fn twist_sin_cos(alpha: f64) -> (f64, f64) {
+pub(crate) fn twist_sin_cos(alpha: f64) -> (f64, f64) {
     // cos(fl(π/2)) is fl(π/2)'s distance from π/2, correctly rounded
     const COS_HALF_PI: f64 = 6.123_233_995_736_766e-17;
     if alpha == 0.0 {

@@ -9,6 +9,7 @@ mod chain;
 mod dh;
 
 pub use chain::Chain;
+pub(crate) use dh::twist_sin_cos;
 pub use dh::DhParam;
 
 /// Rigid transform with an explicit rotation matrix (cheaper than a quaternion for DH products).
