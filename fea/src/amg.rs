@@ -25,7 +25,7 @@
 //!   to f32 inside the cycle (the SpMV is memory-bound; CG's own products and residuals stay f64);
 //! - sparse Cholesky (faer) on the coarsest level.
 use crate::assembly::DofMap;
-use crate::bsr::{spgemm, Bsr};
+use crate::bsr::{spgemm, spgemm_skip, Bsr};
 use crate::error::{FeaError, Result};
 use crate::solver::{dot, spmv, DirectSolver};
 use faer::linalg::solvers::SolveCore;
@@ -65,6 +65,12 @@ pub struct AmgParams {
     pub block_jacobi: bool,
     /// Smooth with the level matrices rounded to f32 (half the memory traffic; the CG residuals stay f64).
     pub f32_smoother: bool,
+    /// A block row with more than this many times the level's mean blocks per row is dense (the master of a
+    /// rigid coupling, whose eliminated slaves tie it to every neighbour of the coupled face): it is kept out
+    /// of the strength graph (its own aggregate) and its prolongator row stays tentative, unsmoothed, as ML
+    /// and MueLu keep Dirichlet rows out of the prolongator smoothing. Smoothing it would make its
+    /// prolongator row dense and, through every row next to the face, the Galerkin product dense. 0: off.
+    pub dense_row_factor: f64,
 }
 
 impl Default for AmgParams {
@@ -80,6 +86,7 @@ impl Default for AmgParams {
             filter: false,
             block_jacobi: false,
             f32_smoother: true,
+            dense_row_factor: 10.0,
         }
     }
 }
@@ -113,6 +120,13 @@ pub struct LevelInfo {
     pub visits: std::cell::Cell<usize>,
     /// Set-up time by step (name, seconds).
     pub steps: Vec<(&'static str, f64)>,
+    /// Most blocks in one block row of the operator.
+    pub max_row_blocks: usize,
+    /// Largest and mean aggregate (blocks of this level per coarse aggregate; 0 on the coarsest).
+    pub max_aggregate: usize,
+    pub mean_aggregate: f64,
+    /// Stored non-zeros of the prolongator to the next level (0 on the coarsest).
+    pub p_nonzeros: usize,
 }
 
 /// The multigrid hierarchy.
@@ -245,8 +259,13 @@ fn invert(d: &[f64]) -> Vec<f64> {
 }
 
 /// Strength graph on the blocks of `a`: CSR (ptr, neighbours, relative strengths), at most `keep` strongest
-/// neighbours per block before symmetrisation (0: all).
-fn strength_graph(a: &Bsr, theta: f64, keep: usize) -> (Vec<usize>, Vec<u32>, Vec<f32>) {
+/// neighbours per block before symmetrisation (0: all); `dense` blocks have no neighbours.
+fn strength_graph(
+    a: &Bsr,
+    theta: f64,
+    keep: usize,
+    dense: &[bool],
+) -> (Vec<usize>, Vec<u32>, Vec<f32>) {
     let nb = a.nbr;
     let norm2 = |k: usize| a.block(k).iter().map(|v| v * v).sum::<f64>();
     let diag: Vec<f64> = (0..nb)
@@ -263,9 +282,12 @@ fn strength_graph(a: &Bsr, theta: f64, keep: usize) -> (Vec<usize>, Vec<u32>, Ve
         .with_min_len(256)
         .map(|b| {
             let mut out: Vec<(u32, f32)> = Vec::new();
+            if dense[b] {
+                return out;
+            }
             for k in a.ptr[b]..a.ptr[b + 1] {
                 let j = a.ind[k] as usize;
-                if j == b {
+                if j == b || dense[j] {
                     continue;
                 }
                 let s = norm2(k);
@@ -457,33 +479,50 @@ fn filtered(a: &Bsr, gptr: &[usize], gind: &[u32]) -> Bsr {
     Bsr::from_rows(a.nbr, a.nbc, a.r, a.c, rows)
 }
 
-/// P = T − ω D⁻¹ (A T): the pattern of A T (which holds T's block in each row), T added in place.
+/// Block rows of `a` with more than `factor` times the mean blocks per row (none if `factor` is 0).
+fn dense_rows(a: &Bsr, factor: f64) -> Vec<bool> {
+    let mean = a.ind.len() as f64 / a.nbr.max(1) as f64;
+    (0..a.nbr)
+        .map(|i| factor > 0.0 && (a.ptr[i + 1] - a.ptr[i]) as f64 > factor * mean)
+        .collect()
+}
+
+/// P = T − ω D⁻¹ (A T): the pattern of A T with T's block merged into each row (a row that `at` leaves
+/// empty, a dense one, is T's row: unsmoothed).
 fn smooth_prolongator(t: &Bsr, at: Bsr, dinv: &[f64], omega: f64) -> Bsr {
     let (r, c) = (at.r, at.c);
     let bs = r * c;
-    let mut p = at;
-    for i in 0..p.nbr {
-        for k in p.ptr[i]..p.ptr[i + 1] {
+    let rows: Vec<(Vec<u32>, Vec<f64>)> = (0..at.nbr)
+        .into_par_iter()
+        .with_min_len(256)
+        .map(|i| {
+            let mut ind: Vec<u32> = at.ind[at.ptr[i]..at.ptr[i + 1]].to_vec();
+            let mut val: Vec<f64> = at.val[at.ptr[i] * bs..at.ptr[i + 1] * bs].to_vec();
             for li in 0..r {
                 let w = -omega * dinv[i * r + li];
-                p.val[k * bs + li * c..k * bs + (li + 1) * c]
-                    .iter_mut()
-                    .for_each(|v| *v *= w);
+                for blk in val.chunks_mut(bs) {
+                    blk[li * c..(li + 1) * c].iter_mut().for_each(|v| *v *= w);
+                }
             }
-        }
-        for kt in t.ptr[i]..t.ptr[i + 1] {
-            let j = t.ind[kt];
-            let kp = p.ptr[i]
-                + p.ind[p.ptr[i]..p.ptr[i + 1]]
-                    .binary_search(&j)
-                    .expect("A T holds T's pattern");
-            p.val[kp * bs..(kp + 1) * bs]
-                .iter_mut()
-                .zip(t.block(kt))
-                .for_each(|(x, y)| *x += y);
-        }
-    }
-    p
+            for kt in t.ptr[i]..t.ptr[i + 1] {
+                let j = t.ind[kt];
+                let q = match ind.binary_search(&j) {
+                    Ok(q) => q,
+                    Err(q) => {
+                        ind.insert(q, j);
+                        val.splice(q * bs..q * bs, std::iter::repeat_n(0.0, bs));
+                        q
+                    }
+                };
+                val[q * bs..(q + 1) * bs]
+                    .iter_mut()
+                    .zip(t.block(kt))
+                    .for_each(|(x, y)| *x += y);
+            }
+            (ind, val)
+        })
+        .collect();
+    Bsr::from_rows(at.nbr, at.nbc, r, c, rows)
 }
 
 /// Chebyshev smoothing of `z` for A z = r on D⁻¹A over [λmax·ratio, λmax]; `zero` says z = 0 on entry.
@@ -638,7 +677,8 @@ impl Amg {
             };
             let dinv = point.inv;
             lap("λmax", &mut steps);
-            let (gptr, gind, gval) = strength_graph(a, params.theta, params.max_neighbours);
+            let dense = dense_rows(a, params.dense_row_factor);
+            let (gptr, gind, gval) = strength_graph(a, params.theta, params.max_neighbours, &dense);
             lap("strength", &mut steps);
             let (agg, n_agg) = aggregate(&gptr, &gind, &gval);
             lap("aggregation", &mut steps);
@@ -684,7 +724,7 @@ impl Amg {
             };
             let omega = 4.0 / 3.0 / lf;
             lap("filter", &mut steps);
-            let at = spgemm(af, &t_p);
+            let at = spgemm_skip(af, &t_p, &dense);
             let p = smooth_prolongator(&t_p, at, &dinv_f, omega);
             drop(t_p);
             lap("smoothing P", &mut steps);
@@ -711,6 +751,10 @@ impl Amg {
                 steps[0].1 += t_block;
                 t_block = 0.0;
             }
+            let mut agg_size = vec![0usize; n_agg];
+            for &g in &agg {
+                agg_size[g as usize] += 1;
+            }
             info.push(LevelInfo {
                 equations: na,
                 nonzeros: if lv == 0 { k.nnz() } else { a.nnz() },
@@ -720,6 +764,10 @@ impl Amg {
                 apply_s: 0.0.into(),
                 visits: 0.into(),
                 steps,
+                max_row_blocks: a.max_row_blocks(),
+                max_aggregate: agg_size.iter().copied().max().unwrap_or(0),
+                mean_aggregate: a.nbr as f64 / n_agg.max(1) as f64,
+                p_nonzeros: p.nnz(),
             });
             let mut a = cur.take().unwrap();
             if params.f32_smoother {
@@ -745,7 +793,19 @@ impl Amg {
             coarse_a.rows()
         ));
         let coarse = factor(&coarse_a)?;
+        let max_row_blocks = match levels.last() {
+            Some(_) => (0..coarse_a.rows())
+                .map(|i| coarse_a.outer_view(i).map_or(0, |r| r.nnz()))
+                .max()
+                .unwrap_or(0)
+                .div_ceil(6),
+            None => 0,
+        };
         info.push(LevelInfo {
+            max_row_blocks,
+            max_aggregate: 0,
+            mean_aggregate: 0.0,
+            p_nonzeros: 0,
             equations: coarse_a.rows(),
             nonzeros: coarse_a.nnz(),
             blocks,
@@ -888,12 +948,22 @@ impl Amg {
                 None => String::new(),
             };
             let steps: Vec<String> = l.steps.iter().map(|(n, t)| format!("{n} {t:.2}")).collect();
+            let aggs = if l.p_nonzeros > 0 {
+                format!(
+                    ", aggregates of {:.1} blocks (largest {}), P {} non-zeros",
+                    l.mean_aggregate, l.max_aggregate, l.p_nonzeros
+                )
+            } else {
+                String::new()
+            };
             s += &format!(
-                "  level {i}: {} equations, {} non-zeros ({:.0}/row), {} blocks{ratio}, λmax(D⁻¹A) {:.3}, set-up {:.2} s [{}], solve {:.2} s in {} visits{}\n",
+                "  level {i}: {} equations, {} non-zeros ({:.0}/row), {} blocks ({:.1} per block row, at most {}){aggs}{ratio}, λmax(D⁻¹A) {:.3}, set-up {:.2} s [{}], solve {:.2} s in {} visits{}\n",
                 l.equations,
                 l.nonzeros,
                 l.nonzeros as f64 / l.equations.max(1) as f64,
                 l.blocks,
+                l.nonzeros as f64 / l.equations.max(1) as f64 / if i == 0 { 3.0 } else { 6.0 },
+                l.max_row_blocks,
                 l.lmax,
                 l.setup_s,
                 steps.join(", "),

@@ -71,6 +71,11 @@ impl Bsr {
     pub fn nnz(&self) -> usize {
         self.ind.len() * self.r * self.c
     }
+    /// Most blocks in one block row.
+    pub fn max_row_blocks(&self) -> usize {
+        self.ptr.windows(2).map(|w| w[1] - w[0]).max().unwrap_or(0)
+    }
+
     /// Values of block `k` (storage index).
     pub fn block(&self, k: usize) -> &[f64] {
         let bs = self.r * self.c;
@@ -339,6 +344,11 @@ impl Bsr {
 
 /// Row-parallel block Gustavson product C = A B (dense block accumulator per thread).
 pub fn spgemm(a: &Bsr, b: &Bsr) -> Bsr {
+    spgemm_skip(a, b, &[])
+}
+
+/// [`spgemm`] with the block rows `i` where `skip[i]` left empty (`skip` may be shorter than the rows).
+pub fn spgemm_skip(a: &Bsr, b: &Bsr, skip: &[bool]) -> Bsr {
     assert_eq!(a.c, b.r, "spgemm: block shapes");
     assert_eq!(a.nbc, b.nbr, "spgemm: inner dimensions");
     let (r, m, c) = (a.r, a.c, b.c);
@@ -355,6 +365,10 @@ pub fn spgemm(a: &Bsr, b: &Bsr) -> Bsr {
             let mut out = Vec::with_capacity(r1 - r0);
             for i in r0..r1 {
                 cols.clear();
+                if skip.get(i).copied().unwrap_or(false) {
+                    out.push((Vec::new(), Vec::new()));
+                    continue;
+                }
                 for p in a.ptr[i]..a.ptr[i + 1] {
                     let k = a.ind[p] as usize;
                     let ab = &a.val[p * abs..(p + 1) * abs];

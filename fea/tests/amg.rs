@@ -235,3 +235,94 @@ fn f32_smoothing_keeps_the_agreement_and_the_iterations() {
         "f32 smoothing {i32} vs f64 {i64} iterations"
     );
 }
+
+/// A tet10 bar whose tip face is rigidly coupled to the end node of a beam (as the arm's housings are to its
+/// links), loaded at the beam's far end.
+fn coupled_bar() -> fea::model::Model {
+    use fea::beam::Section;
+    use fea::model::{Element, PointLoad, RigidCoupling, Support};
+    let mut m = fea::model::Model::default();
+    m.materials.push(("al".into(), Material::al6061()));
+    m.sections
+        .push(("s".into(), Section::RoundTube { d: 0.04, t: 0.004 }));
+    let g = Generate::bar(0.2, 0.1, 0.1, GenElement::Tet10, [6, 12, 12]);
+    fea::generate::add_solid(&mut m, &g, 0, "");
+    let master = m.nodes.len();
+    m.nodes.push(Vector3::new(0.2, 0.0, 0.0));
+    m.nodes.push(Vector3::new(0.5, 0.0, 0.0));
+    m.elements.push(Element::Beam {
+        nodes: [master, master + 1],
+        material: 0,
+        section: 0,
+        up: None,
+    });
+    let tip = m.group("tip").unwrap().to_vec();
+    m.couplings.push(RigidCoupling {
+        master,
+        slaves: tip,
+    });
+    let root = m.group("root").unwrap().to_vec();
+    m.supports.push(Support {
+        nodes: root,
+        dofs: [true; 6],
+    });
+    m.loads.push(PointLoad {
+        node: master + 1,
+        force: Vector3::new(0.0, -500.0, 200.0),
+        moment: Vector3::zeros(),
+    });
+    m
+}
+
+/// The master of a rigid coupling has a dense row (every neighbour of the coupled face): kept out of the
+/// prolongator smoothing, it leaves the coarse operator sparse, and CG still agrees with the direct solver.
+#[test]
+fn dense_coupling_rows_keep_the_coarse_operators_sparse() {
+    let m = coupled_bar();
+    let asm = Assembly::new(&m).unwrap();
+    let b = asm.load_vector(&asm.nodal_loads(&m).unwrap());
+    let build = |dense_row_factor| {
+        let p = AmgParams {
+            dense_row_factor,
+            ..small_coarse()
+        };
+        Amg::new(&asm.k, &asm.dofs, &m.nodes, p).unwrap()
+    };
+    let (plain, treated) = (build(0.0), build(AmgParams::default().dense_row_factor));
+    let fine = &treated.info[0];
+    let mean = fine.nonzeros as f64 / fine.equations as f64 / 3.0;
+    assert!(
+        fine.max_row_blocks as f64 > 10.0 * mean,
+        "the master's row should be dense: {} blocks, mean {mean:.1}\n{}",
+        fine.max_row_blocks,
+        treated.report()
+    );
+    let (c0, c1) = (&plain.info[1], &treated.info[1]);
+    assert!(
+        (c1.nonzeros as f64) < 0.8 * c0.nonzeros as f64 && c1.max_row_blocks < c0.max_row_blocks,
+        "level 1 with the dense row smoothed:\n{}\nkept tentative:\n{}",
+        plain.report(),
+        treated.report()
+    );
+    let direct = solve(
+        &m,
+        &Options {
+            solver: SolverKind::Direct,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    let (x, its) = pcg_amg(&asm.k, &b, &treated, 1e-12, 500, &mut |_, _| {}).unwrap();
+    let u = asm.dofs.expand(&x);
+    let end = m.nodes.len() - 1;
+    let (ud, ua) = (
+        Vector3::new(direct.u[end][0], direct.u[end][1], direct.u[end][2]),
+        Vector3::new(u[end][0], u[end][1], u[end][2]),
+    );
+    assert!(
+        (ud - ua).norm() < 1e-9 * ud.norm(),
+        "direct {ud:?} vs AMG-CG {ua:?} ({its} iterations)"
+    );
+    let (_, its_plain) = pcg_amg(&asm.k, &b, &plain, 1e-12, 500, &mut |_, _| {}).unwrap();
+    assert!(its <= its_plain + 3, "{its} vs {its_plain} iterations");
+}

@@ -32,6 +32,10 @@ pub struct Args {
     /// No progress line on stderr.
     #[arg(long)]
     pub quiet: bool,
+    /// Print the solid solve's details on stderr (the solver choice, per multigrid level the equations,
+    /// non-zeros, set-up and solve times, the CG iterations).
+    #[arg(long, requires = "solid")]
+    pub verbose: bool,
 }
 
 pub fn run(a: Args) -> CliResult {
@@ -64,6 +68,7 @@ pub fn run(a: Args) -> CliResult {
         let mesh = fea::io::msh::read(&mesh_path)?;
         let opts = fea::analysis::Options {
             progress: !a.quiet,
+            verbose: a.verbose,
             ..Default::default()
         };
         let cmp = deflection::solid_comparison(&geo, &mesh, 360, &opts)?;
