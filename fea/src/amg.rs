@@ -56,6 +56,12 @@ pub struct AmgParams {
     /// wide stencils of quadratic elements (a hex20 corner node couples to 80 nodes) would otherwise make
     /// aggregates of 50+ nodes, too coarse a coarse space. 0 keeps all.
     pub max_neighbours: usize,
+    /// On a coarse level whose aggregates average fewer blocks than this, θ is halved (up to three times)
+    /// and the level aggregated again: the smoothed coarse stencils spread a block's coupling over many
+    /// weaker neighbours, and a fixed θ can leave most coarse blocks without a strong one, in aggregates of
+    /// one or two (AMGCL halves its `eps_strong` on every level; halving it only where coarsening stalls
+    /// leaves the levels that coarsen well as they are). 0: off.
+    pub min_mean_aggregate: f64,
     /// Smooth the prolongator with the filtered matrix (strong blocks only, weak ones lumped on the diagonal
     /// block) rather than the full one.
     pub filter: bool,
@@ -83,6 +89,7 @@ impl Default for AmgParams {
             cheb_ratio: 1.0 / 30.0,
             lmax_safety: 1.1,
             max_neighbours: 16,
+            min_mean_aggregate: 4.0,
             filter: false,
             block_jacobi: false,
             f32_smoother: true,
@@ -127,6 +134,8 @@ pub struct LevelInfo {
     pub mean_aggregate: f64,
     /// Stored non-zeros of the prolongator to the next level (0 on the coarsest).
     pub p_nonzeros: usize,
+    /// Strength threshold θ the aggregation used (0 on the coarsest).
+    pub theta: f64,
 }
 
 /// The multigrid hierarchy.
@@ -678,10 +687,20 @@ impl Amg {
             let dinv = point.inv;
             lap("λmax", &mut steps);
             let dense = dense_rows(a, params.dense_row_factor);
-            let (gptr, gind, gval) = strength_graph(a, params.theta, params.max_neighbours, &dense);
-            lap("strength", &mut steps);
-            let (agg, n_agg) = aggregate(&gptr, &gind, &gval);
-            lap("aggregation", &mut steps);
+            let keep = params.max_neighbours;
+            let mut theta = params.theta;
+            let mut halvings = 0;
+            let (gptr, gind, agg, n_agg) = loop {
+                let (gptr, gind, gval) = strength_graph(a, theta, keep, &dense);
+                let (agg, n_agg) = aggregate(&gptr, &gind, &gval);
+                let mean = a.nbr as f64 / n_agg.max(1) as f64;
+                if lv == 0 || mean >= params.min_mean_aggregate || halvings == 3 {
+                    break (gptr, gind, agg, n_agg);
+                }
+                theta *= 0.5;
+                halvings += 1;
+            };
+            lap("strength and aggregation", &mut steps);
             if (n_agg * 6) as f64 > 0.8 * na as f64 {
                 // Coarsening has stalled: solve this level directly.
                 break;
@@ -768,6 +787,7 @@ impl Amg {
                 max_aggregate: agg_size.iter().copied().max().unwrap_or(0),
                 mean_aggregate: a.nbr as f64 / n_agg.max(1) as f64,
                 p_nonzeros: p.nnz(),
+                theta,
             });
             let mut a = cur.take().unwrap();
             if params.f32_smoother {
@@ -806,6 +826,7 @@ impl Amg {
             max_aggregate: 0,
             mean_aggregate: 0.0,
             p_nonzeros: 0,
+            theta: 0.0,
             equations: coarse_a.rows(),
             nonzeros: coarse_a.nnz(),
             blocks,
@@ -950,8 +971,8 @@ impl Amg {
             let steps: Vec<String> = l.steps.iter().map(|(n, t)| format!("{n} {t:.2}")).collect();
             let aggs = if l.p_nonzeros > 0 {
                 format!(
-                    ", aggregates of {:.1} blocks (largest {}), P {} non-zeros",
-                    l.mean_aggregate, l.max_aggregate, l.p_nonzeros
+                    ", θ {}, aggregates of {:.1} blocks (largest {}), P {} non-zeros",
+                    l.theta, l.mean_aggregate, l.max_aggregate, l.p_nonzeros
                 )
             } else {
                 String::new()

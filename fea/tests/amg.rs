@@ -304,6 +304,15 @@ fn dense_coupling_rows_keep_the_coarse_operators_sparse() {
         plain.report(),
         treated.report()
     );
+    // Coarse levels aggregate into ≥ 4 blocks on average, θ halved where they would not (at most 3 times).
+    let p = AmgParams::default();
+    for l in &treated.info[1..treated.info.len() - 1] {
+        assert!(
+            l.mean_aggregate >= p.min_mean_aggregate || l.theta == p.theta / 8.0,
+            "{}",
+            treated.report()
+        );
+    }
     let direct = solve(
         &m,
         &Options {
