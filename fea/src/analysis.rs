@@ -8,6 +8,7 @@ use crate::progress::Progress;
 use crate::solid;
 use crate::solver::{check_rigid_modes, direct_cost_estimate, pcg, DirectSolver, SolverKind};
 use nalgebra::Vector3;
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// Solver options.
@@ -169,6 +170,7 @@ pub fn solve_cases(
         );
     }
     // Check the solution: a singular system shows as a huge or non-finite result.
+    let t2 = Instant::now();
     let mut out = Vec::new();
     for (x, ext) in rhs.iter().zip(&nodal) {
         if x.iter().any(|v| !v.is_finite()) {
@@ -180,7 +182,7 @@ pub fn solve_cases(
             });
         }
         let u = asm.dofs.expand(x);
-        let fint = asm.internal_forces(m, &u);
+        let fint = asm.support_forces(m, &u);
         let mut reactions = vec![[0.0; 6]; m.nodes.len()];
         for (i, d) in asm.dofs.node.iter().enumerate() {
             for k in 0..6 {
@@ -203,6 +205,12 @@ pub fn solve_cases(
             t_amg_setup,
         });
     }
+    if opts.verbose {
+        eprintln!(
+            "fea: reactions and nodal stresses in {:.2} s",
+            t2.elapsed().as_secs_f64()
+        );
+    }
     Ok(out)
 }
 
@@ -214,20 +222,33 @@ pub fn solve(m: &Model, opts: &Options) -> Result<Solution> {
 fn nodal_von_mises(m: &Model, u: &[[f64; 6]]) -> Vec<Option<f64>> {
     let mut sum = vec![0.0; m.nodes.len()];
     let mut cnt = vec![0u32; m.nodes.len()];
-    for e in &m.elements {
-        if let Element::Solid {
-            kind,
-            nodes,
-            material,
-        } = e
-        {
-            let c: Vec<Vector3<f64>> = nodes.iter().map(|&i| m.nodes[i]).collect();
-            let ue: Vec<f64> = nodes.iter().flat_map(|&i| u[i][..3].to_vec()).collect();
-            for (s, &i) in solid::nodal_stress(*kind, &m.materials[*material].1, &c, &ue)
-                .iter()
-                .zip(nodes)
-            {
-                sum[i] += von_mises(s);
+    // Element stresses in parallel, averaged at the nodes in element order.
+    let per_element: Vec<Option<Vec<f64>>> = m
+        .elements
+        .par_iter()
+        .with_min_len(256)
+        .map(|e| match e {
+            Element::Solid {
+                kind,
+                nodes,
+                material,
+            } => {
+                let c: Vec<Vector3<f64>> = nodes.iter().map(|&i| m.nodes[i]).collect();
+                let ue: Vec<f64> = nodes.iter().flat_map(|&i| u[i][..3].to_vec()).collect();
+                Some(
+                    solid::nodal_stress(*kind, &m.materials[*material].1, &c, &ue)
+                        .iter()
+                        .map(von_mises)
+                        .collect(),
+                )
+            }
+            _ => None,
+        })
+        .collect();
+    for (e, vm) in m.elements.iter().zip(&per_element) {
+        if let Some(vm) = vm {
+            for (&v, &i) in vm.iter().zip(e.nodes()) {
+                sum[i] += v;
                 cnt[i] += 1;
             }
         }

@@ -457,17 +457,52 @@ impl Assembly {
 
     /// Nodal internal forces Σ K_e u_e per node and DOF (N, N·m), for reactions.
     pub fn internal_forces(&self, m: &Model, u: &[[f64; 6]]) -> Vec<[f64; 6]> {
+        self.internal_forces_of(m, u, |_| true)
+    }
+
+    /// Internal forces at the supported DOFs, the only ones a reaction needs: the sum over the elements
+    /// that touch a supported node (the others contribute nothing there). Equal to [`Assembly::internal_forces`]
+    /// at those DOFs.
+    pub fn support_forces(&self, m: &Model, u: &[[f64; 6]]) -> Vec<[f64; 6]> {
+        let fixed: Vec<bool> = self
+            .dofs
+            .node
+            .iter()
+            .map(|d| d.contains(&DofRef::Fixed))
+            .collect();
+        self.internal_forces_of(m, u, |e| e.nodes().iter().any(|&n| fixed[n]))
+    }
+
+    /// Σ K_e u_e over the elements `take` accepts (element vectors in parallel, summed in element order).
+    fn internal_forces_of(
+        &self,
+        m: &Model,
+        u: &[[f64; 6]],
+        take: impl Fn(&Element) -> bool + Sync,
+    ) -> Vec<[f64; 6]> {
         let mut out = vec![[0.0; 6]; m.nodes.len()];
-        for e in &m.elements {
-            let ke = element_matrix(m, &self.props, e);
-            let per = e.dofs_per_node();
-            let ue: Vec<f64> = e
-                .nodes()
-                .iter()
-                .flat_map(|&n| u[n][..per].to_vec())
-                .collect();
-            let fe = &ke * nalgebra::DVector::from_vec(ue);
-            scatter(&mut out, e, per, fe.as_slice());
+        let fes: Vec<Option<Vec<f64>>> = m
+            .elements
+            .par_iter()
+            .with_min_len(256)
+            .map(|e| {
+                if !take(e) {
+                    return None;
+                }
+                let ke = element_matrix(m, &self.props, e);
+                let per = e.dofs_per_node();
+                let ue: Vec<f64> = e
+                    .nodes()
+                    .iter()
+                    .flat_map(|&n| u[n][..per].to_vec())
+                    .collect();
+                Some((&ke * nalgebra::DVector::from_vec(ue)).as_slice().to_vec())
+            })
+            .collect();
+        for (e, fe) in m.elements.iter().zip(&fes) {
+            if let Some(fe) = fe {
+                scatter(&mut out, e, e.dofs_per_node(), fe);
+            }
         }
         out
     }
