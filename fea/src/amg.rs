@@ -9,8 +9,13 @@
 //!   a rotation DOF of a beam node carries its rotation mode);
 //! - strength of connection on nodal blocks: $s_{IJ} = \lVert K_{IJ}\rVert_F$, strong if
 //!   $s_{IJ}^2 \ge \theta^2 s_{II} s_{JJ}$;
+//! - dense block rows (more than [`AmgParams::dense_row_factor`] × the mean blocks a row: the masters of rigid
+//!   couplings, tied by the eliminated slaves to every neighbour of their face) kept out of the strength graph
+//!   (an aggregate of their own) and out of the prolongator smoothing (tentative rows, as ML and MueLu keep
+//!   Dirichlet rows), so that they do not make the Galerkin products dense;
 //! - aggregation in three passes (root nodes with their whole strong neighbourhood, the rest joined to the
-//!   strongest neighbouring aggregate, leftovers grouped among themselves);
+//!   strongest neighbouring aggregate, leftovers grouped among themselves); a coarse level whose aggregates
+//!   average fewer than [`AmgParams::min_mean_aggregate`] blocks is aggregated again with θ halved;
 //! - tentative prolongator by a thin QR of each aggregate's rows of the near-null space (the $R$ factors are
 //!   the coarse near-null space; rank-deficient aggregates keep only their independent modes, the others'
 //!   columns are zero and their coarse equations decoupled);
