@@ -44,18 +44,63 @@ impl Jet {
     /// The cycloidal profile of Kim & Kim, $K\,\mathcal C(t/T)$ with $\mathcal C(x)=x-\sin(2\pi x)/2\pi$, at
     /// local time `t` (s) over duration `T` (s). Constant 0 before and `k` after the interval.
     pub fn cycloid(k: f64, t: f64, period: f64) -> Self {
+        CycloidAt::new(t, period).scaled(k)
+    }
+}
+
+/// The cycloid $\mathcal C(t/T)$ of [`Jet::cycloid`] at one local time, its sine and cosine evaluated once for
+/// any number of heights $K$ ([`CycloidAt::scaled`]; the same bits as [`Jet::cycloid`]).
+#[derive(Clone, Copy, Debug)]
+pub struct CycloidAt {
+    /// `None` before the interval; `Some(false)` after it.
+    inside: Option<bool>,
+    x: f64,
+    w: f64,
+    period: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl CycloidAt {
+    /// At local time `t` (s) over duration `period` (s).
+    #[inline]
+    pub fn new(t: f64, period: f64) -> Self {
+        let mut c = CycloidAt {
+            inside: None,
+            x: 0.0,
+            w: 0.0,
+            period,
+            sin: 0.0,
+            cos: 1.0,
+        };
         if t <= 0.0 {
-            return Self::c(0.0);
+            return c;
         }
         if t >= period {
-            return Self::c(k);
+            c.inside = Some(false);
+            return c;
         }
         let w = std::f64::consts::TAU / period;
-        let x = t / period;
-        Self {
-            v: k * (x - (w * t).sin() / std::f64::consts::TAU),
-            d: k / period * (1.0 - (w * t).cos()),
-            dd: k * w / period * (w * t).sin(),
+        let (sin, cos) = (w * t).sin_cos();
+        c.inside = Some(true);
+        c.x = t / period;
+        c.w = w;
+        c.sin = sin;
+        c.cos = cos;
+        c
+    }
+
+    /// $K\,\mathcal C$ with its two derivatives.
+    #[inline]
+    pub fn scaled(&self, k: f64) -> Jet {
+        match self.inside {
+            None => Jet::c(0.0),
+            Some(false) => Jet::c(k),
+            Some(true) => Jet {
+                v: k * (self.x - self.sin / std::f64::consts::TAU),
+                d: k / self.period * (1.0 - self.cos),
+                dd: k * self.w / self.period * self.sin,
+            },
         }
     }
 }

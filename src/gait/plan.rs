@@ -33,7 +33,7 @@
 //! that avoids a jump of the foot loads at lift-off and touch-down).
 
 use super::error::{check_positive, check_range, GaitError, Result};
-use super::jet::Jet;
+use super::jet::{CycloidAt, Jet};
 use super::params::WalkingParams;
 use super::robot::{BipedRobot, Side};
 pub use crate::dynamics::FrameState;
@@ -239,6 +239,38 @@ pub struct GaitPlan {
     /// $H_h\tan g_\theta$ on a slope, at least 20 mm inside heel and toe.
     pub zmp_forward: f64,
     zmp_keys: Vec<(f64, Vector3<f64>)>,
+    /// What [`GaitPlan::at`] needs of each segment that does not depend on the time, computed once at
+    /// construction (as `zmp_keys`) by the same expressions it would evaluate at every call.
+    consts: Vec<SegmentConst>,
+}
+
+/// The time-independent part of [`GaitPlan::at`] in one segment.
+#[derive(Clone, Copy, Debug)]
+enum SegmentConst {
+    /// Feet and hip of a standing segment.
+    Stand {
+        hip: FrameState,
+        left: FrameState,
+        right: FrameState,
+    },
+    /// A step: the swing foot's headings at start and end, the ends of its swing travel, the hip's boundary
+    /// poses, the sway direction, the yaw changes and the fixed support foot.
+    Step {
+        support: Side,
+        from: FootPlace,
+        to: FootPlace,
+        u0: Vector3<f64>,
+        u1: Vector3<f64>,
+        pa: Vector3<f64>,
+        pb: Vector3<f64>,
+        swing_turn: f64,
+        h0: Vector3<f64>,
+        h1: Vector3<f64>,
+        y0: f64,
+        hip_turn: f64,
+        side_dir: Vector3<f64>,
+        fixed: FrameState,
+    },
 }
 
 fn wrap(a: f64) -> f64 {
@@ -253,14 +285,28 @@ fn xyz(x: Jet, y: Jet, z: Jet) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     )
 }
 
+/// `Rotation3::from_axis_angle` about the coordinate axis `axis` (0 = x, 1 = y, 2 = z) from the angle's
+/// `(sin, cos)`: the entries of its formula $\cos\theta\,1 + \sin\theta\,[u]_\times + (1-\cos\theta)uu^T$ for a unit
+/// axis, term for term (so the same bits, zeros' signs included, and the identity at θ = 0), without its own
+/// `sin_cos` call.
+fn axis_rotation(axis: usize, s: f64, c: f64) -> Rotation3<f64> {
+    let (n, p) = (0.0 - s, 0.0 + s);
+    Rotation3::from_matrix_unchecked(match axis {
+        0 => nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, c, n, 0.0, p, c),
+        1 => nalgebra::Matrix3::new(c, 0.0, p, 0.0, 1.0, 0.0, n, 0.0, c),
+        _ => nalgebra::Matrix3::new(c, n, 0.0, p, c, 0.0, 0.0, 0.0, 1.0),
+    })
+}
+
 /// Frame state of a yaw about z followed by a tilt about the body axis `axis` (x or y), with (2.5):
 /// $\omega = \dot\psi\,z + \dot\theta\,u$ and $\dot\omega = \ddot\psi\,z + \ddot\theta\,u + \dot\theta\dot\psi\,(z \times u)$,
 /// where $u = R_z(\psi)\,$axis; written out per component so the numbers are those of the two forms it replaces.
 fn yaw_tilt_state(x: Jet, y: Jet, z: Jet, yaw: Jet, tilt: Jet, axis: Vector3<f64>) -> FrameState {
     let (p, v, a) = xyz(x, y, z);
     let (s, c) = yaw.v.sin_cos();
-    let r = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw.v)
-        * Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(axis), tilt.v);
+    let (st, ct) = tilt.v.sin_cos();
+    // R_z(yaw) R_axis(tilt), as the product of the two `from_axis_angle` rotations it replaces
+    let r = axis_rotation(2, s, c) * axis_rotation(if axis.x != 0.0 { 0 } else { 1 }, st, ct);
     // u = Rz(yaw) axis and z × u, for axis = x: (c, s), (−s, c); for axis = y: (−s, c), (−c, −s)
     let (u, zu) = if axis.x != 0.0 {
         ((c, s), (-s, c))
@@ -301,13 +347,16 @@ fn flat(p: &FootPlace) -> FrameState {
     )
 }
 
-/// `+1` ramp over a half period: rises by cycloid to `k` over `[0, T/2]` and returns to 0 over `[T/2, T]`.
-fn bump(k: f64, t: f64, period: f64) -> Jet {
+/// `+1` ramps over a half period, one per height `k`: each rises by cycloid to `k` over `[0, T/2]` and returns to
+/// 0 over `[T/2, T]`, all on one evaluation of the cycloid's sine and cosine.
+fn bumps<const M: usize>(k: [f64; M], t: f64, period: f64) -> [Jet; M] {
     let half = 0.5 * period;
     if t < half {
-        Jet::cycloid(k, t, half)
+        let c = CycloidAt::new(t, half);
+        k.map(|k| c.scaled(k))
     } else {
-        Jet::c(k) - Jet::cycloid(k, t - half, half)
+        let c = CycloidAt::new(t - half, half);
+        k.map(|k| Jet::c(k) - c.scaled(k))
     }
 }
 
@@ -488,8 +537,10 @@ impl GaitPlan {
             geometry: (g.hip_width, g.toe, g.heel, g.sole_width),
             zmp_forward,
             zmp_keys: Vec::new(),
+            consts: Vec::new(),
         };
         plan.zmp_keys = plan.zmp_keyframes();
+        plan.consts = plan.segment_consts();
         Ok(plan)
     }
 
@@ -549,6 +600,63 @@ impl GaitPlan {
         keys
     }
 
+    fn segment_consts(&self) -> Vec<SegmentConst> {
+        let p = &self.params;
+        let (_hw, toe, heel, _w) = self.geometry;
+        self.segments
+            .iter()
+            .map(|s| match *s {
+                Segment::Stand { left, right, .. } => {
+                    let (h, yaw) = self.hip_between(&left, &right);
+                    SegmentConst::Stand {
+                        hip: hip_state(
+                            Jet::c(h.x),
+                            Jet::c(h.y),
+                            Jet::c(h.z),
+                            Jet::c(yaw),
+                            Jet::c(0.0),
+                        ),
+                        left: flat(&left),
+                        right: flat(&right),
+                    }
+                }
+                Segment::Step {
+                    support,
+                    support_at,
+                    from,
+                    to,
+                } => {
+                    let (u0, u1) = (from.heading(), to.heading());
+                    let (lf, rf) = match support {
+                        Side::Left => ((support_at, from), (support_at, to)),
+                        Side::Right => ((from, support_at), (to, support_at)),
+                    };
+                    let (h0, y0) = self.hip_between(&lf.0, &lf.1);
+                    let (h1, y1) = self.hip_between(&rf.0, &rf.1);
+                    SegmentConst::Step {
+                        support,
+                        from,
+                        to,
+                        u0,
+                        u1,
+                        pa: from.xy() + toe * (1.0 - p.alpha_d.cos()) * u0,
+                        pb: to.xy() - heel * (1.0 - p.alpha_p.cos()) * u1,
+                        swing_turn: wrap(to.yaw - from.yaw),
+                        h0,
+                        h1,
+                        y0,
+                        hip_turn: wrap(y1 - y0),
+                        // n3/n4: toward the support foot's side, normal to the support heading (Table 1:
+                        // H_b > 0 sways toward the supporting foot)
+                        side_dir: support.sign()
+                            * Vector3::new(-support_at.yaw.sin(), support_at.yaw.cos(), 0.0),
+                        fixed: flat(&support_at),
+                    }
+                }
+            })
+            .collect()
+    }
+
     fn zmp_at(&self, t: f64) -> (Jet, Jet) {
         let keys = &self.zmp_keys;
         let i = keys.partition_point(|k| k.0 <= t);
@@ -592,38 +700,38 @@ impl GaitPlan {
         let p = &self.params;
         let (_hw, toe, heel, _w) = self.geometry;
         let zmp = self.zmp_at(t);
-        match self.segments[k] {
-            Segment::Stand { left, right, .. } => {
-                let (h, yaw) = self.hip_between(&left, &right);
-                let hip = hip_state(
-                    Jet::c(h.x),
-                    Jet::c(h.y),
-                    Jet::c(h.z),
-                    Jet::c(yaw),
-                    Jet::c(0.0),
-                );
-                Instant {
-                    t,
-                    left: flat(&left),
-                    right: flat(&right),
-                    hip,
-                    contact: (1.0, 1.0),
-                    support: None,
-                    phase: Phase::Stand,
-                    zmp,
-                    segment: k,
-                }
-            }
-            Segment::Step {
+        match self.consts[k] {
+            SegmentConst::Stand { hip, left, right } => Instant {
+                t,
+                left,
+                right,
+                hip,
+                contact: (1.0, 1.0),
+                support: None,
+                phase: Phase::Stand,
+                zmp,
+                segment: k,
+            },
+            SegmentConst::Step {
                 support,
-                support_at,
                 from,
                 to,
+                u0,
+                u1,
+                pa,
+                pb,
+                swing_turn,
+                h0,
+                h1,
+                y0,
+                hip_turn,
+                side_dir,
+                fixed,
             } => {
                 // swing foot (2.7)–(2.9), generalised to arbitrary start and end poses
-                let (u0, u1) = (from.heading(), to.heading());
                 let (phase, foot, k_swing) = if tau < p.t_d {
-                    let a = Jet::cycloid(p.alpha_d, tau, p.t_d);
+                    let c = CycloidAt::new(tau, p.t_d);
+                    let a = c.scaled(p.alpha_d);
                     let back = toe * (Jet::c(1.0) - a.cos());
                     let f = foot_state(
                         Jet::c(from.x) + u0.x * back,
@@ -632,16 +740,10 @@ impl GaitPlan {
                         Jet::c(from.yaw),
                         a,
                     );
-                    (
-                        Phase::Depart,
-                        f,
-                        Jet::c(1.0) - Jet::cycloid(1.0, tau, p.t_d),
-                    )
+                    (Phase::Depart, f, Jet::c(1.0) - c.scaled(1.0))
                 } else if tau < p.t_d + p.t_s {
                     let t1 = tau - p.t_d;
                     let s = Jet::cycloid(1.0, t1, p.t_s);
-                    let pa = from.xy() + toe * (1.0 - p.alpha_d.cos()) * u0;
-                    let pb = to.xy() - heel * (1.0 - p.alpha_p.cos()) * u1;
                     let z = if t1 < 0.5 * p.t_s {
                         Jet::cycloid(p.s_h - toe * p.alpha_d.sin(), t1, 0.5 * p.t_s)
                             + Jet::c(toe * p.alpha_d.sin())
@@ -653,7 +755,7 @@ impl GaitPlan {
                         ) + Jet::c(p.s_h)
                     };
                     let pitch = Jet::c(p.alpha_d) + (p.alpha_p - p.alpha_d) * s;
-                    let yaw = Jet::c(from.yaw) + wrap(to.yaw - from.yaw) * s;
+                    let yaw = Jet::c(from.yaw) + swing_turn * s;
                     let f = foot_state(
                         Jet::c(pa.x) + (pb.x - pa.x) * s,
                         Jet::c(pa.y) + (pb.y - pa.y) * s,
@@ -664,7 +766,8 @@ impl GaitPlan {
                     (Phase::Swing, f, Jet::c(0.0))
                 } else {
                     let t1 = tau - p.t_d - p.t_s;
-                    let a = Jet::c(p.alpha_p) - Jet::cycloid(p.alpha_p, t1, p.t_p);
+                    let c = CycloidAt::new(t1, p.t_p);
+                    let a = Jet::c(p.alpha_p) - c.scaled(p.alpha_p);
                     let fwd = heel * (a.cos() - Jet::c(1.0));
                     let f = foot_state(
                         Jet::c(to.x) + u1.x * fwd,
@@ -673,30 +776,18 @@ impl GaitPlan {
                         Jet::c(to.yaw),
                         a,
                     );
-                    (Phase::Place, f, Jet::cycloid(1.0, t1, p.t_p))
+                    (Phase::Place, f, c.scaled(1.0))
                 };
                 // hip (2.6)
-                let (lf, rf) = match support {
-                    Side::Left => ((support_at, from), (support_at, to)),
-                    Side::Right => ((from, support_at), (to, support_at)),
-                };
-                let (h0, y0) = self.hip_between(&lf.0, &lf.1);
-                let (h1, y1) = self.hip_between(&rf.0, &rf.1);
                 let t1 = p.step_time();
                 let s = Jet::cycloid(1.0, tau, t1);
-                // n3/n4: toward the support foot's side, normal to the support heading (Table 1: H_b > 0 sways
-                // toward the supporting foot)
-                let side_dir =
-                    support.sign() * Vector3::new(-support_at.yaw.sin(), support_at.yaw.cos(), 0.0);
-                let sway = bump(p.h_b, tau, t1);
                 // S2 = −1 on left support, +1 on right support (2.6): roll toward the supporting foot
                 let s2 = -support.sign();
-                let roll = bump(s2 * p.h_theta, tau, t1);
+                let [sway, roll] = bumps([p.h_b, s2 * p.h_theta], tau, t1);
                 let hx = Jet::c(h0.x) + (h1.x - h0.x) * s + side_dir.x * sway;
                 let hy = Jet::c(h0.y) + (h1.y - h0.y) * s + side_dir.y * sway;
-                let yaw = Jet::c(y0) + wrap(y1 - y0) * s;
+                let yaw = Jet::c(y0) + hip_turn * s;
                 let hip = hip_state(hx, hy, Jet::c(p.h_h), yaw, roll);
-                let fixed = flat(&support_at);
                 let (left, right, contact) = match support {
                     Side::Left => (fixed, foot, (1.0, k_swing.v)),
                     Side::Right => (foot, fixed, (k_swing.v, 1.0)),
