@@ -163,9 +163,36 @@ impl<const N: usize> ChainDynamics<N> {
             &base.w,
             &base.dw,
         );
-        let mut links = [base_m; N];
+        let mut out = ChainMotion {
+            frames,
+            base: base_m,
+            links: [base_m; N],
+        };
+        self.motion_with_frames_into(base_pose, &frames, qd, qdd, base, &mut out);
+        out
+    }
+
+    /// [`ChainDynamics::motion_with_frames`] written into `out` (a [`ChainMotion`] of a 6-joint chain is 2.2 kB:
+    /// built where it stays rather than moved through return values). The same operations in the same order.
+    pub fn motion_with_frames_into(
+        &self,
+        base_pose: &Pose,
+        frames: &[Pose; N],
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        base: &BaseMotion,
+        out: &mut ChainMotion<N>,
+    ) {
+        out.base = body_motion(
+            &self.base_body,
+            base_pose,
+            &base.v,
+            &base.a,
+            &base.w,
+            &base.dw,
+        );
         let (mut w, mut dw, mut v_o, mut a_o) = (base.w, base.dw, base.v, base.a);
-        let mut prev = *base_pose;
+        let mut prev = base_pose;
         for i in 0..N {
             let z = prev.rotation * Vector3::z();
             let wz = z * qd[i];
@@ -175,14 +202,10 @@ impl<const N: usize> ChainDynamics<N> {
             let r = frames[i].translation.vector - prev.translation.vector;
             v_o += w.cross(&r);
             a_o += dw.cross(&r) + w.cross(&w.cross(&r));
-            links[i] = body_motion(&self.bodies[i], &frames[i], &v_o, &a_o, &w, &dw);
-            prev = frames[i];
+            out.links[i] = body_motion(&self.bodies[i], &frames[i], &v_o, &a_o, &w, &dw);
+            prev = &frames[i];
         }
-        ChainMotion {
-            frames,
-            base: base_m,
-            links,
-        }
+        out.frames = *frames;
     }
 
     /// Inertial wrenches minus weights of the base body and the links (index 0 = base), about the world origin.

@@ -4,18 +4,22 @@
 //! 1. The hip-joint centre p (in {L0}) fixes q1: (p − o1)·z1 = 0 gives q1 = atan2(p_y, p_x) (the 1 mm offset a1
 //!    lies along x1 ⟂ z1 and drops out).
 //! 2. In {L1} the ankle-pitch / knee pair is a planar two-link arm of lengths a2 and d4; the knee bends forward.
-//! 3. The hip rotation R36 = R03ᵀ R06 is split as Rz(q4)Rx(π/2)Rz(q5)Rx(π/2)Rz(q6)Rx(π/2): the third column of
-//!    R36·Rx(π/2)ᵀ is (cos q4 sin q5, sin q4 sin q5, −cos q5), the branch with sin q5 > 0 is the one of the home pose.
+//! 3. The hip rotation R36 = R03ᵀ R06 is split as Rz(q4)Rx(π/2)Rz(q5)Rx(π/2)Rz(q6)Rx(π/2): the second column of
+//!    R36 is (cos q4 sin q5, sin q4 sin q5, −cos q5), the branch with sin q5 > 0 is the one of the home pose; q6
+//!    is read off frame 5.
 //!
-//! Rates and accelerations come from the 6×6 geometric Jacobian of {L6}: with the foot (base) and the hip
-//! frame moving, $J\dot q = V_{L6} - V_{L6}^{\text{base}}$ and $J\ddot q = A_{L6} - A_{L6}(\ddot q = 0)$.
+//! Each joint's sine and cosine come from the vectors the closed form takes its atan2 of, so the link frames
+//! cost no `sin_cos` call. Rates and accelerations come from the 6×6 geometric Jacobian of {L6}: with the foot
+//! (base) and the hip frame moving, $J\dot q = V_{L6} - V_{L6}^{\text{base}}$ and
+//! $J\ddot q = A_{L6} - A_{L6}(\ddot q = 0)$. The axes of joints 4–6 pass through o6, so J is block lower
+//! triangular and both solves are two 3×3 solves with one inverse each (`LegJacobian`).
 
 use super::error::{GaitError, Result};
 use super::plan::FrameState;
 use super::robot::{Leg, Side};
 use crate::dynamics::{BodyMotion, ChainMotion};
 use crate::kinematics::Pose;
-use nalgebra::{Matrix3, Point3, Rotation3, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Point3, SMatrix, SVector, Vector3, Vector6};
 
 /// Joint state of one leg.
 #[derive(Clone, Copy, Debug)]
@@ -30,21 +34,50 @@ pub struct LegState {
     pub motion: ChainMotion<6>,
 }
 
-fn rz(q: f64) -> Matrix3<f64> {
-    *Rotation3::from_axis_angle(&Vector3::z_axis(), q).matrix()
+/// $(\sin\theta, \cos\theta)$ of $\theta = \operatorname{atan2}(y, x)$ from the point itself (no `sin_cos` call);
+/// the library's for the origin, where atan2 decides the angle by the signs of the zeros.
+#[inline]
+fn unit_angle(y: f64, x: f64) -> (f64, f64) {
+    let n = (x * x + y * y).sqrt();
+    if n > 0.0 && n.is_finite() {
+        (y / n, x / n)
+    } else {
+        y.atan2(x).sin_cos()
+    }
 }
-
-const RX90: Matrix3<f64> = Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0);
 
 /// Joint angles placing {L6} at `target` (pose of {L6} in {L0}). `time` labels errors.
 pub fn leg_ik(leg: &Leg, target: &Pose, side: Side, time: f64) -> Result<SVector<f64, 6>> {
+    let mut frames = [Pose::identity(); 6];
+    ik_frames(leg, &Pose::identity(), target, side, time, &mut frames)
+}
+
+/// The closed form of the module docs in world coordinates: the angles placing {L6} at `l6` when {L0} is at
+/// `l0`, and in `frames` the world poses of frames 1..6 at those angles. Every joint's $(\sin\theta_i,
+/// \cos\theta_i)$ comes from the quantities the closed form takes its atan2 of, so the frames cost no `sin_cos`
+/// call, and joint 6 is read off frame 5: $R_5^T R_6 = R_z(\theta_6)R_x(\alpha_6)$, whose first column is
+/// $(\cos\theta_6, \sin\theta_6, 0)$.
+fn ik_frames(
+    leg: &Leg,
+    l0: &Pose,
+    l6: &Pose,
+    side: Side,
+    time: f64,
+    frames: &mut [Pose; 6],
+) -> Result<SVector<f64, 6>> {
     let j = &leg.dynamics.chain.joints;
-    let p = target.translation.vector;
-    let q1 = p.y.atan2(p.x) - j[0].theta_offset;
-    let f1 = j[0].transform(q1);
-    let p1 = f1.inverse_transform_point(&Point3::from(p));
+    // the hip-joint centre in {L0}
+    let p = l0
+        .rotation
+        .inverse_transform_vector(&(l6.translation.vector - l0.translation.vector));
+    let theta1 = p.y.atan2(p.x);
+    let (s1, c1) = unit_angle(p.y, p.x);
+    // in {L1}: A_1^{-1} p = R_x(α_1)^T (R_z(θ_1)^T p − (a_1, 0, d_1)), of which the x-y plane holds the two links
+    let (sa1, ca1) = crate::kinematics::twist_sin_cos(j[0].alpha);
+    let p1x = c1 * p.x + s1 * p.y - j[0].a;
+    let p1y = ca1 * (c1 * p.y - s1 * p.x) + sa1 * (p.z - j[0].d);
     let (l1, l2) = (j[1].a, j[3].d);
-    let r2 = p1.x * p1.x + p1.y * p1.y;
+    let r2 = p1x * p1x + p1y * p1y;
     let dist = r2.sqrt();
     let cos_knee = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     if !(-1.0..=1.0).contains(&cos_knee) || !p.iter().all(|v| v.is_finite()) {
@@ -55,34 +88,134 @@ pub fn leg_ik(leg: &Leg, target: &Pose, side: Side, time: f64) -> Result<SVector
             reach: l1 + l2,
         });
     }
-    // o4 = l1 (c2, s2) + l2 (cos φ, sin φ), φ = q2 + q3 − π/2; knee forward: φ − q2 = −acos
+    // o4 = l1 (c2, s2) + l2 (cos φ, sin φ), φ = θ2 + θ3 − π/2; knee forward: φ − θ2 = bend = −acos
     let bend = -cos_knee.acos();
-    let q3 = std::f64::consts::FRAC_PI_2 + bend - j[2].theta_offset;
-    let q2 = p1.y.atan2(p1.x) - (l2 * bend.sin()).atan2(l1 + l2 * bend.cos()) - j[1].theta_offset;
-    let r03 = *(j[0].transform(q1) * j[1].transform(q2) * j[2].transform(q3))
-        .rotation
-        .matrix();
-    let r36 = r03.transpose() * target.rotation.matrix();
-    let m = r36 * RX90.transpose();
-    let c = m.column(2);
-    let q5 = (c.x * c.x + c.y * c.y).sqrt().atan2(-c.z);
-    let q4 = c.y.atan2(c.x);
-    let k = (rz(q4) * RX90 * rz(q5) * RX90).transpose() * m;
-    let q6 = k[(1, 0)].atan2(k[(0, 0)]);
-    let mut q = SVector::<f64, 6>::new(
-        q1,
-        q2,
-        q3,
-        q4 - j[3].theta_offset,
-        q5 - j[4].theta_offset,
-        q6 - j[5].theta_offset,
-    );
+    let sin_bend = -(1.0 - cos_knee * cos_knee).sqrt();
+    let theta3 = std::f64::consts::FRAC_PI_2 + bend;
+    let (s3, c3) = (cos_knee, -sin_bend);
+    // θ2 = atan2(p1y, p1x) − atan2(l2 sin bend, l1 + l2 cos bend), as the angle of one vector
+    let (u, v) = (l1 + l2 * cos_knee, l2 * sin_bend);
+    let (y2, x2) = (p1y * u - p1x * v, p1x * u + p1y * v);
+    let theta2 = y2.atan2(x2);
+    let (s2, c2) = unit_angle(y2, x2);
+    frames[0] = l0 * j[0].transform_sin_cos(s1, c1);
+    frames[1] = frames[0] * j[1].transform_sin_cos(s2, c2);
+    frames[2] = frames[1] * j[2].transform_sin_cos(s3, c3);
+    // the hip: R36 = R3^T R6 = Rz(θ4)Rx(π/2)Rz(θ5)Rx(π/2)Rz(θ6)Rx(π/2); R36 e_y = (cos θ4 sin θ5, sin θ4 sin θ5, −cos θ5)
+    let (r3, r6) = (frames[2].rotation.matrix(), l6.rotation.matrix());
+    let c = r3.tr_mul(&r6.column(1));
+    let rho = (c.x * c.x + c.y * c.y).sqrt();
+    let theta5 = rho.atan2(-c.z);
+    let theta4 = c.y.atan2(c.x);
+    let (s4, c4) = unit_angle(c.y, c.x);
+    let (s5, c5) = unit_angle(rho, -c.z);
+    frames[3] = frames[2] * j[3].transform_sin_cos(s4, c4);
+    frames[4] = frames[3] * j[4].transform_sin_cos(s5, c5);
+    let (r5, x6) = (frames[4].rotation.matrix(), r6.column(0));
+    let (y6, x6) = (r5.column(1).dot(&x6), r5.column(0).dot(&x6));
+    let theta6 = y6.atan2(x6);
+    let (s6, c6) = unit_angle(y6, x6);
+    frames[5] = frames[4] * j[5].transform_sin_cos(s6, c6);
+    let theta = [theta1, theta2, theta3, theta4, theta5, theta6];
+    let mut q = SVector::<f64, 6>::from_fn(|i, _| theta[i] - j[i].theta_offset);
     // keep the branch continuous with the home pose (angles within π of it)
     for i in 0..6 {
         let d = q[i] - leg.home[i];
-        q[i] -= std::f64::consts::TAU * (d / std::f64::consts::TAU).round();
+        // |d| < 3 rounds to 0 turns: skip the (library) round
+        if d.abs() >= 3.0 {
+            q[i] -= std::f64::consts::TAU * (d / std::f64::consts::TAU).round();
+        }
     }
     Ok(q)
+}
+
+/// The inverse of a 3×3 matrix of columns `a`, `b`, `c` as its adjugate's rows $(b\times c, c\times a,
+/// a\times b)$ and its determinant $a\cdot(b\times c)$.
+struct Inverse3 {
+    rows: [Vector3<f64>; 3],
+    det: f64,
+}
+
+impl Inverse3 {
+    fn of(a: &Vector3<f64>, b: &Vector3<f64>, c: &Vector3<f64>) -> Self {
+        let rows = [b.cross(c), c.cross(a), a.cross(b)];
+        Inverse3 {
+            det: a.dot(&rows[0]),
+            rows,
+        }
+    }
+
+    fn solve(&self, r: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::new(
+            self.rows[0].dot(r),
+            self.rows[1].dot(r),
+            self.rows[2].dot(r),
+        ) / self.det
+    }
+}
+
+/// The leg's Jacobian of {L6}, prepared for solves. For the paper's leg ($a_4 = 0$, $a_5 = d_5 = a_6 = d_6 = 0$),
+/// the axes of joints 4–6 pass through $o_6$, so their columns move $o_6$ not at all and
+/// $J = \begin{pmatrix} A & 0 \\ B & C \end{pmatrix}$ with $A = (z_{i-1}\times(o_6 - o_{i-1}))_{i=1..3}$,
+/// $B = (z_0, z_1, z_2)$, $C = (z_3, z_4, z_5)$: two 3×3 solves, $A\dot q_{1..3} = v$, then
+/// $C\dot q_{4..6} = \omega - B\dot q_{1..3}$, and $\det J = \det A\det C$. Other legs: the 6×6 LU.
+enum LegJacobian {
+    Blocks {
+        a: Inverse3,
+        b: [Vector3<f64>; 3],
+        c: Inverse3,
+    },
+    Full(nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>),
+}
+
+impl LegJacobian {
+    fn new(leg: &Leg, l0: &Pose, frames: &[Pose; 6]) -> Self {
+        let j = &leg.dynamics.chain.joints;
+        let o6 = Point3::from(frames[5].translation.vector);
+        if j[3].a == 0.0 && j[4].a == 0.0 && j[4].d == 0.0 && j[5].a == 0.0 && j[5].d == 0.0 {
+            let axis = |i: usize| {
+                let f = if i == 0 { l0 } else { &frames[i - 1] };
+                (
+                    f.rotation.matrix().column(2).into_owned(),
+                    f.translation.vector,
+                )
+            };
+            let z: [Vector3<f64>; 6] = std::array::from_fn(|i| axis(i).0);
+            let lin = |i: usize| {
+                let (z, o) = axis(i);
+                z.cross(&(o6.coords - o))
+            };
+            LegJacobian::Blocks {
+                a: Inverse3::of(&lin(0), &lin(1), &lin(2)),
+                b: [z[0], z[1], z[2]],
+                c: Inverse3::of(&z[3], &z[4], &z[5]),
+            }
+        } else {
+            let jac: SMatrix<f64, 6, 6> = leg.dynamics.chain.jacobian_from(l0, frames, 6, &o6);
+            LegJacobian::Full(jac.lu())
+        }
+    }
+
+    fn determinant(&self) -> f64 {
+        match self {
+            LegJacobian::Blocks { a, c, .. } => a.det * c.det,
+            LegJacobian::Full(lu) => lu.determinant(),
+        }
+    }
+
+    /// $\dot q$ with $J\dot q = (v, \omega)$ (non-singular $J$).
+    fn solve(&self, v: &Vector3<f64>, w: &Vector3<f64>) -> SVector<f64, 6> {
+        match self {
+            LegJacobian::Blocks { a, b, c } => {
+                let top = a.solve(v);
+                let bottom = c.solve(&(w - (b[0] * top.x + b[1] * top.y + b[2] * top.z)));
+                SVector::<f64, 6>::new(top.x, top.y, top.z, bottom.x, bottom.y, bottom.z)
+            }
+            LegJacobian::Full(lu) => lu
+                .solve(&Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z))
+                .expect("non-singular leg Jacobian"),
+        }
+    }
 }
 
 /// Full joint state of a leg whose foot base frame moves as `foot` and whose hip frame moves as `hip`.
@@ -137,15 +270,13 @@ pub fn leg_state_into(
 ) -> Result<()> {
     let l0 = foot.then(&leg.foot_to_l0);
     let l6 = hip.then(&leg.hip_to_l6);
-    let target = l0.pose.inverse() * l6.pose;
-    let q = leg_ik(leg, &target, side, time)?;
+    let mut frames = [Pose::identity(); 6];
+    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames)?;
     let d = &leg.dynamics;
     let base = l0.base_motion();
-    let frames = d.chain.forward_from(&l0.pose, &q);
     let o6 = Point3::from(frames[5].translation.vector);
-    let jac: SMatrix<f64, 6, 6> = d.chain.jacobian_from(&l0.pose, &frames, 6, &o6);
-    let lu = jac.lu();
-    let det = lu.determinant();
+    let jac = LegJacobian::new(leg, &l0.pose, &frames);
+    let det = jac.determinant();
     if det.abs() < 1e-8 {
         return Err(GaitError::Singular {
             leg: side.name(),
@@ -155,15 +286,7 @@ pub fn leg_state_into(
     }
     let r = o6 - Point3::from(l0.pose.translation.vector);
     let v_base = l0.v + l0.w.cross(&r);
-    let rhs_v = Vector6::new(
-        l6.v.x - v_base.x,
-        l6.v.y - v_base.y,
-        l6.v.z - v_base.z,
-        l6.w.x - l0.w.x,
-        l6.w.y - l0.w.y,
-        l6.w.z - l0.w.z,
-    );
-    let qd = lu.solve(&rhs_v).expect("non-singular leg Jacobian");
+    let qd = jac.solve(&(l6.v - v_base), &(l6.w - l0.w));
     // {L6}'s acceleration at q̈ = 0: the recursion of `ChainDynamics::motion_with_frames` (the same operations
     // in the same order, so the same bits) for the last frame only, without the bodies' motions
     let (mut w, mut dw, mut a_o) = (base.w, base.dw, base.a);
@@ -180,14 +303,10 @@ pub fn leg_state_into(
         prev = o;
         z = frames[i].rotation * Vector3::z();
     }
-    let da = l6.a - a_o;
-    let ddw = l6.dw - dw;
-    let qdd = lu
-        .solve(&Vector6::new(da.x, da.y, da.z, ddw.x, ddw.y, ddw.z))
-        .expect("non-singular leg Jacobian");
+    let qdd = jac.solve(&(l6.a - a_o), &(l6.dw - dw));
     out.q = q;
     out.qd = qd;
     out.qdd = qdd;
-    out.motion = d.motion_with_frames(&l0.pose, frames, &qd, &qdd, &base);
+    d.motion_with_frames_into(&l0.pose, &frames, &qd, &qdd, &base, &mut out.motion);
     Ok(())
 }

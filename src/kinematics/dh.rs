@@ -44,6 +44,13 @@ impl DhParam {
     #[inline]
     pub fn transform(&self, q: f64) -> Pose {
         let (st, ct) = (q + self.theta_offset).sin_cos();
+        self.transform_sin_cos(st, ct)
+    }
+
+    /// ${}^{i-1}A_i$ from the sine and cosine of $\theta = q + \theta_0$ (for a caller that has them without a
+    /// `sin_cos` call, such as the closed-form leg IK); [`DhParam::transform`] is this of `(q + θ₀).sin_cos()`.
+    #[inline]
+    pub fn transform_sin_cos(&self, st: f64, ct: f64) -> Pose {
         let (sa, ca) = twist_sin_cos(self.alpha);
         let r = Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca);
         Pose::from_parts(
