@@ -104,6 +104,10 @@ fn body_motion(
 /// Inertial wrench minus weight of one body: $(m(\ddot c - g),\ c\times m(\ddot c-g) + I\dot\omega + \omega\times I\omega)$.
 #[inline]
 pub fn body_inertial_wrench(body: &Body, m: &BodyMotion, gravity: &Vector3<f64>) -> Wrench {
+    // a massless body (a leg's link that only carries the next joint) needs nothing
+    if body.mass == 0.0 && body.inertia == Matrix3::zeros() {
+        return Wrench::ZERO;
+    }
     let f = body.mass * (m.a_com - gravity);
     let iw = m.rotation * body.inertia * m.rotation.transpose();
     let n = iw * m.dw + m.w.cross(&(iw * m.w));
@@ -194,7 +198,7 @@ impl<const N: usize> ChainDynamics<N> {
         let (mut w, mut dw, mut v_o, mut a_o) = (base.w, base.dw, base.v, base.a);
         let mut prev = base_pose;
         for i in 0..N {
-            let z = prev.rotation * Vector3::z();
+            let z = prev.rotation.matrix().column(2).into_owned();
             let wz = z * qd[i];
             let w_new = w + wz;
             dw += z * qdd[i] + w.cross(&wz);

@@ -98,6 +98,7 @@ impl Wrench {
 
 impl std::ops::Add for Wrench {
     type Output = Wrench;
+    #[inline]
     fn add(self, o: Wrench) -> Wrench {
         Wrench {
             force: self.force + o.force,
@@ -108,6 +109,7 @@ impl std::ops::Add for Wrench {
 
 impl std::ops::Sub for Wrench {
     type Output = Wrench;
+    #[inline]
     fn sub(self, o: Wrench) -> Wrench {
         Wrench {
             force: self.force - o.force,
@@ -117,6 +119,7 @@ impl std::ops::Sub for Wrench {
 }
 
 impl std::ops::AddAssign for Wrench {
+    #[inline]
     fn add_assign(&mut self, o: Wrench) {
         self.force += o.force;
         self.moment += o.moment;
@@ -125,6 +128,7 @@ impl std::ops::AddAssign for Wrench {
 
 impl std::ops::Neg for Wrench {
     type Output = Wrench;
+    #[inline]
     fn neg(self) -> Wrench {
         Wrench {
             force: -self.force,

@@ -145,6 +145,7 @@ impl Inverse3 {
         }
     }
 
+    #[inline]
     fn solve(&self, r: &Vector3<f64>) -> Vector3<f64> {
         Vector3::new(
             self.rows[0].dot(r),
@@ -159,13 +160,15 @@ impl Inverse3 {
 /// $J = \begin{pmatrix} A & 0 \\ B & C \end{pmatrix}$ with $A = (z_{i-1}\times(o_6 - o_{i-1}))_{i=1..3}$,
 /// $B = (z_0, z_1, z_2)$, $C = (z_3, z_4, z_5)$: two 3×3 solves, $A\dot q_{1..3} = v$, then
 /// $C\dot q_{4..6} = \omega - B\dot q_{1..3}$, and $\det J = \det A\det C$. Other legs: the 6×6 LU.
+// the large variant is the common one (kept on the stack); only the general legs' LU is boxed
+#[allow(clippy::large_enum_variant)]
 enum LegJacobian {
     Blocks {
         a: Inverse3,
         b: [Vector3<f64>; 3],
         c: Inverse3,
     },
-    Full(nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>),
+    Full(Box<nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>>),
 }
 
 impl LegJacobian {
@@ -192,7 +195,7 @@ impl LegJacobian {
             }
         } else {
             let jac: SMatrix<f64, 6, 6> = leg.dynamics.chain.jacobian_from(l0, frames, 6, &o6);
-            LegJacobian::Full(jac.lu())
+            LegJacobian::Full(Box::new(jac.lu()))
         }
     }
 
@@ -204,6 +207,7 @@ impl LegJacobian {
     }
 
     /// $\dot q$ with $J\dot q = (v, \omega)$ (non-singular $J$).
+    #[inline]
     fn solve(&self, v: &Vector3<f64>, w: &Vector3<f64>) -> SVector<f64, 6> {
         match self {
             LegJacobian::Blocks { a, b, c } => {
@@ -291,7 +295,7 @@ pub fn leg_state_into(
     // in the same order, so the same bits) for the last frame only, without the bodies' motions
     let (mut w, mut dw, mut a_o) = (base.w, base.dw, base.a);
     let mut prev = l0.pose.translation.vector;
-    let mut z = l0.pose.rotation * Vector3::z();
+    let mut z = l0.pose.rotation.matrix().column(2).into_owned();
     for i in 0..6 {
         let wz = z * qd[i];
         let w_new = w + wz;
@@ -301,7 +305,7 @@ pub fn leg_state_into(
         let r = o - prev;
         a_o += dw.cross(&r) + w.cross(&w.cross(&r));
         prev = o;
-        z = frames[i].rotation * Vector3::z();
+        z = frames[i].rotation.matrix().column(2).into_owned();
     }
     let qdd = jac.solve(&(l6.a - a_o), &(l6.dw - dw));
     out.q = q;
