@@ -61,6 +61,20 @@ impl<const N: usize> ChainMotion<N> {
     }
 }
 
+/// Velocities, and accelerations at $\ddot q = 0$, of every link ([`ChainDynamics::rate_pass`]); index `i-1`
+/// holds link `i`, world frame.
+#[derive(Clone, Copy, Debug)]
+pub struct RatePass<const N: usize> {
+    /// Angular velocity (rad/s).
+    pub w: [Vector3<f64>; N],
+    /// Velocity of the frame origin (m/s).
+    pub v: [Vector3<f64>; N],
+    /// Angular acceleration at $\ddot q = 0$ (rad/s²).
+    pub dw: [Vector3<f64>; N],
+    /// Acceleration of the frame origin at $\ddot q = 0$ (m/s²).
+    pub a: [Vector3<f64>; N],
+}
+
 /// A DH chain with mass properties: a base body on frame 0 and one body per link frame 1..N.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ChainDynamics<const N: usize> {
@@ -207,6 +221,81 @@ impl<const N: usize> ChainDynamics<N> {
             v_o += w.cross(&r);
             a_o += dw.cross(&r) + w.cross(&w.cross(&r));
             out.links[i] = body_motion(&self.bodies[i], &frames[i], &v_o, &a_o, &w, &dw);
+            prev = &frames[i];
+        }
+        out.frames = *frames;
+    }
+
+    /// The part of [`ChainDynamics::motion_with_frames`] that does not depend on $\ddot q$: every link's angular
+    /// velocity and origin velocity, and its angular and origin acceleration at $\ddot q = 0$ (the velocity-product
+    /// terms $J\dot{}\,\dot q$). Both accelerations are affine in $\ddot q$, so
+    /// [`ChainDynamics::motion_with_rate_pass_into`] adds the $\ddot q$ terms to them in a pass without cross
+    /// products of $\omega$: a caller that first needs the accelerations at $\ddot q = 0$ to find $\ddot q$ (a
+    /// leg's inverse kinematics) runs the velocity terms once.
+    pub fn rate_pass(
+        &self,
+        base_pose: &Pose,
+        frames: &[Pose; N],
+        qd: &SVector<f64, N>,
+        base: &BaseMotion,
+    ) -> RatePass<N> {
+        let mut out = RatePass {
+            w: [Vector3::zeros(); N],
+            v: [Vector3::zeros(); N],
+            dw: [Vector3::zeros(); N],
+            a: [Vector3::zeros(); N],
+        };
+        let (mut w, mut dw, mut v_o, mut a_o) = (base.w, base.dw, base.v, base.a);
+        let mut prev = base_pose;
+        for i in 0..N {
+            let z = prev.rotation.matrix().column(2).into_owned();
+            let wz = z * qd[i];
+            let w_new = w + wz;
+            dw += w.cross(&wz);
+            w = w_new;
+            let r = frames[i].translation.vector - prev.translation.vector;
+            v_o += w.cross(&r);
+            a_o += dw.cross(&r) + w.cross(&w.cross(&r));
+            (out.w[i], out.v[i], out.dw[i], out.a[i]) = (w, v_o, dw, a_o);
+            prev = &frames[i];
+        }
+        out
+    }
+
+    /// [`ChainDynamics::motion_with_frames_into`] from the [`ChainDynamics::rate_pass`] of the same frames, rates
+    /// and base motion: $\dot\omega_i = \dot\omega_i^0 + \sum_{k\le i} z_{k-1}\ddot q_k$ and
+    /// $a_i = a_i^0 + \sum_{k \le i} (\sum_{m\le k} z_{m-1}\ddot q_m)\times(o_k - o_{k-1})$ (the same motion up to
+    /// round-off: the sums are taken in another order).
+    pub fn motion_with_rate_pass_into(
+        &self,
+        base_pose: &Pose,
+        frames: &[Pose; N],
+        pass: &RatePass<N>,
+        qdd: &SVector<f64, N>,
+        base: &BaseMotion,
+        out: &mut ChainMotion<N>,
+    ) {
+        out.base = body_motion(
+            &self.base_body,
+            base_pose,
+            &base.v,
+            &base.a,
+            &base.w,
+            &base.dw,
+        );
+        let (mut e, mut f) = (Vector3::zeros(), Vector3::zeros());
+        let mut prev = base_pose;
+        for i in 0..N {
+            e += prev.rotation.matrix().column(2) * qdd[i];
+            f += e.cross(&(frames[i].translation.vector - prev.translation.vector));
+            out.links[i] = body_motion(
+                &self.bodies[i],
+                &frames[i],
+                &pass.v[i],
+                &(pass.a[i] + f),
+                &pass.w[i],
+                &(pass.dw[i] + e),
+            );
             prev = &frames[i];
         }
         out.frames = *frames;
@@ -1122,6 +1211,64 @@ pub(crate) mod tests {
                 let col = d.rnea_motion(&mj, &Vector3::zeros(), &[Wrench::ZERO; 6]).0;
                 assert_relative_eq!(mass.column(j).into_owned(), col, epsilon = 1e-13);
             }
+        }
+    }
+
+    #[test]
+    fn rate_pass_and_its_completion_equal_the_motion() {
+        let d = sample_chain();
+        let base = BaseMotion {
+            v: Vector3::new(0.3, -0.2, 0.1),
+            a: Vector3::new(-1.0, 2.0, 0.5),
+            w: Vector3::new(0.4, 0.1, -0.3),
+            dw: Vector3::new(1.5, -0.7, 0.2),
+        };
+        for k in 0..5 {
+            let (q, qd, qdd) = state(0.37 * k as f64);
+            let pose = d.chain.base;
+            let frames = d.chain.forward_from(&pose, &q);
+            let reference = d.motion_with_frames(&pose, frames, &qd, &qdd, &base);
+            // at q̈ = 0 the pass is the motion's
+            let rest = d.motion_with_frames(&pose, frames, &qd, &SVector::zeros(), &base);
+            let pass = d.rate_pass(&pose, &frames, &qd, &base);
+            let mut got = rest;
+            d.motion_with_rate_pass_into(&pose, &frames, &pass, &qdd, &base, &mut got);
+            for i in 0..5 {
+                let (r, g, z) = (&reference.links[i], &got.links[i], &rest.links[i]);
+                assert_eq!((pass.w[i], pass.v[i]), (z.w, z.v_origin));
+                assert_relative_eq!(pass.dw[i], z.dw, epsilon = 1e-13);
+                assert_relative_eq!(pass.a[i], z.a_origin, epsilon = 1e-13);
+                assert_eq!(
+                    (g.rotation, g.origin, g.w, g.v_com),
+                    (r.rotation, r.origin, r.w, r.v_com)
+                );
+                assert_relative_eq!(g.dw, r.dw, epsilon = 1e-13);
+                assert_relative_eq!(g.a_origin, r.a_origin, epsilon = 1e-13);
+                assert_relative_eq!(g.a_com, r.a_com, epsilon = 1e-13);
+            }
+            assert_eq!(got.base, reference.base);
+            assert_eq!(got.frames, reference.frames);
+        }
+    }
+
+    #[test]
+    fn a_massless_body_needs_no_wrench() {
+        let d = mixed_chain();
+        let (q, qd, qdd) = (
+            SVector::<f64, 6>::from_fn(|i, _| 0.3 * i as f64 - 0.5),
+            SVector::<f64, 6>::from_fn(|i, _| 1.0 - 0.2 * i as f64),
+            SVector::<f64, 6>::from_fn(|i, _| 0.7 * i as f64),
+        );
+        let m = d.motion(&q, &qd, &qdd, &BaseMotion::default());
+        assert_eq!(
+            body_inertial_wrench(&Body::ZERO, &m.links[1], &G),
+            Wrench::ZERO
+        );
+        // a point mass or a massless body with inertia is not skipped
+        let point = Body::new(0.5, Vector3::new(0.1, 0.0, 0.0), Vector3::zeros());
+        let flywheel = Body::new(0.0, Vector3::zeros(), Vector3::new(0.1, 0.1, 0.2));
+        for b in [point, flywheel] {
+            assert_ne!(body_inertial_wrench(&b, &m.links[1], &G), Wrench::ZERO);
         }
     }
 

@@ -25,7 +25,7 @@ pub mod tree;
 
 pub use chain::{
     body_inertial_wrench, chain_body_motion, BaseMotion, BodyMotion, ChainDynamics, ChainKernel,
-    ChainMotion,
+    ChainMotion, RatePass,
 };
 pub use derivatives::{LinkWrench, Motion, PreparedChain, SpatialInertia};
 

@@ -291,26 +291,12 @@ pub fn leg_state_into(
     let r = o6 - Point3::from(l0.pose.translation.vector);
     let v_base = l0.v + l0.w.cross(&r);
     let qd = jac.solve(&(l6.v - v_base), &(l6.w - l0.w));
-    // {L6}'s acceleration at q̈ = 0: the recursion of `ChainDynamics::motion_with_frames` (the same operations
-    // in the same order, so the same bits) for the last frame only, without the bodies' motions
-    let (mut w, mut dw, mut a_o) = (base.w, base.dw, base.a);
-    let mut prev = l0.pose.translation.vector;
-    let mut z = l0.pose.rotation.matrix().column(2).into_owned();
-    for i in 0..6 {
-        let wz = z * qd[i];
-        let w_new = w + wz;
-        dw += z * 0.0 + w.cross(&wz);
-        w = w_new;
-        let o = frames[i].translation.vector;
-        let r = o - prev;
-        a_o += dw.cross(&r) + w.cross(&w.cross(&r));
-        prev = o;
-        z = frames[i].rotation.matrix().column(2).into_owned();
-    }
-    let qdd = jac.solve(&(l6.a - a_o), &(l6.dw - dw));
+    // {L6}'s acceleration at q̈ = 0 from the velocity pass, which the motion then completes with the q̈ terms
+    let pass = d.rate_pass(&l0.pose, &frames, &qd, &base);
+    let qdd = jac.solve(&(l6.a - pass.a[5]), &(l6.dw - pass.dw[5]));
     out.q = q;
     out.qd = qd;
     out.qdd = qdd;
-    d.motion_with_frames_into(&l0.pose, &frames, &qd, &qdd, &base, &mut out.motion);
+    d.motion_with_rate_pass_into(&l0.pose, &frames, &pass, &qdd, &base, &mut out.motion);
     Ok(())
 }
