@@ -123,8 +123,11 @@ pub fn body_inertial_wrench(body: &Body, m: &BodyMotion, gravity: &Vector3<f64>)
         return Wrench::ZERO;
     }
     let f = body.mass * (m.a_com - gravity);
-    let iw = m.rotation * body.inertia * m.rotation.transpose();
-    let n = iw * m.dw + m.w.cross(&(iw * m.w));
+    // I_w = R I R^T applied in the body's axes: R (I R^T dw + R^T w × I R^T w), four matrix-vector products
+    // instead of two matrix products and two matrix-vector products
+    let r = &m.rotation;
+    let (wb, dwb) = (r.tr_mul(&m.w), r.tr_mul(&m.dw));
+    let n = r * (body.inertia * dwb + wb.cross(&(body.inertia * wb)));
     Wrench {
         force: f,
         moment: m.com.coords.cross(&f) + n,

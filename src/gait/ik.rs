@@ -40,7 +40,8 @@ pub struct LegState {
 fn unit_angle(y: f64, x: f64) -> (f64, f64) {
     let n = (x * x + y * y).sqrt();
     if n > 0.0 && n.is_finite() {
-        (y / n, x / n)
+        let inv = 1.0 / n;
+        (y * inv, x * inv)
     } else {
         y.atan2(x).sin_cos()
     }
@@ -130,17 +131,20 @@ fn ik_frames(
 }
 
 /// The inverse of a 3×3 matrix of columns `a`, `b`, `c` as its adjugate's rows $(b\times c, c\times a,
-/// a\times b)$ and its determinant $a\cdot(b\times c)$.
+/// a\times b)$ and its determinant $a\cdot(b\times c)$ (with its reciprocal: one division for both solves).
 struct Inverse3 {
     rows: [Vector3<f64>; 3],
     det: f64,
+    inv_det: f64,
 }
 
 impl Inverse3 {
     fn of(a: &Vector3<f64>, b: &Vector3<f64>, c: &Vector3<f64>) -> Self {
         let rows = [b.cross(c), c.cross(a), a.cross(b)];
+        let det = a.dot(&rows[0]);
         Inverse3 {
-            det: a.dot(&rows[0]),
+            det,
+            inv_det: 1.0 / det,
             rows,
         }
     }
@@ -151,7 +155,7 @@ impl Inverse3 {
             self.rows[0].dot(r),
             self.rows[1].dot(r),
             self.rows[2].dot(r),
-        ) / self.det
+        ) * self.inv_det
     }
 }
 

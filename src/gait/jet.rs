@@ -21,6 +21,24 @@ impl Jet {
         Self { v, d: 0.0, dd: 0.0 }
     }
 
+    /// $(\sin f, \cos f)$ on one evaluation of the sine and cosine of $f$ (the same bits as [`Jet::sin`] and
+    /// [`Jet::cos`]).
+    pub fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.v.sin_cos();
+        (
+            Self {
+                v: s,
+                d: c * self.d,
+                dd: c * self.dd - s * self.d * self.d,
+            },
+            Self {
+                v: c,
+                d: -s * self.d,
+                dd: -s * self.dd - c * self.d * self.d,
+            },
+        )
+    }
+
     /// $\sin f$.
     pub fn sin(self) -> Self {
         let (s, c) = self.v.sin_cos();

@@ -253,7 +253,8 @@ enum SegmentConst {
         left: FrameState,
         right: FrameState,
     },
-    /// A step: the swing foot's headings at start and end, the ends of its swing travel, the hip's boundary
+    /// A step: the swing foot's headings at start and end, its heights at lift-off and touch-down above the
+    /// toe and heel (`toe_lift`, `heel_drop` = −heel·sin α_p), the ends of its swing travel, the hip's boundary
     /// poses, the sway direction, the yaw changes and the fixed support foot.
     Step {
         support: Side,
@@ -261,6 +262,8 @@ enum SegmentConst {
         to: FootPlace,
         u0: Vector3<f64>,
         u1: Vector3<f64>,
+        toe_lift: f64,
+        heel_drop: f64,
         pa: Vector3<f64>,
         pb: Vector3<f64>,
         swing_turn: f64,
@@ -639,6 +642,8 @@ impl GaitPlan {
                         to,
                         u0,
                         u1,
+                        toe_lift: toe * p.alpha_d.sin(),
+                        heel_drop: -heel * p.alpha_p.sin(),
                         pa: from.xy() + toe * (1.0 - p.alpha_d.cos()) * u0,
                         pb: to.xy() - heel * (1.0 - p.alpha_p.cos()) * u1,
                         swing_turn: wrap(to.yaw - from.yaw),
@@ -718,6 +723,8 @@ impl GaitPlan {
                 to,
                 u0,
                 u1,
+                toe_lift,
+                heel_drop,
                 pa,
                 pb,
                 swing_turn,
@@ -732,11 +739,12 @@ impl GaitPlan {
                 let (phase, foot, k_swing) = if tau < p.t_d {
                     let c = CycloidAt::new(tau, p.t_d);
                     let a = c.scaled(p.alpha_d);
-                    let back = toe * (Jet::c(1.0) - a.cos());
+                    let (sin_a, cos_a) = a.sin_cos();
+                    let back = toe * (Jet::c(1.0) - cos_a);
                     let f = foot_state(
                         Jet::c(from.x) + u0.x * back,
                         Jet::c(from.y) + u0.y * back,
-                        toe * a.sin(),
+                        toe * sin_a,
                         Jet::c(from.yaw),
                         a,
                     );
@@ -745,14 +753,10 @@ impl GaitPlan {
                     let t1 = tau - p.t_d;
                     let s = Jet::cycloid(1.0, t1, p.t_s);
                     let z = if t1 < 0.5 * p.t_s {
-                        Jet::cycloid(p.s_h - toe * p.alpha_d.sin(), t1, 0.5 * p.t_s)
-                            + Jet::c(toe * p.alpha_d.sin())
+                        Jet::cycloid(p.s_h - toe_lift, t1, 0.5 * p.t_s) + Jet::c(toe_lift)
                     } else {
-                        Jet::cycloid(
-                            -heel * p.alpha_p.sin() - p.s_h,
-                            t1 - 0.5 * p.t_s,
-                            0.5 * p.t_s,
-                        ) + Jet::c(p.s_h)
+                        Jet::cycloid(heel_drop - p.s_h, t1 - 0.5 * p.t_s, 0.5 * p.t_s)
+                            + Jet::c(p.s_h)
                     };
                     let pitch = Jet::c(p.alpha_d) + (p.alpha_p - p.alpha_d) * s;
                     let yaw = Jet::c(from.yaw) + swing_turn * s;
@@ -768,11 +772,12 @@ impl GaitPlan {
                     let t1 = tau - p.t_d - p.t_s;
                     let c = CycloidAt::new(t1, p.t_p);
                     let a = Jet::c(p.alpha_p) - c.scaled(p.alpha_p);
-                    let fwd = heel * (a.cos() - Jet::c(1.0));
+                    let (sin_a, cos_a) = a.sin_cos();
+                    let fwd = heel * (cos_a - Jet::c(1.0));
                     let f = foot_state(
                         Jet::c(to.x) + u1.x * fwd,
                         Jet::c(to.y) + u1.y * fwd,
-                        -(heel * a.sin()),
+                        -(heel * sin_a),
                         Jet::c(to.yaw),
                         a,
                     );
