@@ -274,7 +274,7 @@ impl SolvedGait {
                 Vector2::zeros(),
             )
         } else {
-            self.trunk_state(tb, &known.ctx)?
+            self.trunk_state(tb, &known.ctx())?
         };
         let tm = trunk::trunk_motion(&self.robot.trunk, &known.inst.hip, &q, &qd, &qdd);
         let t2 = &tm.links[1];

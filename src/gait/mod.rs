@@ -130,6 +130,21 @@ impl LegLoads {
     /// The loads of `leg` in state `ls` under `gravity` (the wrenches of
     /// [`crate::dynamics::ChainDynamics::total_inertial_wrench`], kept one by one).
     fn of(leg: &robot::Leg, ls: &LegState, gravity: &Vector3<f64>) -> LegLoads {
+        let m = &ls.motion;
+        LegLoads {
+            q: ls.q,
+            qd: ls.qd,
+            qdd: ls.qdd,
+            inertial: Self::inertial(leg, ls, gravity),
+            axes: std::array::from_fn(|i| {
+                let f = m.body(i);
+                (f.rotation * Vector3::z(), f.origin)
+            }),
+        }
+    }
+
+    /// The bodies' inertial wrenches minus weights of `leg` in state `ls` (about the world origin; foot first).
+    fn inertial(leg: &robot::Leg, ls: &LegState, gravity: &Vector3<f64>) -> [Wrench; 7] {
         let d = &leg.dynamics;
         let m = &ls.motion;
         let mut inertial =
@@ -138,23 +153,12 @@ impl LegLoads {
             inertial[i + 1] =
                 crate::dynamics::body_inertial_wrench(&d.bodies[i], &m.links[i], gravity);
         }
-        LegLoads {
-            q: ls.q,
-            qd: ls.qd,
-            qdd: ls.qdd,
-            inertial,
-            axes: std::array::from_fn(|i| {
-                let f = m.body(i);
-                (f.rotation * Vector3::z(), f.origin)
-            }),
-        }
+        inertial
     }
 
-    /// Sum of the inertial wrenches, foot first (the order of `total_inertial_wrench`).
-    fn total(&self) -> Wrench {
-        self.inertial[1..]
-            .iter()
-            .fold(self.inertial[0], |acc, w| acc + *w)
+    /// Sum of inertial wrenches, foot first (the order of `total_inertial_wrench`).
+    fn total_of(inertial: &[Wrench; 7]) -> Wrench {
+        inertial[1..].iter().fold(inertial[0], |acc, w| acc + *w)
     }
 
     /// Joint torques from the foot side with the ground wrench `foot` on the foot and no other external load:
@@ -171,14 +175,21 @@ impl LegLoads {
     }
 }
 
-/// Stages 1–2 at one instant: what stage 4 needs of both legs, the trunk's context and the plan's instant.
+/// Stages 1–2 at one instant: what stage 4 needs of both legs, what the trunk equation needs
+/// ([`Known::ctx`]) and the plan's instant.
 #[derive(Clone, Debug)]
 pub(crate) struct Known {
     legs: [LegLoads; 2],
-    ctx: TrunkContext,
+    /// Known wrench of legs and hip, their mass and first moment, the ZMP the trunk is solved for
+    /// ([`TrunkContext`]).
+    known: Wrench,
+    mass: (f64, Vector3<f64>),
+    zmp: (f64, f64),
     inst: plan::Instant,
-    /// Whether `legs` and `ctx` hold stages 1–2 of `inst` (not a placeholder's).
+    /// Whether `known` and `mass` hold stages 1–2 of `inst` (not a placeholder's).
     filled: bool,
+    /// Whether `legs` does too (filled only where stage 4 needs them).
+    legs_filled: bool,
 }
 
 /// The legs' full states [`Known::fill`] works in.
@@ -198,31 +209,41 @@ impl Known {
     fn placeholder_at(inst: plan::Instant) -> Self {
         Known {
             legs: [LegLoads::ZERO; 2],
-            ctx: TrunkContext {
-                t: 0.0,
-                hip: inst.hip,
-                known: Wrench::ZERO,
-                mass: (0.0, Vector3::zeros()),
-                zmp: (0.0, 0.0),
-            },
+            known: Wrench::ZERO,
+            mass: (0.0, Vector3::zeros()),
+            zmp: (0.0, 0.0),
             inst,
             filled: false,
+            legs_filled: false,
+        }
+    }
+
+    /// What the trunk equation needs at this instant.
+    pub(crate) fn ctx(&self) -> TrunkContext {
+        TrunkContext {
+            t: self.inst.t,
+            hip: self.inst.hip,
+            known: self.known,
+            mass: self.mass,
+            zmp: self.zmp,
         }
     }
 
     /// Stages 1–2 at time `t`, written in place, the legs' full states in `scratch` (2.4 kB each: built where
-    /// they stay instead of being moved through return values). When feet and hip are where and as they were
-    /// at the instant this value holds (standing), the legs and the known wrench are those of that instant:
-    /// the same function of the same inputs, kept rather than computed again.
+    /// they stay instead of being moved through return values); the legs' loads for stage 4 only `with_legs`
+    /// (the trunk needs only their sum). When feet and hip are where and as they were at the instant this
+    /// value holds (standing), the legs and the known wrench are those of that instant: the same function of
+    /// the same inputs, kept rather than computed again.
     pub(crate) fn fill(
         &mut self,
         robot: &BipedRobot,
         plan: &GaitPlan,
         gravity: &Vector3<f64>,
         t: f64,
+        with_legs: bool,
         scratch: &mut LegScratch,
     ) -> Result<()> {
-        self.fill_at(robot, plan, gravity, plan.at(t), scratch)
+        self.fill_at(robot, plan, gravity, plan.at(t), with_legs, scratch)
     }
 
     /// [`Known::fill`] at the plan's instant `inst` (time `inst.t`).
@@ -232,6 +253,7 @@ impl Known {
         plan: &GaitPlan,
         gravity: &Vector3<f64>,
         inst: plan::Instant,
+        with_legs: bool,
         scratch: &mut LegScratch,
     ) -> Result<()> {
         let t = inst.t;
@@ -249,23 +271,34 @@ impl Known {
                 (dx, dy) => (inst.zmp.0.v + dx, inst.zmp.1.v + dy),
             },
         };
-        if same {
-            self.ctx.t = t;
-            self.ctx.zmp = zmp;
+        self.zmp = zmp;
+        if same && (self.legs_filled || !with_legs) {
             return Ok(());
         }
         self.filled = false;
+        self.legs_filled = false;
         let [l, r] = scratch;
         ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l)?;
         ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)?;
-        self.legs = [
-            LegLoads::of(&robot.left, l, gravity),
-            LegLoads::of(&robot.right, r, gravity),
-        ];
+        let legs_total = if with_legs {
+            self.legs = [
+                LegLoads::of(&robot.left, l, gravity),
+                LegLoads::of(&robot.right, r, gravity),
+            ];
+            [
+                LegLoads::total_of(&self.legs[0].inertial),
+                LegLoads::total_of(&self.legs[1].inertial),
+            ]
+        } else {
+            [
+                LegLoads::total_of(&LegLoads::inertial(&robot.left, l, gravity)),
+                LegLoads::total_of(&LegLoads::inertial(&robot.right, r, gravity)),
+            ]
+        };
         let hip_m =
             crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-        let known = self.legs[0].total()
-            + self.legs[1].total()
+        let known = legs_total[0]
+            + legs_total[1]
             + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
         // mass and first moment of legs and hip, for re-weighing under another gravity
         let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
@@ -280,14 +313,10 @@ impl Known {
                 mass.1 += b.mass * m.body(k).com.coords;
             }
         }
-        self.ctx = TrunkContext {
-            t,
-            hip: inst.hip,
-            known,
-            mass,
-            zmp,
-        };
+        self.known = known;
+        self.mass = mass;
         self.filled = true;
+        self.legs_filled = with_legs;
         Ok(())
     }
 }
@@ -301,7 +330,7 @@ pub(crate) fn known_at(
 ) -> Result<Known> {
     let inst = plan.at(t);
     let mut k = Known::placeholder_at(inst);
-    k.fill_at(robot, plan, gravity, inst, &mut leg_scratch())?;
+    k.fill_at(robot, plan, gravity, inst, true, &mut leg_scratch())?;
     Ok(k)
 }
 
@@ -373,14 +402,24 @@ pub(crate) fn solve_stages_1_to_3(
     }
     let h = duration / n as f64;
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
-    let mut ctx: Vec<TrunkContext> = Vec::with_capacity(2 * n + 1);
+    // the trunk equation's points are built as stages 1–2 run (no grid of contexts); the legs' loads only
+    // on the samples, where stage 4 needs them
+    let mut points = trunk::TrunkGrid::new(&robot.trunk, &gravity, 2 * n + 1);
     let mut grid = Vec::with_capacity(if keep { n + 1 } else { 0 });
     let mut known = Known::placeholder(plan);
     let mut scratch = leg_scratch();
     for k in 0..=2 * n {
-        known.fill(robot, plan, &gravity, 0.5 * h * k as f64, &mut scratch)?;
-        ctx.push(known.ctx);
-        if keep && k % 2 == 0 {
+        let with_legs = keep && k % 2 == 0;
+        known.fill(
+            robot,
+            plan,
+            &gravity,
+            0.5 * h * k as f64,
+            with_legs,
+            &mut scratch,
+        )?;
+        points.push(&known.ctx());
+        if with_legs {
             grid.push(known.clone());
         }
     }
@@ -404,7 +443,34 @@ pub(crate) fn solve_stages_1_to_3(
         Boundary::Periodic => TrunkBoundary::Periodic,
         Boundary::RestToRest => TrunkBoundary::RestToRest,
     };
-    let sol = solve_trunk(robot, &ctx, &gravity, h, &seg_starts, n, boundary)?;
+    // the contexts again, only for the continuation in the slope (when the direct solve fails)
+    let contexts = || -> Result<Vec<TrunkContext>> {
+        let mut known = Known::placeholder(plan);
+        let mut scratch = leg_scratch();
+        (0..=2 * n)
+            .map(|k| {
+                known.fill(
+                    robot,
+                    plan,
+                    &gravity,
+                    0.5 * h * k as f64,
+                    false,
+                    &mut scratch,
+                )?;
+                Ok(known.ctx())
+            })
+            .collect()
+    };
+    let sol = solve_trunk(
+        robot,
+        points,
+        contexts,
+        &gravity,
+        h,
+        &seg_starts,
+        n,
+        boundary,
+    )?;
     for (i, x) in sol.states.iter().enumerate() {
         for a in [x[0], x[1]] {
             if a.abs() > TRUNK_LIMIT {
@@ -444,7 +510,14 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         let k = match again.as_mut() {
             None => &grid[i],
             Some((a, scratch)) => {
-                a.fill(robot, &plan, &gravity, 0.5 * h * (2 * i) as f64, scratch)?;
+                a.fill(
+                    robot,
+                    &plan,
+                    &gravity,
+                    0.5 * h * (2 * i) as f64,
+                    true,
+                    scratch,
+                )?;
                 a
             }
         };
@@ -462,22 +535,26 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     })
 }
 
-/// The trunk BVP; when Newton fails from upright (strong slopes), by continuation in the slope angle: the
-/// tilt of gravity is raised in steps, each solution the initial guess of the next.
+/// The trunk BVP on `points`; when Newton fails from upright (strong slopes), by continuation in the slope
+/// angle on the contexts `contexts()`: the tilt of gravity is raised in steps, each solution the initial
+/// guess of the next.
+#[allow(clippy::too_many_arguments)]
 fn solve_trunk(
     robot: &BipedRobot,
-    ctx: &[TrunkContext],
+    points: trunk::TrunkGrid,
+    contexts: impl FnOnce() -> Result<Vec<TrunkContext>>,
     gravity: &Vector3<f64>,
     h: f64,
     seg_starts: &[usize],
     n: usize,
     boundary: TrunkBoundary,
 ) -> Result<trunk::TrunkSolution> {
-    let direct = trunk::solve_bvp(&robot.trunk, ctx, gravity, h, seg_starts, n, boundary, None);
+    let direct = trunk::solve_bvp_on(points, h, seg_starts, n, boundary, None);
     let tilt = (-gravity.x).atan2(-gravity.z);
     if direct.is_ok() || tilt.abs() < 1e-12 {
         return direct;
     }
+    let ctx = contexts()?;
     let mut guess = None;
     let mut last = direct;
     for k in 0..=CONTINUATION_STEPS {
@@ -538,7 +615,7 @@ pub(crate) fn sample_with(
     ext: &[Wrench; 2],
 ) -> GaitSample {
     let inst = &k.inst;
-    let ground = k.ctx.known + robot.trunk.total_inertial_wrench(tm, gravity) - ext[0] - ext[1];
+    let ground = k.known + robot.trunk.total_inertial_wrench(tm, gravity) - ext[0] - ext[1];
     let zmp = zmp_of(&ground);
     let pl = Point3::from(inst.left.pose.translation.vector);
     let pr = Point3::from(inst.right.pose.translation.vector);

@@ -87,17 +87,48 @@ struct TrunkModel {
     base: Pose,
     /// The chain's base body (on {T0}); it moves with the hip.
     base_body: Body,
-    /// The two links, prepared for the Newton–Euler pass.
+    /// The two links, prepared for the Newton–Euler pass (the derivatives of the trunk equation).
     links: PreparedChain<2>,
+    /// The two links' DH constants `(a, d, sin α, cos α, θ₀)` (the ZMP residual, [`zmp_terms`]).
+    joints: [(f64, f64, f64, f64, f64); 2],
+    /// The two links' bodies.
+    bodies: [Body; 2],
+    /// $I_k R_k^T z_{k-1}$: link k's inertia (own axes) applied to its joint axis, which is
+    /// $(0, \sin\alpha_k, \cos\alpha_k)$ in link k's frame.
+    inertia_axis: [Vector3<f64>; 2],
 }
 
 impl TrunkModel {
     fn new(trunk: &ChainDynamics<2>) -> Self {
+        let joints = std::array::from_fn(|k| {
+            let j = &trunk.chain.joints[k];
+            let (sa, ca) = j.alpha.sin_cos();
+            (j.a, j.d, sa, ca, j.theta_offset)
+        });
+        let bodies = trunk.bodies;
+        let inertia_axis = std::array::from_fn(|k| {
+            let (_, _, sa, ca, _) = joints[k];
+            bodies[k].inertia * Vector3::new(0.0, sa, ca)
+        });
         Self {
             base: trunk.chain.base,
             base_body: trunk.base_body,
             links: trunk.prepare(),
+            joints,
+            bodies,
+            inertia_axis,
         }
+    }
+
+    /// Rotation and translation of link k's DH transform at joint angle `q`.
+    #[inline(always)]
+    fn joint(&self, k: usize, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        let (a, d, sa, ca, offset) = self.joints[k];
+        let (st, ct) = (q + offset).sin_cos();
+        (
+            Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca),
+            Vector3::new(a * ct, a * st, d),
+        )
     }
 }
 
@@ -111,6 +142,10 @@ struct TrunkFrame {
     /// Spatial velocity and acceleration of {T0}, gravity included ([`Motion::acceleration_of`]).
     v0: Motion,
     a0: Motion,
+    /// Angular velocity and acceleration of {T0}, and the acceleration of its origin minus gravity.
+    w0: Vector3<f64>,
+    dw0: Vector3<f64>,
+    ao0: Vector3<f64>,
     /// Desired ZMP on the ground (m).
     zmp: (f64, f64),
     /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
@@ -131,36 +166,88 @@ impl TrunkFrame {
             pose: t0.pose,
             v0: Motion::velocity_of(&t0),
             a0: Motion::acceleration_of(&t0, g),
+            w0: t0.w,
+            dw0: t0.dw,
+            ao0: t0.a - g,
             zmp: ctx.zmp,
             rk: zmp_residual(&known, ctx.zmp),
         }
     }
 }
 
+/// The trunk links' inertial wrench (minus weight) as the horizontal moment about the desired ZMP,
+/// $K_1\ddot q_T + K_2$ of (3.5): returns $(K_1, K_2)$.
+///
+/// Only what that moment needs, by the classical Newton–Euler recursion of the two links: the links' angular
+/// velocities and accelerations, the accelerations of their centres of mass (through the joint origins $o_0$
+/// and $o_1$, which lie on the joint axes), and each link's moment about its centre of mass
+/// $R(I R^T\dot\omega) + \omega\times R(I R^T\omega)$ with the inertia in the link's own axes. The
+/// $\ddot q_T$ columns are $\partial\dot\omega/\partial\ddot q_j = z_{j-1}$ and
+/// $\partial a_c/\partial\ddot q_j = z_{j-1}\times(c - o_{j-1})$; $R_k^T z_{k-1}$ is a constant of the
+/// link ([`TrunkModel::inertia_axis`]). The same quantity as the spatial pass
+/// [`PreparedChain::link_wrench`] (tested against it); about half its operations.
+#[inline(always)]
+fn zmp_terms(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState) -> (Matrix2<f64>, Vector2<f64>) {
+    let r0 = f.pose.rotation.matrix();
+    let o0 = f.pose.translation.vector;
+    let z0 = r0.column(2).into_owned();
+    let (rj1, tj1) = m.joint(0, x[0]);
+    let o1 = o0 + r0 * tj1;
+    let r1 = r0 * rj1;
+    let (rj2, tj2) = m.joint(1, x[1]);
+    let o2 = o1 + r1 * tj2;
+    let r2 = r1 * rj2;
+    let z1 = r1.column(2).into_owned();
+    let [b1, b2] = &m.bodies;
+    let c1 = o1 + r1 * b1.com;
+    let c2 = o2 + r2 * b2.com;
+    // angular velocities, and angular accelerations at zero joint accelerations
+    let w1 = f.w0 + z0 * x[2];
+    let dw1 = f.dw0 + f.w0.cross(&z0) * x[2];
+    let w2 = w1 + z1 * x[3];
+    let dw2 = dw1 + w1.cross(&z1) * x[3];
+    // accelerations (minus gravity) of o1 and of the centres of mass at zero joint accelerations
+    let (e1, d1, d2) = (o1 - o0, c1 - o0, c2 - o1);
+    let a1 = f.ao0 + dw1.cross(&d1) + w1.cross(&w1.cross(&d1));
+    let ao1 = f.ao0 + dw1.cross(&e1) + w1.cross(&w1.cross(&e1));
+    let a2 = ao1 + dw2.cross(&d2) + w2.cross(&w2.cross(&d2));
+    // moments about the centres of mass, in the links' own axes then turned to the world
+    let about_com = |r: &Matrix3<f64>, b: &Body, w: &Vector3<f64>, dw: &Vector3<f64>| {
+        let (lw, ldw) = (r.tr_mul(w), r.tr_mul(dw));
+        r * (b.inertia * ldw + lw.cross(&(b.inertia * lw)))
+    };
+    let p = Vector3::new(f.zmp.0, f.zmp.1, 0.0);
+    let (p1, p2) = (c1 - p, c2 - p);
+    let bias = about_com(&r1, b1, &w1, &dw1)
+        + p1.cross(&(b1.mass * a1))
+        + about_com(&r2, b2, &w2, &dw2)
+        + p2.cross(&(b2.mass * a2));
+    let col1 = r1 * m.inertia_axis[0]
+        + p1.cross(&(b1.mass * z0.cross(&d1)))
+        + r2 * (b2.inertia * r2.tr_mul(&z0))
+        + p2.cross(&(b2.mass * z0.cross(&(c2 - o0))));
+    let col2 = r2 * m.inertia_axis[1] + p2.cross(&(b2.mass * z1.cross(&d2)));
+    (
+        Matrix2::new(col1.x, col2.x, col1.y, col2.y),
+        Vector2::new(bias.x, bias.y),
+    )
+}
+
 /// Trunk accelerations from (3.5) at state `x` and, when `jac` is given, their derivative
 /// $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4).
 ///
-/// The trunk links' Newton–Euler wrench is affine in $\ddot q_T$ ([`crate::dynamics::LinkWrench`]): its horizontal moment about
-/// the desired ZMP is $K_1\ddot q_T + K_2$, so (3.5) is the 2×2 solve $\ddot q_T = -K_1^{-1}(K_2 + r_k)$; its
-/// derivative follows from the pass's exact state derivatives, $-K_1^{-1}\,\partial(\text{residual})/\partial x$
-/// at the solution.
+/// The horizontal moment about the desired ZMP of the trunk links' wrench is $K_1\ddot q_T + K_2$
+/// ([`zmp_terms`]), so (3.5) is the 2×2 solve $\ddot q_T = -K_1^{-1}(K_2 + r_k)$; its derivative follows from
+/// the exact state derivatives of the spatial Newton–Euler pass ([`crate::dynamics::LinkWrench`]),
+/// $-K_1^{-1}\,\partial(\text{residual})/\partial x$ at the solution.
 fn accel(
     m: &TrunkModel,
     f: &TrunkFrame,
     x: &TrunkState,
     jac: Option<&mut Matrix2x4<f64>>,
 ) -> Result<Vector2<f64>> {
-    let lw = m.links.link_wrench(
-        &f.pose,
-        &Vector2::new(x[0], x[1]),
-        &Vector2::new(x[2], x[3]),
-        &f.v0,
-        &f.a0,
-    );
-    let horizontal = |w: &Wrench| zmp_residual(w, f.zmp);
-    let r0 = f.rk + horizontal(&lw.bias());
-    let cols = lw.qdd_columns();
-    let k1 = Matrix2::from_columns(&[horizontal(&cols[0]), horizontal(&cols[1])]);
+    let (k1, bias) = zmp_terms(m, f, x);
+    let r0 = f.rk + bias;
     let det = k1.determinant();
     let scale = k1.norm_squared();
     if det.is_nan() || det.abs() <= 1e-10 * scale || !det.is_finite() {
@@ -171,6 +258,14 @@ fn accel(
     let Some(jac) = jac else {
         return Ok(qdd);
     };
+    let lw = m.links.link_wrench(
+        &f.pose,
+        &Vector2::new(x[0], x[1]),
+        &Vector2::new(x[2], x[3]),
+        &f.v0,
+        &f.a0,
+    );
+    let horizontal = |w: &Wrench| zmp_residual(w, f.zmp);
     let (d_q, d_qd) = lw.state_derivatives(&qdd);
     let d = Matrix2x4::from_columns(&[
         horizontal(&d_q[0]),
@@ -783,17 +878,59 @@ pub fn solve_bvp(
     boundary: TrunkBoundary,
     initial: Option<&DVector<f64>>,
 ) -> Result<TrunkSolution> {
-    let s = seg_starts.len();
     assert!(
-        s > 0 && seg_starts[0] == 0 && ctx.len() > 2 * n,
-        "shooting needs segments from sample 0 and 2n+1 contexts (got {s} segments, {} contexts, n = {n})",
+        ctx.len() > 2 * n,
+        "shooting needs 2n+1 contexts (got {}, n = {n})",
         ctx.len()
     );
-    let model = TrunkModel::new(trunk);
-    let frames: Vec<TrunkFrame> = ctx[..=2 * n]
-        .iter()
-        .map(|c| TrunkFrame::new(&model, c, g))
-        .collect();
+    let mut grid = TrunkGrid::new(trunk, g, 2 * n + 1);
+    for c in &ctx[..=2 * n] {
+        grid.push(c);
+    }
+    solve_bvp_on(grid, h, seg_starts, n, boundary, initial)
+}
+
+/// The trunk equation's values that do not depend on the trunk's state ({T0}'s motion, the known wrench's
+/// moment about the desired ZMP), point by point on the half-sample grid: built while stages 1–2 run, so that
+/// no grid of [`TrunkContext`]s is kept ([`solve_bvp_on`]).
+pub(crate) struct TrunkGrid {
+    model: TrunkModel,
+    g: Vector3<f64>,
+    frames: Vec<TrunkFrame>,
+}
+
+impl TrunkGrid {
+    /// An empty grid for `trunk` under gravity `g`, room for `capacity` points.
+    pub(crate) fn new(trunk: &ChainDynamics<2>, g: &Vector3<f64>, capacity: usize) -> Self {
+        Self {
+            model: TrunkModel::new(trunk),
+            g: *g,
+            frames: Vec::with_capacity(capacity),
+        }
+    }
+
+    /// Appends the point of context `ctx`.
+    pub(crate) fn push(&mut self, ctx: &TrunkContext) {
+        self.frames.push(TrunkFrame::new(&self.model, ctx, &self.g));
+    }
+}
+
+/// [`solve_bvp`] on a grid of 2n+1 points built by [`TrunkGrid::push`].
+pub(crate) fn solve_bvp_on(
+    grid: TrunkGrid,
+    h: f64,
+    seg_starts: &[usize],
+    n: usize,
+    boundary: TrunkBoundary,
+    initial: Option<&DVector<f64>>,
+) -> Result<TrunkSolution> {
+    let s = seg_starts.len();
+    assert!(
+        s > 0 && seg_starts[0] == 0 && grid.frames.len() == 2 * n + 1,
+        "shooting needs segments from sample 0 and 2n+1 points (got {s} segments, {} points, n = {n})",
+        grid.frames.len()
+    );
+    let TrunkGrid { model, frames, .. } = grid;
     let coarse_at = match initial {
         None => coarse_grid(seg_starts, n),
         Some(_) => None,
@@ -939,6 +1076,43 @@ mod tests {
                 let r = zmp_moment(&trunk, &ctx, &g, &q, &qd, &qdd);
                 // the moments are O(100 N·m): 1e-10 is rounding
                 assert!(r.norm() < 1e-10, "residual {r:?} at q {q:?}, qd {qd:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn zmp_terms_equal_the_spatial_newton_euler_pass() {
+        let g = Vector3::new(-1.7, 0.0, -9.66);
+        let ctx = context();
+        for trunk in trunks() {
+            let m = TrunkModel::new(&trunk);
+            let f = TrunkFrame::new(&m, &ctx, &g);
+            for x in [
+                TrunkState::new(0.0, 0.0, 0.0, 0.0),
+                TrunkState::new(0.4, -0.3, 1.2, -0.8),
+                TrunkState::new(-0.7, 0.5, -2.0, 1.5),
+            ] {
+                let (k1, bias) = zmp_terms(&m, &f, &x);
+                let lw = m.links.link_wrench(
+                    &f.pose,
+                    &Vector2::new(x[0], x[1]),
+                    &Vector2::new(x[2], x[3]),
+                    &f.v0,
+                    &f.a0,
+                );
+                let cols = lw.qdd_columns();
+                let k1_spatial = Matrix2::from_columns(&[
+                    zmp_residual(&cols[0], f.zmp),
+                    zmp_residual(&cols[1], f.zmp),
+                ]);
+                // entries of O(1–100) N·m (per rad/s²): 1e-12 is rounding
+                assert_relative_eq!(k1, k1_spatial, epsilon = 1e-12, max_relative = 1e-13);
+                assert_relative_eq!(
+                    bias,
+                    zmp_residual(&lw.bias(), f.zmp),
+                    epsilon = 1e-12,
+                    max_relative = 1e-13
+                );
             }
         }
     }
