@@ -61,6 +61,17 @@ impl FootContact {
     /// The contact of a foot whose base frame is `frame`, carrying `load` (force, moment about the frame's
     /// origin, world frame), with its contact area the sole corners of `plan` that touch the ground.
     pub fn of(plan: &GaitPlan, frame: &FrameState, load: &FootLoad) -> FootContact {
+        Self::with_hull(plan, frame, load, None)
+    }
+
+    /// [`FootContact::of`] with the convex hull of the foot's contact points
+    /// ([`GaitPlan::foot_contact_points`] at `frame`) when the caller has it.
+    pub(crate) fn with_hull(
+        plan: &GaitPlan,
+        frame: &FrameState,
+        load: &FootLoad,
+        hull: Option<&[(f64, f64)]>,
+    ) -> FootContact {
         let (f, m) = load;
         if f.norm() <= LOAD_TOLERANCE && m.norm() <= LOAD_TOLERANCE {
             return Self::UNLOADED;
@@ -82,14 +93,16 @@ impl FootContact {
         let dx = (m.y + o.z * f.x) / normal;
         let dy = (o.z * f.y - m.x) / normal;
         let cop = (o.x - dx, o.y - dy);
-        let area = plan.foot_contact_points(frame);
         FootContact {
             loaded: true,
             normal,
             tangential,
             friction_required: tangential / normal,
             cop,
-            cop_margin: area_margin(&area, cop),
+            cop_margin: match hull {
+                Some(h) => hull_margin(h, cop),
+                None => area_margin(&plan.foot_contact_points(frame), cop),
+            },
         }
     }
 
@@ -104,7 +117,11 @@ impl FootContact {
 
 /// Signed distance of `p` inside the contact area spanned by `points` (convex hull; a segment for two points).
 fn area_margin(points: &[Point3<f64>], p: (f64, f64)) -> f64 {
-    let hull = convex_hull(points);
+    hull_margin(&convex_hull(points), p)
+}
+
+/// Signed distance of `p` inside the contact area with convex hull `hull` (a segment for two points).
+fn hull_margin(hull: &[(f64, f64)], p: (f64, f64)) -> f64 {
     match hull.len() {
         0 => f64::NEG_INFINITY,
         1 => -(p.0 - hull[0].0).hypot(p.1 - hull[0].1),
@@ -114,7 +131,7 @@ fn area_margin(points: &[Point3<f64>], p: (f64, f64)) -> f64 {
             let s = (((p.0 - a.0) * ex + (p.1 - a.1) * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
             -(p.0 - a.0 - s * ex).hypot(p.1 - a.1 - s * ey)
         }
-        _ => polygon_margin(&hull, p.0, p.1),
+        _ => polygon_margin(hull, p.0, p.1),
     }
 }
 

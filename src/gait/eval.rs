@@ -27,7 +27,7 @@
 use super::error::Result;
 use super::plan::{Boundary, FrameState, GaitPlan};
 use super::robot::BipedRobot;
-use super::{known_at, sample_with, solve_stages_1_to_3, trunk, GaitSample};
+use super::{known_at, sample_with, solve_stages_1_to_3, trunk, GaitSample, Hulls};
 use crate::dynamics::Wrench;
 use crate::kinematics::Pose;
 use nalgebra::{Matrix3, Point3, Vector2, Vector3};
@@ -295,6 +295,7 @@ impl SolvedGait {
                 r * l.moment,
             );
         }
+        let mut hulls = Hulls::default();
         let mut sample = sample_with(
             &self.robot,
             &self.plan,
@@ -303,10 +304,9 @@ impl SolvedGait {
             [q, qd, qdd],
             &tm,
             &[Wrench::ZERO, on_trunk],
+            &mut hulls,
         );
-        let actual_margin = self
-            .plan
-            .support_margin(&known.inst, sample.zmp.0, sample.zmp.1);
+        let actual_margin = hulls.support_margin(sample.zmp.0, sample.zmp.1);
         sample.t = t;
         let mut shoulders = shoulders;
         if let Some(d) = moved {

@@ -505,6 +505,7 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     } = solve_stages_1_to_3(robot, &plan, dt, keep)?;
     // stage 4
     let mut samples = Vec::with_capacity(sol.states.len());
+    let mut hulls = Hulls::default();
     let mut again = (!keep).then(|| (Known::placeholder(&plan), leg_scratch()));
     for (i, x) in sol.states.iter().enumerate() {
         let k = match again.as_mut() {
@@ -523,7 +524,7 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         };
         let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
         let qddt = sol.accelerations[i];
-        samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt));
+        samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt, &mut hulls));
     }
     Ok(GaitResult {
         plan,
@@ -579,6 +580,7 @@ fn solve_trunk(
     last
 }
 
+#[allow(clippy::too_many_arguments)]
 fn sample(
     robot: &BipedRobot,
     plan: &GaitPlan,
@@ -587,6 +589,7 @@ fn sample(
     qt: Vector2<f64>,
     qdt: Vector2<f64>,
     qddt: Vector2<f64>,
+    hulls: &mut Hulls,
 ) -> GaitSample {
     let tm = trunk::trunk_motion(&robot.trunk, &k.inst.hip, &qt, &qdt, &qddt);
     sample_with(
@@ -597,14 +600,49 @@ fn sample(
         [qt, qdt, qddt],
         &tm,
         &[Wrench::ZERO; 2],
+        hulls,
     )
+}
+
+/// The convex hulls of the support polygon and of each foot's contact area at the feet's poses they were
+/// last computed for: stage 4 computes them again only when a foot has moved (the same function of the same
+/// poses otherwise), not at every sample.
+#[derive(Default)]
+pub(crate) struct Hulls {
+    /// The feet's poses [left, right] the hulls belong to.
+    at: Option<[crate::kinematics::Pose; 2]>,
+    support: Vec<(f64, f64)>,
+    feet: [Vec<(f64, f64)>; 2],
+}
+
+impl Hulls {
+    /// The hulls at the feet of `inst`.
+    pub(crate) fn update(&mut self, plan: &GaitPlan, inst: &plan::Instant) -> &Self {
+        let at = [inst.left.pose, inst.right.pose];
+        if self.at != Some(at) {
+            self.support = plan::convex_hull(&plan.contact_points(inst));
+            self.feet = [
+                plan::convex_hull(&plan.foot_contact_points(&inst.left)),
+                plan::convex_hull(&plan.foot_contact_points(&inst.right)),
+            ];
+            self.at = Some(at);
+        }
+        self
+    }
+
+    /// Signed distance of the ground point `(x, y)` to the boundary of the support polygon (m, positive
+    /// inside): [`GaitPlan::support_margin`] at the feet of the last [`Hulls::update`].
+    pub(crate) fn support_margin(&self, x: f64, y: f64) -> f64 {
+        plan::polygon_margin(&self.support, x, y)
+    }
 }
 
 /// Stage 4 at one instant for the trunk state `(q, q̇, q̈)` and its motion `tm` (from
 /// [`trunk::trunk_motion`], computed once by the caller), with external wrenches `ext` (world frame, about the
 /// world origin) acting on the trunk links T1 and T2 (e.g. what arms exert at the shoulders): the ground
 /// reaction is then the robot's inertial wrench minus the external ones, and its ZMP (not the plan's) is
-/// distributed to the feet.
+/// distributed to the feet. `hulls` keeps the support polygon and the feet's contact areas between calls.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn sample_with(
     robot: &BipedRobot,
     plan: &GaitPlan,
@@ -613,8 +651,10 @@ pub(crate) fn sample_with(
     [qt, qdt, qddt]: [Vector2<f64>; 3],
     tm: &crate::dynamics::ChainMotion<2>,
     ext: &[Wrench; 2],
+    hulls: &mut Hulls,
 ) -> GaitSample {
     let inst = &k.inst;
+    let hulls = hulls.update(plan, inst);
     let ground = k.known + robot.trunk.total_inertial_wrench(tm, gravity) - ext[0] - ext[1];
     let zmp = zmp_of(&ground);
     let pl = Point3::from(inst.left.pose.translation.vector);
@@ -669,10 +709,10 @@ pub(crate) fn sample_with(
         contact: inst.contact,
         left_wrench: wl,
         right_wrench: wr,
-        zmp_margin: plan.support_margin(inst, inst.zmp.0.v, inst.zmp.1.v),
+        zmp_margin: hulls.support_margin(inst.zmp.0.v, inst.zmp.1.v),
         foot_contact: [
-            contact::FootContact::of(plan, &inst.left, &wl),
-            contact::FootContact::of(plan, &inst.right, &wr),
+            contact::FootContact::with_hull(plan, &inst.left, &wl, Some(&hulls.feet[0])),
+            contact::FootContact::with_hull(plan, &inst.right, &wr, Some(&hulls.feet[1])),
         ],
         ground,
     }
