@@ -5,10 +5,12 @@
 //! $W_k = \sum_{\text{legs, hip}}\big(m(\ddot r - g),\ r\times m(\ddot r-g) + \dot{(I\omega)}\big)$; the trunk adds
 //! $W_T(q_T,\dot q_T,\ddot q_T)$, affine in $\ddot q_T$. The ZMP condition — zero horizontal moment of
 //! $W_k+W_T$ about the desired ZMP $p(t)$ — is the pair of equations $K_1(q_T)\ddot q_T + K_2(q_T,\dot q_T) = \phi$
-//! of (3.5). The trunk is a two-joint chain on the moving frame {T0}; $K_1$ and $K_2$ come from the shared
-//! Newton–Euler pass of [`crate::dynamics`] ([`crate::dynamics::PreparedChain::link_wrench`], the links' wrench with the joint
-//! accelerations left open), keeping every nonlinear term; [`trunk_motion`] and the chain's classical
-//! Newton–Euler code are the independent route the tests compare it with.
+//! of (3.5). The trunk is a two-joint chain on the moving frame {T0}; $K_1$ and $K_2$ come from a classical
+//! Newton–Euler recursion of its two links reduced to that horizontal moment (`zmp_terms`), keeping every
+//! nonlinear term; the shared spatial pass of [`crate::dynamics`]
+//! ([`crate::dynamics::PreparedChain::link_wrench`], the links' wrench with the joint accelerations left open)
+//! gives the same terms (tested) and the derivatives, and [`trunk_motion`] and the chain's classical
+//! Newton–Euler code are the independent route the tests compare both with.
 //!
 //! The ODE is integrated by classical RK4 on the sampling grid; the boundary-value problem is solved by multiple
 //! shooting (one shooting segment per walking segment, split to at most 0.1 s, since the trunk equation is
@@ -185,7 +187,8 @@ impl TrunkFrame {
 /// $\ddot q_T$ columns are $\partial\dot\omega/\partial\ddot q_j = z_{j-1}$ and
 /// $\partial a_c/\partial\ddot q_j = z_{j-1}\times(c - o_{j-1})$; $R_k^T z_{k-1}$ is a constant of the
 /// link ([`TrunkModel::inertia_axis`]). The same quantity as the spatial pass
-/// [`PreparedChain::link_wrench`] (tested against it); about half its operations.
+/// [`PreparedChain::link_wrench`] (tested against it) with fewer operations: no spatial inertias
+/// $R I R^T$, no momenta, only the two horizontal components at the end.
 #[inline(always)]
 fn zmp_terms(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState) -> (Matrix2<f64>, Vector2<f64>) {
     let r0 = f.pose.rotation.matrix();
