@@ -176,42 +176,8 @@ impl<const N: usize> ChainDynamics<N> {
         qdd: &SVector<f64, N>,
         base: &BaseMotion,
     ) -> ChainMotion<N> {
-        let base_m = body_motion(
-            &self.base_body,
-            base_pose,
-            &base.v,
-            &base.a,
-            &base.w,
-            &base.dw,
-        );
-        let mut out = ChainMotion {
-            frames,
-            base: base_m,
-            links: [base_m; N],
-        };
-        self.motion_with_frames_into(base_pose, &frames, qd, qdd, base, &mut out);
-        out
-    }
-
-    /// [`ChainDynamics::motion_with_frames`] written into `out` (a [`ChainMotion`] of a 6-joint chain is 2.2 kB:
-    /// built where it stays rather than moved through return values). The same operations in the same order.
-    pub fn motion_with_frames_into(
-        &self,
-        base_pose: &Pose,
-        frames: &[Pose; N],
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-        base: &BaseMotion,
-        out: &mut ChainMotion<N>,
-    ) {
-        out.base = body_motion(
-            &self.base_body,
-            base_pose,
-            &base.v,
-            &base.a,
-            &base.w,
-            &base.dw,
-        );
+        let base_m = chain_body_motion(&self.base_body, base_pose, base);
+        let mut links = [base_m; N];
         let (mut w, mut dw, mut v_o, mut a_o) = (base.w, base.dw, base.v, base.a);
         let mut prev = base_pose;
         for i in 0..N {
@@ -223,10 +189,14 @@ impl<const N: usize> ChainDynamics<N> {
             let r = frames[i].translation.vector - prev.translation.vector;
             v_o += w.cross(&r);
             a_o += dw.cross(&r) + w.cross(&w.cross(&r));
-            out.links[i] = body_motion(&self.bodies[i], &frames[i], &v_o, &a_o, &w, &dw);
+            links[i] = body_motion(&self.bodies[i], &frames[i], &v_o, &a_o, &w, &dw);
             prev = &frames[i];
         }
-        out.frames = *frames;
+        ChainMotion {
+            frames,
+            base: base_m,
+            links,
+        }
     }
 
     /// The part of [`ChainDynamics::motion_with_frames`] that does not depend on $\ddot q$: every link's angular
@@ -265,8 +235,8 @@ impl<const N: usize> ChainDynamics<N> {
         out
     }
 
-    /// [`ChainDynamics::motion_with_frames_into`] from the [`ChainDynamics::rate_pass`] of the same frames, rates
-    /// and base motion: $\dot\omega_i = \dot\omega_i^0 + \sum_{k\le i} z_{k-1}\ddot q_k$ and
+    /// [`ChainDynamics::motion_with_frames`], written into `out` (2.2 kB for a 6-joint chain), from the
+    /// [`ChainDynamics::rate_pass`] of the same frames, rates and base motion: $\dot\omega_i = \dot\omega_i^0 + \sum_{k\le i} z_{k-1}\ddot q_k$ and
     /// $a_i = a_i^0 + \sum_{k \le i} (\sum_{m\le k} z_{m-1}\ddot q_m)\times(o_k - o_{k-1})$ (the same motion up to
     /// round-off: the sums are taken in another order).
     pub fn motion_with_rate_pass_into(
@@ -278,14 +248,7 @@ impl<const N: usize> ChainDynamics<N> {
         base: &BaseMotion,
         out: &mut ChainMotion<N>,
     ) {
-        out.base = body_motion(
-            &self.base_body,
-            base_pose,
-            &base.v,
-            &base.a,
-            &base.w,
-            &base.dw,
-        );
+        out.base = chain_body_motion(&self.base_body, base_pose, base);
         let (mut e, mut f) = (Vector3::zeros(), Vector3::zeros());
         let mut prev = base_pose;
         for i in 0..N {

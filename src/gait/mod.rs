@@ -127,15 +127,15 @@ impl LegLoads {
         axes: [(Vector3::new(0.0, 0.0, 1.0), Point3::new(0.0, 0.0, 0.0)); 6],
     };
 
-    /// The loads of `leg` in state `ls` under `gravity` (the wrenches of
-    /// [`crate::dynamics::ChainDynamics::total_inertial_wrench`], kept one by one).
-    fn of(leg: &robot::Leg, ls: &LegState, gravity: &Vector3<f64>) -> LegLoads {
+    /// The loads of a leg in state `ls` whose bodies' inertial wrenches are `inertial` ([`LegLoads::inertial`]:
+    /// the wrenches of [`crate::dynamics::ChainDynamics::total_inertial_wrench`], kept one by one).
+    fn of(ls: &LegState, inertial: [Wrench; 7]) -> LegLoads {
         let m = &ls.motion;
         LegLoads {
             q: ls.q,
             qd: ls.qd,
             qdd: ls.qdd,
-            inertial: Self::inertial(leg, ls, gravity),
+            inertial,
             axes: std::array::from_fn(|i| {
                 let f = m.body(i);
                 (f.rotation * Vector3::z(), f.origin)
@@ -280,25 +280,17 @@ impl Known {
         let [l, r] = scratch;
         ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l)?;
         ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)?;
-        let legs_total = if with_legs {
-            self.legs = [
-                LegLoads::of(&robot.left, l, gravity),
-                LegLoads::of(&robot.right, r, gravity),
-            ];
-            [
-                LegLoads::total_of(&self.legs[0].inertial),
-                LegLoads::total_of(&self.legs[1].inertial),
-            ]
-        } else {
-            [
-                LegLoads::total_of(&LegLoads::inertial(&robot.left, l, gravity)),
-                LegLoads::total_of(&LegLoads::inertial(&robot.right, r, gravity)),
-            ]
-        };
+        let inertial = [
+            LegLoads::inertial(&robot.left, l, gravity),
+            LegLoads::inertial(&robot.right, r, gravity),
+        ];
+        if with_legs {
+            self.legs = [LegLoads::of(l, inertial[0]), LegLoads::of(r, inertial[1])];
+        }
         let hip_m =
             crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-        let known = legs_total[0]
-            + legs_total[1]
+        let known = LegLoads::total_of(&inertial[0])
+            + LegLoads::total_of(&inertial[1])
             + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
         // mass and first moment of legs and hip, for re-weighing under another gravity
         let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
