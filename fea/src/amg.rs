@@ -26,8 +26,11 @@
 //! - Chebyshev smoothing on $D^{-1}A$ (Adams, Brezina, Hu & Tuminaro, "Parallel multigrid smoothing: polynomial
 //!   versus Gauss–Seidel", J. Comput. Phys. 188, 2003; $D$ the diagonal, or optionally the diagonal blocks)
 //!   (same polynomial before and after the coarse correction, so the
-//!   V-cycle is a symmetric positive definite operator and CG stays valid), with the level matrices rounded
-//!   to f32 inside the cycle (the SpMV is memory-bound; CG's own products and residuals stay f64);
+//!   V-cycle is a symmetric positive definite operator and CG stays valid);
+//! - mixed precision, as AMGCL offers it: the cycle's level matrices, prolongators and restrictions are
+//!   stored in f32 (the SpMV is memory-bound, so this halves the cycle's traffic; the f64 values of the
+//!   transfers and coarse operators are freed once the next level is built), the vectors and sums stay f64,
+//!   and CG's own products with the fine matrix and its residuals stay f64 (the fine level keeps both);
 //! - sparse Cholesky (faer) on the coarsest level.
 use crate::assembly::DofMap;
 use crate::bsr::{spgemm, spgemm_skip, Bsr};
@@ -74,7 +77,8 @@ pub struct AmgParams {
     /// point diagonal. Off by default: on the 225,200-node tet10 tube it took 52 CG iterations against 36 with
     /// the point diagonal (129 against 139 on a 7,800-node tube with four levels).
     pub block_jacobi: bool,
-    /// Smooth with the level matrices rounded to f32 (half the memory traffic; the CG residuals stay f64).
+    /// Run the cycle (smoother, λmax estimates, transfers) on the level matrices, prolongators and
+    /// restrictions rounded to f32 (half the memory traffic; the vectors and CG's residuals stay f64).
     pub f32_smoother: bool,
     /// A block row with more than this many times the level's mean blocks per row is dense (the master of a
     /// rigid coupling, whose eliminated slaves tie it to every neighbour of the coupled face): it is kept out
@@ -675,17 +679,22 @@ impl Amg {
                 cur = Some(Bsr::from_csr(k, &pad0, nb0, r0));
                 lap("blocks", &mut steps);
             }
+            if params.f32_smoother {
+                // The smoother's f32 values, made now so that the λmax estimates run on them too (half
+                // the memory traffic; λmax carries a safety factor anyway).
+                cur.as_mut().unwrap().make_f32();
+            }
             let a = cur.as_ref().unwrap();
             let jac = if params.block_jacobi {
                 Jacobi::block(a)
             } else {
                 Jacobi::point(a)
             };
-            let lmax = params.lmax_safety * lambda_max(&|x, y| a.spmv(x, y), &jac);
+            let lmax = params.lmax_safety * lambda_max(&|x, y| a.spmv_f32(x, y), &jac);
             let point = Jacobi::point(a);
             // λmax(D⁻¹A) of the point diagonal, for the prolongator smoothing.
             let lmax_point = if params.block_jacobi {
-                params.lmax_safety * lambda_max(&|x, y| a.spmv(x, y), &point)
+                params.lmax_safety * lambda_max(&|x, y| a.spmv_f32(x, y), &point)
             } else {
                 lmax
             };
@@ -795,8 +804,15 @@ impl Amg {
                 theta,
             });
             let mut a = cur.take().unwrap();
+            let (mut p, mut pt) = (p, pt);
             if params.f32_smoother {
-                a.make_f32();
+                // The cycle uses only the f32 values of the transfers and of the coarse operators; the
+                // fine operator keeps its f64 values for CG's products.
+                if lv > 0 {
+                    a.into_f32_only();
+                }
+                p.into_f32_only();
+                pt.into_f32_only();
             }
             levels.push(Level {
                 a,
@@ -900,12 +916,12 @@ impl Amg {
         res.par_iter_mut().zip(r).for_each(|(x, ri)| *x = ri - *x);
         let nc = lev.p.cols();
         let mut rc = vec![0.0; nc];
-        lev.pt.spmv(&res, &mut rc);
+        lev.pt.spmv_f32(&res, &mut rc);
         let mut zc = vec![0.0; nc];
         let own = t.elapsed().as_secs_f64();
         self.vcycle(l + 1, &rc, &mut zc);
         let t = Instant::now();
-        lev.p.spmv(&zc, &mut res);
+        lev.p.spmv_f32(&zc, &mut res);
         z.par_iter_mut().zip(&res).for_each(|(zi, ci)| *zi += ci);
         chebyshev(
             &op,

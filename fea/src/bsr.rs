@@ -144,7 +144,7 @@ impl Bsr {
         Self::from_rows(nb, nb, r, r, parts)
     }
 
-    /// Assembles block rows (sorted columns, values) into one matrix.
+    /// Assembles block rows (sorted columns, values) into one matrix, copying the rows on all threads.
     pub fn from_rows(
         nbr: usize,
         nbc: usize,
@@ -152,15 +152,32 @@ impl Bsr {
         c: usize,
         rows: Vec<(Vec<u32>, Vec<f64>)>,
     ) -> Bsr {
-        let nnz: usize = rows.iter().map(|x| x.0.len()).sum();
+        assert_eq!(rows.len(), nbr, "from_rows: one entry per block row");
+        let bs = r * c;
         let mut ptr = Vec::with_capacity(nbr + 1);
         ptr.push(0);
-        let (mut ind, mut val) = (Vec::with_capacity(nnz), Vec::with_capacity(nnz * r * c));
-        for (i, v) in rows {
-            ind.extend_from_slice(&i);
-            val.extend_from_slice(&v);
-            ptr.push(ind.len());
+        for (i, _) in &rows {
+            ptr.push(ptr.last().unwrap() + i.len());
         }
+        let nnz = ptr[nbr];
+        let (mut ind, mut val) = (vec![0u32; nnz], vec![0.0f64; nnz * bs]);
+        // Disjoint output slices, one per row, filled in parallel.
+        let mut dst: Vec<(&mut [u32], &mut [f64])> = Vec::with_capacity(nbr);
+        let (mut ri, mut rv) = (ind.as_mut_slice(), val.as_mut_slice());
+        for (i, _) in &rows {
+            let (a, b) = std::mem::take(&mut ri).split_at_mut(i.len());
+            let (x, y) = std::mem::take(&mut rv).split_at_mut(i.len() * bs);
+            dst.push((a, x));
+            ri = b;
+            rv = y;
+        }
+        rows.into_par_iter()
+            .zip(dst.into_par_iter())
+            .with_min_len(1024)
+            .for_each(|((i, v), (di, dv))| {
+                di.copy_from_slice(&i);
+                dv.copy_from_slice(&v);
+            });
         Bsr {
             nbr,
             nbc,
@@ -181,6 +198,13 @@ impl Bsr {
     /// Stores the values rounded to f32 (half the memory traffic of [`Bsr::spmv`] for [`Bsr::spmv_f32`]).
     pub fn make_f32(&mut self) {
         self.val32 = self.val.iter().map(|&v| v as f32).collect();
+    }
+
+    /// Rounds the values to f32 and frees the f64 ones: afterwards only [`Bsr::spmv_f32`] may be used
+    /// (the products and [`Bsr::spmv`] need the f64 values).
+    pub fn into_f32_only(&mut self) {
+        self.make_f32();
+        self.val = Vec::new();
     }
 
     /// y = A x with the f32 values (accumulated in f64); the f64 ones if [`Bsr::make_f32`] was not called.
@@ -258,7 +282,8 @@ impl Bsr {
             });
     }
 
-    /// The transpose (c × r blocks).
+    /// The transpose (c × r blocks), its block rows filled on all threads (each thread scans the whole
+    /// matrix and moves the blocks of its own range of columns).
     pub fn transpose(&self) -> Bsr {
         let (r, c) = (self.r, self.c);
         let bs = r * c;
@@ -269,27 +294,53 @@ impl Bsr {
         for j in 0..self.nbc {
             cnt[j + 1] += cnt[j];
         }
-        let ptr = cnt.clone();
-        let mut next = cnt;
-        let mut ind = vec![0u32; self.ind.len()];
+        let ptr = cnt;
+        let nnz = self.ind.len();
+        let mut ind = vec![0u32; nnz];
         let mut val = vec![0.0; self.val.len()];
-        for i in 0..self.nbr {
-            for k in self.ptr[i]..self.ptr[i + 1] {
-                let j = self.ind[k] as usize;
-                let dst = next[j];
-                next[j] += 1;
-                ind[dst] = i as u32;
-                let (src, out) = (
-                    &self.val[k * bs..(k + 1) * bs],
-                    &mut val[dst * bs..(dst + 1) * bs],
-                );
-                for a in 0..r {
-                    for b in 0..c {
-                        out[b * r + a] = src[a * c + b];
+        // Column ranges of about equal numbers of blocks.
+        let parts = (2 * rayon::current_num_threads()).clamp(1, self.nbc.max(1));
+        let mut bounds = vec![0usize];
+        for p in 1..parts {
+            let target = nnz * p / parts;
+            let j = ptr.partition_point(|&x| x < target).min(self.nbc);
+            bounds.push(j.max(*bounds.last().unwrap()));
+        }
+        bounds.push(self.nbc);
+        let mut pieces: Vec<(usize, usize, &mut [u32], &mut [f64])> = Vec::new();
+        let (mut ri, mut rv) = (ind.as_mut_slice(), val.as_mut_slice());
+        for w in bounds.windows(2) {
+            let len = ptr[w[1]] - ptr[w[0]];
+            let (a, b) = std::mem::take(&mut ri).split_at_mut(len);
+            let (x, y) = std::mem::take(&mut rv).split_at_mut(len * bs);
+            pieces.push((w[0], w[1], a, x));
+            ri = b;
+            rv = y;
+        }
+        pieces.into_par_iter().for_each(|(j0, j1, ind, val)| {
+            let base = ptr[j0];
+            let mut next: Vec<usize> = ptr[j0..j1].iter().map(|&x| x - base).collect();
+            for i in 0..self.nbr {
+                for k in self.ptr[i]..self.ptr[i + 1] {
+                    let j = self.ind[k] as usize;
+                    if j < j0 || j >= j1 {
+                        continue;
+                    }
+                    let dst = next[j - j0];
+                    next[j - j0] += 1;
+                    ind[dst] = i as u32;
+                    let (src, out) = (
+                        &self.val[k * bs..(k + 1) * bs],
+                        &mut val[dst * bs..(dst + 1) * bs],
+                    );
+                    for a in 0..r {
+                        for b in 0..c {
+                            out[b * r + a] = src[a * c + b];
+                        }
                     }
                 }
             }
-        }
+        });
         Bsr {
             nbr: self.nbc,
             nbc: self.nbr,
