@@ -86,6 +86,11 @@ pub struct AmgParams {
     /// and MueLu keep Dirichlet rows out of the prolongator smoothing. Smoothing it would make its
     /// prolongator row dense and, through every row next to the face, the Galerkin product dense. 0: off.
     pub dense_row_factor: f64,
+    /// Number the fine blocks by reverse Cuthill–McKee on their graph inside the hierarchy (the caller's
+    /// equations are mapped in and out): a mesh generator's numbering can put a tet10's corner and mid-edge
+    /// nodes 100,000 nodes apart, so the products gather from all over memory; a banded numbering keeps the
+    /// gathers and the aggregates (numbered as they are made) local on every level.
+    pub reorder: bool,
 }
 
 impl Default for AmgParams {
@@ -103,6 +108,7 @@ impl Default for AmgParams {
             block_jacobi: false,
             f32_smoother: true,
             dense_row_factor: 10.0,
+            reorder: true,
         }
     }
 }
@@ -269,6 +275,77 @@ fn lambda_max(op: &dyn Fn(&[f64], &mut [f64]), jac: &Jacobi) -> f64 {
     lam
 }
 
+/// Reverse Cuthill–McKee numbering of the blocks of `k`, whose equation `e` belongs to block `blk[e]`
+/// (`nb` blocks, the equations of a block consecutive, from `first[b]`): `new[b]` is the new number of
+/// block `b`. The graph of a block is the pattern of its first row (all rows of a node share it in a
+/// solid; an ordering only, so a beam node's small differences do not matter). Each connected component
+/// starts from a pseudo-peripheral block (the last one reached by a search from one of least degree).
+fn rcm_blocks(k: &Csr, blk: &[u32], first: &[usize], nb: usize) -> Vec<u32> {
+    let ip = k.indptr();
+    let ip = ip.raw_storage();
+    let ind = k.indices();
+    let adj: Vec<Vec<u32>> = (0..nb)
+        .into_par_iter()
+        .with_min_len(1024)
+        .map(|b| {
+            let e = first[b];
+            let mut v: Vec<u32> = ind[ip[e] as usize..ip[e + 1] as usize]
+                .iter()
+                .map(|&j| blk[j as usize])
+                .filter(|&c| c as usize != b)
+                .collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        })
+        .collect();
+    let deg = |b: usize| adj[b].len();
+    const NONE: u32 = u32::MAX;
+    let mut order: Vec<u32> = Vec::with_capacity(nb);
+    let mut seen = vec![false; nb];
+    // Breadth-first search from `s` over unseen blocks, neighbours by increasing degree; appends to `out`
+    // and returns the last block reached.
+    let bfs = |s: usize, seen: &mut Vec<bool>, out: &mut Vec<u32>| -> usize {
+        let start = out.len();
+        seen[s] = true;
+        out.push(s as u32);
+        let mut head = start;
+        let mut nbrs: Vec<u32> = Vec::new();
+        while head < out.len() {
+            let b = out[head] as usize;
+            head += 1;
+            nbrs.clear();
+            nbrs.extend(adj[b].iter().copied().filter(|&c| !seen[c as usize]));
+            nbrs.sort_unstable_by_key(|&c| deg(c as usize));
+            for &c in &nbrs {
+                seen[c as usize] = true;
+                out.push(c);
+            }
+        }
+        *out.last().unwrap() as usize
+    };
+    let mut by_degree: Vec<u32> = (0..nb as u32).collect();
+    by_degree.sort_unstable_by_key(|&b| deg(b as usize));
+    let mut scratch: Vec<u32> = Vec::new();
+    for &s in &by_degree {
+        if seen[s as usize] {
+            continue;
+        }
+        // Pseudo-peripheral start: the far end of a search from the least-degree unseen block.
+        scratch.clear();
+        let far = bfs(s as usize, &mut seen, &mut scratch);
+        for &b in &scratch {
+            seen[b as usize] = false;
+        }
+        bfs(far, &mut seen, &mut order);
+    }
+    let mut new = vec![NONE; nb];
+    for (i, &b) in order.iter().rev().enumerate() {
+        new[b as usize] = i as u32;
+    }
+    new
+}
+
 /// 1/d, or 1 where d is not positive.
 fn invert(d: &[f64]) -> Vec<f64> {
     d.iter()
@@ -343,15 +420,32 @@ fn strength_graph(
     (gptr, gind, gval)
 }
 
-/// Three-pass aggregation of the strength graph; returns the aggregate of each block and their number.
-fn aggregate(gptr: &[usize], gind: &[u32], gval: &[f32]) -> (Vec<u32>, usize) {
+/// Three-pass aggregation of the strength graph, visiting the blocks in `order` (all of them; `None`: by
+/// index); returns the aggregate of each block, their number and the order in which they were made (the
+/// order the next level visits its blocks in), the aggregates numbered by their least block (so that a
+/// banded block numbering gives a banded coarse one).
+fn aggregate(
+    gptr: &[usize],
+    gind: &[u32],
+    gval: &[f32],
+    order: Option<&[u32]>,
+) -> (Vec<u32>, usize, Vec<u32>) {
     const NONE: u32 = u32::MAX;
     let nb = gptr.len() - 1;
     let mut agg = vec![NONE; nb];
     let mut na = 0u32;
     let nbrs = |i: usize| &gind[gptr[i]..gptr[i + 1]];
+    let natural: Vec<u32>;
+    let order = match order {
+        Some(o) => o,
+        None => {
+            natural = (0..nb as u32).collect();
+            &natural
+        }
+    };
     // Pass 1: roots whose whole neighbourhood is free.
-    for i in 0..nb {
+    for &i in order {
+        let i = i as usize;
         if agg[i] != NONE || nbrs(i).is_empty() {
             continue;
         }
@@ -365,7 +459,8 @@ fn aggregate(gptr: &[usize], gind: &[u32], gval: &[f32]) -> (Vec<u32>, usize) {
     }
     // Pass 2: join the strongest neighbouring aggregate of pass 1.
     let pass1 = agg.clone();
-    for i in 0..nb {
+    for &i in order {
+        let i = i as usize;
         if agg[i] != NONE {
             continue;
         }
@@ -379,7 +474,8 @@ fn aggregate(gptr: &[usize], gind: &[u32], gval: &[f32]) -> (Vec<u32>, usize) {
         agg[i] = best.0;
     }
     // Pass 3: leftovers (and isolated blocks) grouped with their free neighbours.
-    for i in 0..nb {
+    for &i in order {
+        let i = i as usize;
         if agg[i] != NONE {
             continue;
         }
@@ -391,7 +487,18 @@ fn aggregate(gptr: &[usize], gind: &[u32], gval: &[f32]) -> (Vec<u32>, usize) {
         }
         na += 1;
     }
-    (agg, na as usize)
+    // Renumber by least block.
+    let mut label = vec![NONE; na as usize];
+    let mut next = 0u32;
+    for g in agg.iter_mut() {
+        let l = &mut label[*g as usize];
+        if *l == NONE {
+            *l = next;
+            next += 1;
+        }
+        *g = *l;
+    }
+    (agg, na as usize, label)
 }
 
 /// One aggregate's thin QR: orthonormal columns (values on its rows, member by member) and R (6 × 6).
@@ -609,7 +716,8 @@ impl Amg {
         // Fine blocks of 3 (equations of a node are consecutive): the translations of a node, and its
         // rotations as a second block (beam nodes), padded by DOF index where some are constrained.
         let r0 = 3;
-        let mut pad0 = Vec::with_capacity(n);
+        let mut blk = Vec::with_capacity(n);
+        let mut first = Vec::new();
         let mut nb0 = 0usize;
         for e in 0..n {
             let (node, d) = dofs.eq_owner[e];
@@ -619,11 +727,34 @@ impl Amg {
                     nb0 += 1;
                 }
             }
-            pad0.push((nb0 * r0 + d % 3) as u32);
+            if first.len() == nb0 {
+                first.push(e);
+            }
+            blk.push(nb0 as u32);
         }
         if n > 0 {
             nb0 += 1;
         }
+        let t_rcm = Instant::now();
+        let new = if params.reorder && n > params.coarse_size {
+            rcm_blocks(k, &blk, &first, nb0)
+        } else {
+            (0..nb0 as u32).collect()
+        };
+        let t_rcm = t_rcm.elapsed().as_secs_f64();
+        drop(first);
+        // Each level is aggregated in the order of the caller's numbering (the fine level) or of the
+        // making of its aggregates (coarse levels), as without the renumbering, so the hierarchy is the
+        // same: visiting blocks along a Cuthill–McKee front makes smaller aggregates (~21 blocks instead
+        // of ~26 on the 284k-node arm) and a 40 % larger coarse operator.
+        let mut visit: Option<Vec<u32>> =
+            (params.reorder && n > params.coarse_size).then(|| new.clone());
+        let pad0: Vec<u32> = blk
+            .iter()
+            .zip(&dofs.eq_owner)
+            .map(|(&b, &(_, d))| new[b as usize] * r0 as u32 + (d % 3) as u32)
+            .collect();
+        drop((blk, new));
         let n_pad0 = nb0 * r0;
         let (mut lo, mut hi) = (
             Vector3::repeat(f64::INFINITY),
@@ -678,6 +809,7 @@ impl Amg {
             if lv == 0 {
                 cur = Some(Bsr::from_csr(k, &pad0, nb0, r0));
                 lap("blocks", &mut steps);
+                steps.push(("RCM numbering", t_rcm));
             }
             if params.f32_smoother {
                 // The smoother's f32 values, made now so that the λmax estimates run on them too (half
@@ -706,9 +838,10 @@ impl Amg {
             let mut halvings = 0;
             let (gptr, gind, agg, n_agg) = loop {
                 let (gptr, gind, gval) = strength_graph(a, theta, keep, &dense);
-                let (agg, n_agg) = aggregate(&gptr, &gind, &gval);
+                let (agg, n_agg, made) = aggregate(&gptr, &gind, &gval, visit.as_deref());
                 let mean = a.nbr as f64 / n_agg.max(1) as f64;
                 if lv == 0 || mean >= params.min_mean_aggregate || halvings == 3 {
+                    visit = Some(made);
                     break (gptr, gind, agg, n_agg);
                 }
                 theta *= 0.5;
@@ -781,7 +914,7 @@ impl Amg {
             }
             lap("Pᵀ·(AP)", &mut steps);
             if lv == 0 {
-                steps[0].1 += t_block;
+                steps[0].1 += t_block - t_rcm;
                 t_block = 0.0;
             }
             let mut agg_size = vec![0usize; n_agg];
@@ -1074,6 +1207,69 @@ pub fn pcg_amg(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Reverse Cuthill–McKee turns a scrambled numbering of a 30 × 20 grid (blocks of 3 equations, two
+    /// components) into a banded one: every edge within 2 × 20 + 1 numbers, against thousands before.
+    #[test]
+    fn rcm_bands_a_scrambled_grid() {
+        let (nx, ny) = (30usize, 20usize);
+        let nb = nx * ny + 5; // 5 extra blocks: a separate path component
+        let scramble = |b: usize| (b * 263) % nb; // 263 is prime to nb = 605
+        let mut tri = sprs::TriMatI::<f64, u32>::new((3 * nb, 3 * nb));
+        let mut edges = Vec::new();
+        for y in 0..ny {
+            for x in 0..nx {
+                let b = y * nx + x;
+                if x + 1 < nx {
+                    edges.push((b, b + 1));
+                }
+                if y + 1 < ny {
+                    edges.push((b, b + nx));
+                }
+            }
+        }
+        for i in 0..4 {
+            edges.push((nx * ny + i, nx * ny + i + 1));
+        }
+        let edges: Vec<(usize, usize)> = edges
+            .into_iter()
+            .map(|(a, b)| (scramble(a), scramble(b)))
+            .collect();
+        for b in 0..nb {
+            tri.add_triplet(3 * b, 3 * b, 1.0);
+        }
+        for &(a, b) in &edges {
+            for (p, q) in [(a, b), (b, a)] {
+                tri.add_triplet(3 * p, 3 * q, -0.1);
+            }
+        }
+        // Every row of a block with the block's pattern.
+        for b in 0..nb {
+            for l in 1..3 {
+                tri.add_triplet(3 * b + l, 3 * b + l, 1.0);
+            }
+        }
+        let k: Csr = tri.to_csr();
+        let blk: Vec<u32> = (0..3 * nb).map(|e| (e / 3) as u32).collect();
+        let first: Vec<usize> = (0..nb).map(|b| 3 * b).collect();
+        let new = rcm_blocks(&k, &blk, &first, nb);
+        let mut sorted = new.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..nb as u32).collect::<Vec<_>>(), "a permutation");
+        let band = |f: &dyn Fn(usize) -> i64| {
+            edges
+                .iter()
+                .map(|&(a, b)| (f(a) - f(b)).unsigned_abs())
+                .max()
+                .unwrap()
+        };
+        let before = band(&|b| b as i64);
+        let after = band(&|b| new[b] as i64);
+        assert!(
+            after <= 2 * ny as u64 + 1 && before > 200,
+            "bandwidth {before} -> {after}"
+        );
+    }
 
     /// The tentative prolongator has orthonormal columns and reproduces the near-null space exactly:
     /// T · B_c = B (the coarse space holds the six rigid-body modes).

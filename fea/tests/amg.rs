@@ -236,6 +236,35 @@ fn f32_smoothing_keeps_the_agreement_and_the_iterations() {
     );
 }
 
+#[test]
+fn block_renumbering_keeps_the_hierarchy_and_the_solution() {
+    let m = tube(GenElement::Tet10, [32, 12, 2]);
+    let asm = Assembly::new(&m).unwrap();
+    let b = asm.load_vector(&asm.nodal_loads(&m).unwrap());
+    let run = |reorder| {
+        let p = AmgParams {
+            reorder,
+            ..small_coarse()
+        };
+        let amg = Amg::new(&asm.k, &asm.dofs, &m.nodes, p).unwrap();
+        let (x, its) = pcg_amg(&asm.k, &b, &amg, 1e-11, 500, &mut |_, _| {}).unwrap();
+        (x, its, amg.info[1].equations, amg.n_levels())
+    };
+    let ((x0, i0, c0, l0), (x1, i1, c1, l1)) = (run(false), run(true));
+    // The same aggregates on the fine level (visited in the caller's order either way).
+    assert_eq!((c0, l0), (c1, l1), "coarse equations and levels");
+    let scale = x0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let diff = x0
+        .iter()
+        .zip(&x1)
+        .fold(0.0f64, |a, (p, q)| a.max((p - q).abs()));
+    assert!(diff < 1e-9 * scale, "{diff:e} of {scale:e}");
+    assert!(
+        i1.abs_diff(i0) <= 2,
+        "renumbered {i1} vs caller's numbering {i0} iterations"
+    );
+}
+
 /// A tet10 bar whose tip face is rigidly coupled to the end node of a beam (as the arm's housings are to its
 /// links), loaded at the beam's far end.
 fn coupled_bar() -> fea::model::Model {
