@@ -163,6 +163,19 @@ pub struct Amg {
     coarse: faer::sparse::linalg::solvers::Llt<u32, f64>,
     pub info: Vec<LevelInfo>,
     params: AmgParams,
+    /// Vectors of the V-cycle on each level (not coarsest), allocated once: fresh ones in every cycle cost
+    /// a page fault per 4 KiB when the allocator returns them to the system between cycles.
+    work: Vec<std::cell::RefCell<Work>>,
+}
+
+/// The V-cycle's vectors on one level: residual, Chebyshev direction and scratch (this level's padded
+/// equations), restricted residual and coarse correction (the next level's).
+struct Work {
+    res: Vec<f64>,
+    d: Vec<f64>,
+    tmp: Vec<f64>,
+    rc: Vec<f64>,
+    zc: Vec<f64>,
 }
 
 /// The Jacobi part of the smoother: the diagonal (r = 1) or the r × r diagonal blocks of a level and their
@@ -663,16 +676,16 @@ fn chebyshev(
     zero: bool,
     res: &mut [f64],
     d: &mut [f64],
+    tmp: &mut [f64],
 ) {
     let (hi, lo) = (lmax, lmax * ratio);
     let (theta, delta) = ((hi + lo) / 2.0, (hi - lo) / 2.0);
     let sigma = theta / delta;
     let mut rho = 1.0 / sigma;
-    let mut tmp = vec![0.0; r.len()];
     let mut residual = |z: &[f64], res: &mut [f64]| {
-        op(z, &mut tmp);
+        op(z, tmp);
         tmp.par_iter_mut().zip(r).for_each(|(x, ri)| *x = ri - *x);
-        jac.solve(&tmp, res);
+        jac.solve(tmp, res);
     };
     if zero {
         jac.solve(r, res);
@@ -990,7 +1003,21 @@ impl Amg {
             visits: 0.into(),
             steps: vec![("Cholesky", t.elapsed().as_secs_f64())],
         });
+        let work = levels
+            .iter()
+            .map(|lev| {
+                let (n, nc) = (lev.a.rows(), lev.p.cols());
+                std::cell::RefCell::new(Work {
+                    res: vec![0.0; n],
+                    d: vec![0.0; n],
+                    tmp: vec![0.0; n],
+                    rc: vec![0.0; nc],
+                    zc: vec![0.0; nc],
+                })
+            })
+            .collect();
         Ok(Amg {
+            work,
             pad0,
             n_pad0,
             levels,
@@ -1030,8 +1057,14 @@ impl Amg {
         let lev = &self.levels[l];
         let op = |x: &[f64], y: &mut [f64]| lev.a.spmv_f32(x, y);
         z.par_iter_mut().for_each(|v| *v = 0.0);
-        let n = r.len();
-        let (mut res, mut d) = (vec![0.0; n], vec![0.0; n]);
+        let mut w = self.work[l].borrow_mut();
+        let Work {
+            res,
+            d,
+            tmp,
+            rc,
+            zc,
+        } = &mut *w;
         let pr = &self.params;
         chebyshev(
             &op,
@@ -1042,20 +1075,18 @@ impl Amg {
             r,
             z,
             true,
-            &mut res,
-            &mut d,
+            res,
+            d,
+            tmp,
         );
-        op(z, &mut res);
+        op(z, res);
         res.par_iter_mut().zip(r).for_each(|(x, ri)| *x = ri - *x);
-        let nc = lev.p.cols();
-        let mut rc = vec![0.0; nc];
-        lev.pt.spmv_f32(&res, &mut rc);
-        let mut zc = vec![0.0; nc];
+        lev.pt.spmv_f32(res, rc);
         let own = t.elapsed().as_secs_f64();
-        self.vcycle(l + 1, &rc, &mut zc);
+        self.vcycle(l + 1, rc, zc);
         let t = Instant::now();
-        lev.p.spmv_f32(&zc, &mut res);
-        z.par_iter_mut().zip(&res).for_each(|(zi, ci)| *zi += ci);
+        lev.p.spmv_f32(zc, res);
+        z.par_iter_mut().zip(&*res).for_each(|(zi, ci)| *zi += ci);
         chebyshev(
             &op,
             &lev.jac,
@@ -1065,8 +1096,9 @@ impl Amg {
             r,
             z,
             false,
-            &mut res,
-            &mut d,
+            res,
+            d,
+            tmp,
         );
         inf.apply_s
             .set(inf.apply_s.get() + own + t.elapsed().as_secs_f64());

@@ -114,9 +114,13 @@ pub fn solve_cases(
     let mut bar = Progress::new(opts.progress);
     let kind = match opts.solver {
         SolverKind::Auto => {
+            let t = Instant::now();
             let (kind, why) = choose_solver(&asm.k, &asm.dofs)?;
             if opts.verbose {
-                eprintln!("fea: auto solver: {why}");
+                eprintln!(
+                    "fea: auto solver: {why} (estimated in {:.2} s)",
+                    t.elapsed().as_secs_f64()
+                );
             }
             kind
         }
