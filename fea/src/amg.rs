@@ -356,7 +356,24 @@ fn rcm_blocks(k: &Csr, blk: &[u32], first: &[usize], nb: usize) -> Vec<u32> {
     for (i, &b) in order.iter().rev().enumerate() {
         new[b as usize] = i as u32;
     }
-    new
+    // Keep the caller's numbering where it is as banded already (a structured mesh's): the mean distance
+    // between coupled blocks decides.
+    let spread = |f: &(dyn Fn(usize) -> u32 + Sync)| -> f64 {
+        (0..nb)
+            .into_par_iter()
+            .map(|b| {
+                adj[b]
+                    .iter()
+                    .map(|&c| f(b).abs_diff(f(c as usize)) as f64)
+                    .sum::<f64>()
+            })
+            .sum()
+    };
+    if spread(&|b| new[b]) < spread(&|b| b as u32) {
+        new
+    } else {
+        (0..nb as u32).collect()
+    }
 }
 
 /// 1/d, or 1 where d is not positive.
@@ -826,7 +843,7 @@ impl Amg {
             }
             if params.f32_smoother {
                 // The smoother's f32 values, made now so that the λmax estimates run on them too (half
-                // the memory traffic; λmax carries a safety factor anyway).
+                // the memory traffic; λmax carries a safety factor anyway) and made again at the end.
                 cur.as_mut().unwrap().make_f32();
             }
             let a = cur.as_ref().unwrap();
@@ -844,6 +861,10 @@ impl Amg {
                 lmax
             };
             let dinv = point.inv;
+            // Freed until the level is stored: the f32 copy would otherwise add to the Galerkin product's
+            // peak (rounding again costs ~0.1 s on the 284k arm).
+            cur.as_mut().unwrap().val32 = Vec::new();
+            let a = cur.as_ref().unwrap();
             lap("λmax", &mut steps);
             let dense = dense_rows(a, params.dense_row_factor);
             let keep = params.max_neighbours;
@@ -907,8 +928,13 @@ impl Amg {
             let p = smooth_prolongator(&t_p, at, &dinv_f, omega);
             drop(t_p);
             lap("smoothing P", &mut steps);
-            let pt = p.transpose();
+            let mut pt = p.transpose();
+            let mut p = p;
             let ap = spgemm(a, &p);
+            if params.f32_smoother {
+                // P's f64 values are not needed any more: free them before the Galerkin product's peak.
+                p.into_f32_only();
+            }
             lap("A·P", &mut steps);
             let mut ac = spgemm(&pt, &ap);
             drop(ap);
@@ -950,14 +976,14 @@ impl Amg {
                 theta,
             });
             let mut a = cur.take().unwrap();
-            let (mut p, mut pt) = (p, pt);
             if params.f32_smoother {
                 // The cycle uses only the f32 values of the transfers and of the coarse operators; the
                 // fine operator keeps its f64 values for CG's products.
                 if lv > 0 {
                     a.into_f32_only();
+                } else {
+                    a.make_f32();
                 }
-                p.into_f32_only();
                 pt.into_f32_only();
             }
             levels.push(Level {
