@@ -31,6 +31,9 @@
 //!   stored in f32 (the SpMV is memory-bound, so this halves the cycle's traffic; the f64 values of the
 //!   transfers and coarse operators are freed once the next level is built), the vectors and sums stay f64,
 //!   and CG's own products with the fine matrix and its residuals stay f64 (the fine level keeps both);
+//! - the fine blocks renumbered by reverse Cuthill–McKee inside the hierarchy where that shortens the mean
+//!   distance between coupled blocks (so the products gather locally; each level is still aggregated in
+//!   the original order, and aggregates are numbered by their least block, so coarse levels are banded too);
 //! - sparse Cholesky (faer) on the coarsest level.
 use crate::assembly::DofMap;
 use crate::bsr::{spgemm, spgemm_skip, Bsr};
