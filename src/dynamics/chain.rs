@@ -304,14 +304,27 @@ impl<const N: usize> ChainDynamics<N> {
         gravity: &Vector3<f64>,
         ext: &[Wrench; N],
     ) -> (SVector<f64, N>, Wrench) {
+        let (tau, support, _) = self.rnea_motion_with_total(m, gravity, ext);
+        (tau, support)
+    }
+
+    /// [`ChainDynamics::rnea_motion`] and [`ChainDynamics::total_inertial_wrench`] of the same motion, the
+    /// bodies' inertial wrenches computed once for both: (torques, support wrench, total inertial wrench).
+    pub fn rnea_motion_with_total(
+        &self,
+        m: &ChainMotion<N>,
+        gravity: &Vector3<f64>,
+        ext: &[Wrench; N],
+    ) -> (SVector<f64, N>, Wrench, Wrench) {
         let (base_in, links_in) = self.inertial_wrenches(m, gravity);
+        let total = links_in.iter().fold(base_in, |acc, w| acc + *w);
         let mut tau = SVector::<f64, N>::zeros();
         let mut acc = Wrench::ZERO;
         for i in (1..=N).rev() {
             acc += links_in[i - 1] - ext[i - 1];
             tau[i - 1] = self.axis_torque(m, i, &acc);
         }
-        (tau, acc + base_in)
+        (tau, acc + base_in, total)
     }
 
     /// Joint torques from the **base side**: the base body receives the known external wrench `base_ext`

@@ -596,13 +596,14 @@ fn sample(
     )
 }
 
-/// The convex hulls of the support polygon and of each foot's contact area at the feet's poses they were
-/// last computed for: stage 4 computes them again only when a foot has moved (the same function of the same
-/// poses otherwise), not at every sample.
+/// The convex hulls of the support polygon and of each foot's contact area for the sole corners touching the
+/// ground they were last computed for: stage 4 computes a hull again only when its corners have changed (the
+/// same function of the same points otherwise), not at every sample. The support polygon depends only on the
+/// corners in contact, so a swing foot moving in the air leaves it (and the support foot's hull) as it is.
 #[derive(Default)]
 pub(crate) struct Hulls {
-    /// The feet's poses [left, right] the hulls belong to.
-    at: Option<[crate::kinematics::Pose; 2]>,
+    /// The touching corners [left, right] the hulls belong to.
+    at: Option<[plan::SoleContact; 2]>,
     support: Vec<(f64, f64)>,
     feet: [Vec<(f64, f64)>; 2],
 }
@@ -610,13 +611,25 @@ pub(crate) struct Hulls {
 impl Hulls {
     /// The hulls at the feet of `inst`.
     pub(crate) fn update(&mut self, plan: &GaitPlan, inst: &plan::Instant) -> &Self {
-        let at = [inst.left.pose, inst.right.pose];
-        if self.at != Some(at) {
-            self.support = plan::convex_hull(&plan.contact_points(inst));
-            self.feet = [
-                plan::convex_hull(&plan.foot_contact_points(&inst.left)),
-                plan::convex_hull(&plan.foot_contact_points(&inst.right)),
-            ];
+        let at = [
+            plan.foot_contact_corners(&inst.left),
+            plan.foot_contact_corners(&inst.right),
+        ];
+        let changed = match &self.at {
+            None => [true; 2],
+            Some(old) => [old[0] != at[0], old[1] != at[1]],
+        };
+        if changed[0] || changed[1] {
+            // the points of `GaitPlan::contact_points`, in its order
+            let mut pts = Vec::with_capacity(8);
+            pts.extend_from_slice(at[0].points());
+            pts.extend_from_slice(at[1].points());
+            self.support = plan::convex_hull(&pts);
+            for s in 0..2 {
+                if changed[s] {
+                    self.feet[s] = plan::convex_hull(at[s].points());
+                }
+            }
             self.at = Some(at);
         }
         self
@@ -647,7 +660,9 @@ pub(crate) fn sample_with(
 ) -> GaitSample {
     let inst = &k.inst;
     let hulls = hulls.update(plan, inst);
-    let ground = k.known + robot.trunk.total_inertial_wrench(tm, gravity) - ext[0] - ext[1];
+    // the trunk's torques and its inertial wrench on one evaluation of its bodies' wrenches
+    let (tt, _, trunk_total) = robot.trunk.rnea_motion_with_total(tm, gravity, ext);
+    let ground = k.known + trunk_total - ext[0] - ext[1];
     let zmp = zmp_of(&ground);
     let pl = Point3::from(inst.left.pose.translation.vector);
     let pr = Point3::from(inst.right.pose.translation.vector);
@@ -678,7 +693,6 @@ pub(crate) fn sample_with(
             tau[6 * s + j] = t[j];
         }
     }
-    let (tt, _) = robot.trunk.rnea_motion(tm, gravity, ext);
     for j in 0..2 {
         q[12 + j] = qt[j];
         qd[12 + j] = qdt[j];

@@ -824,17 +824,27 @@ impl GaitPlan {
     /// The sole corners of the foot with base frame `f` that touch the ground (within [`CONTACT_TOLERANCE`]),
     /// on the ground plane.
     pub fn foot_contact_points(&self, f: &FrameState) -> Vec<Point3<f64>> {
+        let c = self.foot_contact_corners(f);
+        c.points().to_vec()
+    }
+
+    /// [`GaitPlan::foot_contact_points`] without an allocation.
+    pub(crate) fn foot_contact_corners(&self, f: &FrameState) -> SoleContact {
         let (_hw, toe, heel, w) = self.geometry;
-        let mut pts = Vec::with_capacity(4);
+        let mut c = SoleContact {
+            points: [Point3::origin(); 4],
+            len: 0,
+        };
         for x in [-heel, toe] {
             for y in [-0.5 * w, 0.5 * w] {
                 let p = f.pose * Point3::new(x, y, 0.0);
                 if p.z.abs() <= CONTACT_TOLERANCE {
-                    pts.push(Point3::new(p.x, p.y, 0.0));
+                    c.points[c.len] = Point3::new(p.x, p.y, 0.0);
+                    c.len += 1;
                 }
             }
         }
-        pts
+        c
     }
 
     /// Signed distance (m) from the ground point `(x, y)` to the boundary of the support polygon at `inst`,
@@ -860,6 +870,21 @@ impl GaitPlan {
             (p.x, p.y)
         })
         .collect()
+    }
+}
+
+/// The sole corners of one foot that touch the ground, on the ground plane ([`GaitPlan::foot_contact_corners`]):
+/// at most four, in the order of [`GaitPlan::foot_contact_points`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct SoleContact {
+    points: [Point3<f64>; 4],
+    len: usize,
+}
+
+impl SoleContact {
+    /// The touching corners.
+    pub(crate) fn points(&self) -> &[Point3<f64>] {
+        &self.points[..self.len]
     }
 }
 
