@@ -1,15 +1,18 @@
 //! Criterion benchmarks of the gait of Kim & Kim, "A study on the motion trajectory planning and dynamic
 //! simulation of biped walking robot": one full two-step cycle at 1 ms sampling (plan, IK, trunk BVP,
 //! torques); the plan and leg IK alone on the same half-sample grid (the part of stages 1–2 that the trunk
-//! solve does not touch), and the whole of stages 1–2 there (plan, legs' states in place, the bodies' inertial
-//! wrenches); one evaluation of the trunk equation (3.5) with and without its state derivative
-//! (the right side of the RK4 flow and of its variational equation); and the RNEA and mass matrix of one 6-DOF
-//! leg (compare with Pinocchio's `rnea`/`crba` on the exported URDF); the solve of BipedGait's default walk (4 steps
-//! from standing to standing, what its ExitInitializationMode runs) and one evaluation of a solved walk (what its
+//! solve does not touch; the public `ik::leg_state`, every frame's full motion), and the whole of stages 1–2
+//! there as the solve runs them (`KnownWrenches`: plan, legs' loads, the bodies' inertial wrenches); one
+//! evaluation of the trunk equation (3.5) with and without its state derivative (the right side of the RK4
+//! flow and of its variational equation); and the RNEA and mass matrix of one 6-DOF leg (compare with
+//! Pinocchio's `rnea`/`crba` on the exported URDF); the solve of BipedGait's default walk (4 steps from
+//! standing to standing, what its ExitInitializationMode runs) and one evaluation of a solved walk (what its
 //! doStep runs).
-use biped_cosim::dynamics::{body_inertial_wrench, chain_body_motion, BaseMotion, Wrench};
+use biped_cosim::dynamics::{BaseMotion, Wrench};
 use biped_cosim::gait::trunk::{trunk_qdd, trunk_qdd_jacobian, TrunkContext};
-use biped_cosim::gait::{experiment, ik, simulate, BipedRobot, GaitPlan, Side, ZmpDesign};
+use biped_cosim::gait::{
+    experiment, ik, simulate, BipedRobot, GaitPlan, KnownWrenches, Side, ZmpDesign,
+};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{SVector, Vector2, Vector3};
 use std::hint::black_box;
@@ -42,29 +45,16 @@ fn cycle(c: &mut Criterion) {
             black_box(acc)
         })
     });
-    // the whole of stages 1-2 per point as the trunk solve's `Known::fill` runs it: the plan's instant, both
-    // legs' states built in place, the inertial wrenches minus weights of the legs' 14 bodies and the hip
+    // the whole of stages 1-2 per point as the trunk solve runs it: the plan's instant, both legs' loads (with
+    // the joint angles and the loads kept for stage 4 on the samples only), the inertial wrenches minus weights
+    // of the legs' 14 bodies and the hip
     let gravity = Vector3::new(0.0, 0.0, -9.81);
-    let mut scratch = [ik::LegState::placeholder(); 2];
+    let mut known = KnownWrenches::new(&robot, &plan, gravity);
     g.bench_function("stages_1_2_on_2n+1_points_experiment1", |b| {
         b.iter(|| {
             let mut acc = Wrench::ZERO;
             for k in 0..=2 * n {
-                let t = 0.5 * h * k as f64;
-                let inst = plan.at(t);
-                let [l, r] = &mut scratch;
-                ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l).unwrap();
-                ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)
-                    .unwrap();
-                for (leg, s) in [(&robot.left, &*l), (&robot.right, &*r)] {
-                    let d = &leg.dynamics;
-                    acc += body_inertial_wrench(&d.base_body, &s.motion.base, &gravity);
-                    for i in 0..6 {
-                        acc += body_inertial_wrench(&d.bodies[i], &s.motion.links[i], &gravity);
-                    }
-                }
-                let hip = chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-                acc += body_inertial_wrench(&robot.hip, &hip, &gravity);
+                acc += known.at(0.5 * h * k as f64, k % 2 == 0).unwrap();
             }
             black_box(acc)
         })

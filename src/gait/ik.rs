@@ -50,8 +50,31 @@ fn unit_angle(y: f64, x: f64) -> (f64, f64) {
 /// Joint angles placing {L6} at `target` (pose of {L6} in {L0}). `time` labels errors.
 pub fn leg_ik(leg: &Leg, target: &Pose, side: Side, time: f64) -> Result<SVector<f64, 6>> {
     let mut frames = [Pose::identity(); 6];
-    ik_frames(leg, &Pose::identity(), target, side, time, &mut frames)
+    ik_frames(
+        leg,
+        &Pose::identity(),
+        target,
+        side,
+        time,
+        &mut frames,
+        FULL,
+    )
 }
+
+/// What [`ik_frames`] computes beyond the frames 1–5 and the origin of frame 6.
+#[derive(Clone, Copy)]
+struct Want {
+    /// The joint angles (else NaN: the frames need only their sines and cosines, not the `atan2`s).
+    angles: bool,
+    /// The rotation of frame 6 (else that of frame 5: the Jacobian, the axes and the massive links need
+    /// frames 0–5 and the origin of frame 6 only).
+    last_rotation: bool,
+}
+
+const FULL: Want = Want {
+    angles: true,
+    last_rotation: true,
+};
 
 /// The closed form of the module docs in world coordinates: the angles placing {L6} at `l6` when {L0} is at
 /// `l0`, and in `frames` the world poses of frames 1..6 at those angles. Every joint's $(\sin\theta_i,
@@ -65,13 +88,13 @@ fn ik_frames(
     side: Side,
     time: f64,
     frames: &mut [Pose; 6],
+    want: Want,
 ) -> Result<SVector<f64, 6>> {
     let j = &leg.dynamics.chain.joints;
     // the hip-joint centre in {L0}
     let p = l0
         .rotation
         .inverse_transform_vector(&(l6.translation.vector - l0.translation.vector));
-    let theta1 = p.y.atan2(p.x);
     let (s1, c1) = unit_angle(p.y, p.x);
     // in {L1}: A_1^{-1} p = R_x(α_1)^T (R_z(θ_1)^T p − (a_1, 0, d_1)), of which the x-y plane holds the two links
     let (sa1, ca1) = crate::kinematics::twist_sin_cos(j[0].alpha);
@@ -90,14 +113,11 @@ fn ik_frames(
         });
     }
     // o4 = l1 (c2, s2) + l2 (cos φ, sin φ), φ = θ2 + θ3 − π/2; knee forward: φ − θ2 = bend = −acos
-    let bend = -cos_knee.acos();
     let sin_bend = -(1.0 - cos_knee * cos_knee).sqrt();
-    let theta3 = std::f64::consts::FRAC_PI_2 + bend;
     let (s3, c3) = (cos_knee, -sin_bend);
     // θ2 = atan2(p1y, p1x) − atan2(l2 sin bend, l1 + l2 cos bend), as the angle of one vector
     let (u, v) = (l1 + l2 * cos_knee, l2 * sin_bend);
     let (y2, x2) = (p1y * u - p1x * v, p1x * u + p1y * v);
-    let theta2 = y2.atan2(x2);
     let (s2, c2) = unit_angle(y2, x2);
     frames[0] = l0 * j[0].transform_sin_cos(s1, c1);
     frames[1] = frames[0] * j[1].transform_sin_cos(s2, c2);
@@ -106,18 +126,34 @@ fn ik_frames(
     let (r3, r6) = (frames[2].rotation.matrix(), l6.rotation.matrix());
     let c = r3.tr_mul(&r6.column(1));
     let rho = (c.x * c.x + c.y * c.y).sqrt();
-    let theta5 = rho.atan2(-c.z);
-    let theta4 = c.y.atan2(c.x);
     let (s4, c4) = unit_angle(c.y, c.x);
     let (s5, c5) = unit_angle(rho, -c.z);
     frames[3] = frames[2] * j[3].transform_sin_cos(s4, c4);
     frames[4] = frames[3] * j[4].transform_sin_cos(s5, c5);
     let (r5, x6) = (frames[4].rotation.matrix(), r6.column(0));
     let (y6, x6) = (r5.column(1).dot(&x6), r5.column(0).dot(&x6));
-    let theta6 = y6.atan2(x6);
     let (s6, c6) = unit_angle(y6, x6);
-    frames[5] = frames[4] * j[5].transform_sin_cos(s6, c6);
-    let theta = [theta1, theta2, theta3, theta4, theta5, theta6];
+    let a6 = j[5].transform_sin_cos(s6, c6);
+    frames[5] = if want.last_rotation {
+        frames[4] * a6
+    } else {
+        // the translation of the product `frames[4] * a6`, the same operations
+        let t = frames[4].translation.vector + frames[4].rotation * a6.translation.vector;
+        Pose::from_parts(t.into(), frames[4].rotation)
+    };
+    if !want.angles {
+        return Ok(SVector::repeat(f64::NAN));
+    }
+    // the angles of the sines and cosines above
+    let bend = -cos_knee.acos();
+    let theta = [
+        p.y.atan2(p.x),
+        y2.atan2(x2),
+        std::f64::consts::FRAC_PI_2 + bend,
+        c.y.atan2(c.x),
+        rho.atan2(-c.z),
+        y6.atan2(x6),
+    ];
     let mut q = SVector::<f64, 6>::from_fn(|i, _| theta[i] - j[i].theta_offset);
     // keep the branch continuous with the home pose (angles within π of it)
     for i in 0..6 {
@@ -279,7 +315,7 @@ pub fn leg_state_into(
     let l0 = foot.then(&leg.foot_to_l0);
     let l6 = hip.then(&leg.hip_to_l6);
     let mut frames = [Pose::identity(); 6];
-    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames)?;
+    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames, FULL)?;
     let d = &leg.dynamics;
     let base = l0.base_motion();
     let o6 = Point3::from(frames[5].translation.vector);
@@ -303,4 +339,124 @@ pub fn leg_state_into(
     out.qdd = qdd;
     d.motion_with_rate_pass_into(&l0.pose, &frames, &pass, &qdd, &base, &mut out.motion);
     Ok(())
+}
+
+/// A body that needs no wrench ([`crate::dynamics::body_inertial_wrench`] gives it none).
+#[inline]
+fn massless(b: &crate::dynamics::Body) -> bool {
+    b.mass == 0.0 && b.inertia == Matrix3::zeros()
+}
+
+/// What stages 3 and 4 need of a leg whose foot base frame moves as `foot` and whose hip frame moves as `hip`,
+/// written into `out` ([`super::LegLoads`]: the joint state, the bodies' inertial wrenches minus weights under
+/// `gravity`, the joint axes) without the leg's full motion: the numbers of [`leg_state_into`] followed by
+/// [`crate::dynamics::body_inertial_wrench`] on its bodies, operation for operation, with what neither needs
+/// left out — the velocities of the frame origins (only the rates need them, at {L6}), the motion of the
+/// massless links, the rotation of frame 6, and without `angles` the joint angles (`out.q` is then NaN; the
+/// frames need only the sines and cosines of the closed form, not its `atan2`s). Adds the bodies' masses and
+/// first moments $\sum m c$ to `mass`; returns the sum of the inertial wrenches, foot first.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn leg_loads_into(
+    leg: &Leg,
+    foot: &FrameState,
+    hip: &FrameState,
+    side: Side,
+    time: f64,
+    gravity: &Vector3<f64>,
+    angles: bool,
+    out: &mut super::LegLoads,
+    mass: &mut (f64, Vector3<f64>),
+) -> Result<crate::dynamics::Wrench> {
+    use crate::dynamics::{body_inertial_wrench, chain_body_motion, Wrench};
+    let l0 = foot.then(&leg.foot_to_l0);
+    let l6 = hip.then(&leg.hip_to_l6);
+    let mut frames = [Pose::identity(); 6];
+    let want = Want {
+        angles,
+        last_rotation: false,
+    };
+    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames, want)?;
+    let d = &leg.dynamics;
+    let base = l0.base_motion();
+    let o6 = Point3::from(frames[5].translation.vector);
+    let jac = LegJacobian::new(leg, &l0.pose, &frames);
+    let det = jac.determinant();
+    if det.abs() < 1e-8 {
+        return Err(GaitError::Singular {
+            leg: side.name(),
+            time,
+            det,
+        });
+    }
+    let r = o6 - Point3::from(l0.pose.translation.vector);
+    let v_base = l0.v + l0.w.cross(&r);
+    let qd = jac.solve(&(l6.v - v_base), &(l6.w - l0.w));
+    // ChainDynamics::rate_pass without the origins' velocities: angular velocities, and accelerations at q̈ = 0
+    let mut z = [Vector3::zeros(); 6];
+    let mut link = [Vector3::zeros(); 6];
+    let (mut w, mut dw, mut a_o) = (base.w, base.dw, base.a);
+    let (mut pw, mut pdw, mut pa) = (
+        [Vector3::zeros(); 6],
+        [Vector3::zeros(); 6],
+        [Vector3::zeros(); 6],
+    );
+    let mut prev = &l0.pose;
+    for i in 0..6 {
+        z[i] = prev.rotation.matrix().column(2).into_owned();
+        let wz = z[i] * qd[i];
+        let w_new = w + wz;
+        dw += w.cross(&wz);
+        w = w_new;
+        link[i] = frames[i].translation.vector - prev.translation.vector;
+        let r = &link[i];
+        a_o += dw.cross(r) + w.cross(&w.cross(r));
+        (pw[i], pdw[i], pa[i]) = (w, dw, a_o);
+        prev = &frames[i];
+    }
+    let qdd = jac.solve(&(l6.a - pa[5]), &(l6.dw - pdw[5]));
+    // ChainDynamics::motion_with_rate_pass_into and the wrenches, for the massive bodies only
+    let base_m = chain_body_motion(&d.base_body, &l0.pose, &base);
+    out.inertial = [Wrench::ZERO; 7];
+    out.inertial[0] = body_inertial_wrench(&d.base_body, &base_m, gravity);
+    mass.0 += d.base_body.mass;
+    mass.1 += d.base_body.mass * base_m.com.coords;
+    let last = d.bodies.iter().rposition(|b| !massless(b));
+    let (mut e, mut f) = (Vector3::zeros(), Vector3::zeros());
+    for i in 0..last.map_or(0, |l| l + 1) {
+        e += z[i] * qdd[i];
+        f += e.cross(&link[i]);
+        let b = &d.bodies[i];
+        if massless(b) {
+            continue;
+        }
+        let (rot, o) = (*frames[i].rotation.matrix(), frames[i].translation.vector);
+        let rc = rot * b.com;
+        let (w, dw) = (pw[i], pdw[i] + e);
+        let m = BodyMotion {
+            rotation: rot,
+            origin: o.into(),
+            v_origin: Vector3::zeros(),
+            a_origin: Vector3::zeros(),
+            com: Point3::from(o) + rc,
+            v_com: Vector3::zeros(),
+            a_com: (pa[i] + f) + dw.cross(&rc) + w.cross(&w.cross(&rc)),
+            w,
+            dw,
+        };
+        out.inertial[i + 1] = body_inertial_wrench(b, &m, gravity);
+        mass.0 += b.mass;
+        mass.1 += b.mass * m.com.coords;
+    }
+    out.q = q;
+    out.qd = qd;
+    out.qdd = qdd;
+    out.axes[0] = (base_m.rotation * Vector3::z(), base_m.origin);
+    for i in 1..6 {
+        let f = &frames[i - 1];
+        out.axes[i] = (
+            f.rotation.matrix() * Vector3::z(),
+            Point3::from(f.translation.vector),
+        );
+    }
+    Ok(super::LegLoads::total_of(&out.inertial))
 }

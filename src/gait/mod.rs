@@ -33,7 +33,6 @@ pub use plan::{Boundary, GaitPlan, ZmpDesign};
 pub use robot::{BipedRobot, Side};
 
 use crate::dynamics::Wrench;
-use ik::LegState;
 use nalgebra::{Point3, Vector2, Vector3};
 use plan::{FrameState, Phase};
 use trunk::{TrunkBoundary, TrunkContext};
@@ -108,9 +107,9 @@ pub const SHOOTING_SPAN: f64 = 0.1;
 
 /// What stage 4 needs of one leg at one instant: the joint state, the bodies' inertial wrenches minus weights
 /// (about the world origin; foot first, then links 1–6) and the joint axes $z_{i-1}$ through $o_{i-1}$ — a
-/// third of the leg's full motion ([`LegState`]), which stays in the scratch of [`Known::fill`].
+/// third of the leg's full motion ([`ik::LegState`]), computed without the rest by [`ik::leg_loads_into`].
 #[derive(Clone, Copy, Debug)]
-struct LegLoads {
+pub(crate) struct LegLoads {
     q: nalgebra::SVector<f64, 6>,
     qd: nalgebra::SVector<f64, 6>,
     qdd: nalgebra::SVector<f64, 6>,
@@ -126,35 +125,6 @@ impl LegLoads {
         inertial: [Wrench::ZERO; 7],
         axes: [(Vector3::new(0.0, 0.0, 1.0), Point3::new(0.0, 0.0, 0.0)); 6],
     };
-
-    /// The loads of a leg in state `ls` whose bodies' inertial wrenches are `inertial` ([`LegLoads::inertial`]:
-    /// the wrenches of [`crate::dynamics::ChainDynamics::total_inertial_wrench`], kept one by one).
-    fn of(ls: &LegState, inertial: [Wrench; 7]) -> LegLoads {
-        let m = &ls.motion;
-        LegLoads {
-            q: ls.q,
-            qd: ls.qd,
-            qdd: ls.qdd,
-            inertial,
-            axes: std::array::from_fn(|i| {
-                let f = m.body(i);
-                (f.rotation * Vector3::z(), f.origin)
-            }),
-        }
-    }
-
-    /// The bodies' inertial wrenches minus weights of `leg` in state `ls` (about the world origin; foot first).
-    fn inertial(leg: &robot::Leg, ls: &LegState, gravity: &Vector3<f64>) -> [Wrench; 7] {
-        let d = &leg.dynamics;
-        let m = &ls.motion;
-        let mut inertial =
-            [crate::dynamics::body_inertial_wrench(&d.base_body, &m.base, gravity); 7];
-        for i in 0..6 {
-            inertial[i + 1] =
-                crate::dynamics::body_inertial_wrench(&d.bodies[i], &m.links[i], gravity);
-        }
-        inertial
-    }
 
     /// Sum of inertial wrenches, foot first (the order of `total_inertial_wrench`).
     fn total_of(inertial: &[Wrench; 7]) -> Wrench {
@@ -177,7 +147,7 @@ impl LegLoads {
 
 /// Stages 1–2 at one instant: what stage 4 needs of both legs, what the trunk equation needs
 /// ([`Known::ctx`]) and the plan's instant.
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 pub(crate) struct Known {
     legs: [LegLoads; 2],
     /// Known wrench of legs and hip, their mass and first moment, the ZMP the trunk is solved for
@@ -192,11 +162,12 @@ pub(crate) struct Known {
     legs_filled: bool,
 }
 
-/// The legs' full states [`Known::fill`] works in.
-pub(crate) type LegScratch = [LegState; 2];
+/// Where [`Known::fill`] puts the legs' loads of a point whose loads stage 4 does not keep (the trunk needs only
+/// their sum).
+pub(crate) type LegScratch = [LegLoads; 2];
 
 pub(crate) fn leg_scratch() -> LegScratch {
-    [LegState::placeholder(); 2]
+    [LegLoads::ZERO; 2]
 }
 
 impl Known {
@@ -229,9 +200,8 @@ impl Known {
         }
     }
 
-    /// Stages 1–2 at time `t`, written in place, the legs' full states in `scratch` (2.4 kB each: built where
-    /// they stay instead of being moved through return values); the legs' loads for stage 4 only `with_legs`
-    /// (the trunk needs only their sum). When feet and hip are where and as they were at the instant this
+    /// Stages 1–2 at time `t`, written in place; the legs' loads for stage 4 (and their joint angles) only
+    /// `with_legs`, else in `scratch` (the trunk needs only their sum). When feet and hip are where and as they were at the instant this
     /// value holds (standing), the legs and the known wrench are those of that instant: the same function of
     /// the same inputs, kept rather than computed again.
     pub(crate) fn fill(
@@ -277,39 +247,74 @@ impl Known {
         }
         self.filled = false;
         self.legs_filled = false;
-        let [l, r] = scratch;
-        ik::leg_state_into(&robot.left, &inst.left, &inst.hip, Side::Left, t, l)?;
-        ik::leg_state_into(&robot.right, &inst.right, &inst.hip, Side::Right, t, r)?;
-        let inertial = [
-            LegLoads::inertial(&robot.left, l, gravity),
-            LegLoads::inertial(&robot.right, r, gravity),
-        ];
-        if with_legs {
-            self.legs = [LegLoads::of(l, inertial[0]), LegLoads::of(r, inertial[1])];
-        }
         let hip_m =
             crate::dynamics::chain_body_motion(&robot.hip, &inst.hip.pose, &inst.hip.base_motion());
-        let known = LegLoads::total_of(&inertial[0])
-            + LegLoads::total_of(&inertial[1])
-            + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
-        // mass and first moment of legs and hip, for re-weighing under another gravity
+        // mass and first moment of legs and hip, for re-weighing under another gravity (hip, left, right)
         let mut mass = (robot.hip.mass, robot.hip.mass * hip_m.com.coords);
-        for (leg, m) in [(&robot.left, &l.motion), (&robot.right, &r.motion)] {
-            for k in 0..=6 {
-                let b = if k == 0 {
-                    &leg.dynamics.base_body
-                } else {
-                    &leg.dynamics.bodies[k - 1]
-                };
-                mass.0 += b.mass;
-                mass.1 += b.mass * m.body(k).com.coords;
-            }
-        }
+        let [l, r] = if with_legs { &mut self.legs } else { scratch };
+        // the joint angles only where stage 4 outputs them
+        let (left, right) = (&robot.left, &robot.right);
+        let tl = ik::leg_loads_into(
+            left,
+            &inst.left,
+            &inst.hip,
+            Side::Left,
+            t,
+            gravity,
+            with_legs,
+            l,
+            &mut mass,
+        )?;
+        let tr = ik::leg_loads_into(
+            right,
+            &inst.right,
+            &inst.hip,
+            Side::Right,
+            t,
+            gravity,
+            with_legs,
+            r,
+            &mut mass,
+        )?;
+        let known = tl + tr + crate::dynamics::body_inertial_wrench(&robot.hip, &hip_m, gravity);
         self.known = known;
         self.mass = mass;
         self.filled = true;
         self.legs_filled = with_legs;
         Ok(())
+    }
+}
+
+/// Stages 1–2 of a walk point by point, as [`simulate`]'s trunk solve runs them: the plan's instant, both legs'
+/// loads by [`ik::leg_loads_into`] and the known wrench of legs and hip (their inertial wrenches minus weights,
+/// about the world origin) that the trunk equation (3.5) balances.
+pub struct KnownWrenches<'a> {
+    robot: &'a BipedRobot,
+    plan: &'a GaitPlan,
+    gravity: Vector3<f64>,
+    known: Known,
+    scratch: LegScratch,
+}
+
+impl<'a> KnownWrenches<'a> {
+    /// For `plan` walked by `robot` under gravity `gravity` (m/s², world frame).
+    pub fn new(robot: &'a BipedRobot, plan: &'a GaitPlan, gravity: Vector3<f64>) -> Self {
+        KnownWrenches {
+            robot,
+            plan,
+            gravity,
+            known: Known::placeholder(plan),
+            scratch: leg_scratch(),
+        }
+    }
+
+    /// The known wrench at time `t` (s); `with_legs`: also the legs' joint states and loads for stage 4 (what
+    /// [`simulate`] does on its samples, not on the half-sample points between them).
+    pub fn at(&mut self, t: f64, with_legs: bool) -> Result<Wrench> {
+        let (robot, plan) = (self.robot, self.plan);
+        self.known
+            .fill(robot, plan, &self.gravity, t, with_legs, &mut self.scratch)?;
+        Ok(self.known.known)
     }
 }
 
@@ -412,7 +417,8 @@ pub(crate) fn solve_stages_1_to_3(
         )?;
         points.push(&known.ctx());
         if with_legs {
-            grid.push(known.clone());
+            // one copy of 2.3 kB, straight into the grid
+            grid.push(known);
         }
     }
     // stage 3
@@ -602,8 +608,8 @@ fn sample(
 /// corners in contact, so a swing foot moving in the air leaves it (and the support foot's hull) as it is.
 #[derive(Default)]
 pub(crate) struct Hulls {
-    /// The touching corners [left, right] the hulls belong to.
-    at: Option<[plan::SoleContact; 2]>,
+    /// The feet's poses [left, right] and their touching corners the hulls belong to.
+    at: [Option<(crate::kinematics::Pose, plan::SoleContact)>; 2],
     support: Vec<(f64, f64)>,
     feet: [Vec<(f64, f64)>; 2],
 }
@@ -611,15 +617,19 @@ pub(crate) struct Hulls {
 impl Hulls {
     /// The hulls at the feet of `inst`.
     pub(crate) fn update(&mut self, plan: &GaitPlan, inst: &plan::Instant) -> &Self {
-        let at = [
-            plan.foot_contact_corners(&inst.left),
-            plan.foot_contact_corners(&inst.right),
-        ];
-        let changed = match &self.at {
-            None => [true; 2],
-            Some(old) => [old[0] != at[0], old[1] != at[1]],
-        };
+        let mut changed = [false; 2];
+        for (s, f) in [&inst.left, &inst.right].into_iter().enumerate() {
+            // a foot where it was touches where it did; else its corners again, and its hull if they moved
+            let old = self.at[s];
+            if old.is_some_and(|(p, _)| p == f.pose) {
+                continue;
+            }
+            let c = plan.foot_contact_corners(f);
+            changed[s] = old.is_none_or(|(_, o)| o != c);
+            self.at[s] = Some((f.pose, c));
+        }
         if changed[0] || changed[1] {
+            let at = [self.at[0].expect("set").1, self.at[1].expect("set").1];
             // the points of `GaitPlan::contact_points`, in its order
             let mut pts = Vec::with_capacity(8);
             pts.extend_from_slice(at[0].points());
@@ -630,7 +640,6 @@ impl Hulls {
                     self.feet[s] = plan::convex_hull(at[s].points());
                 }
             }
-            self.at = Some(at);
         }
         self
     }

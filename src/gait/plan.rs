@@ -273,6 +273,10 @@ enum SegmentConst {
         hip_turn: f64,
         side_dir: Vector3<f64>,
         fixed: FrameState,
+        /// The sines and cosines of the swing foot's start and end yaw and the hip's start yaw.
+        from_yaw: SinCos,
+        to_yaw: SinCos,
+        hip_yaw: SinCos,
     },
 }
 
@@ -304,9 +308,17 @@ fn axis_rotation(axis: usize, s: f64, c: f64) -> Rotation3<f64> {
 /// Frame state of a yaw about z followed by a tilt about the body axis `axis` (x or y), with (2.5):
 /// $\omega = \dot\psi\,z + \dot\theta\,u$ and $\dot\omega = \ddot\psi\,z + \ddot\theta\,u + \dot\theta\dot\psi\,(z \times u)$,
 /// where $u = R_z(\psi)\,$axis; written out per component so the numbers are those of the two forms it replaces.
-fn yaw_tilt_state(x: Jet, y: Jet, z: Jet, yaw: Jet, tilt: Jet, axis: Vector3<f64>) -> FrameState {
+fn yaw_tilt_state(
+    x: Jet,
+    y: Jet,
+    z: Jet,
+    yaw: Jet,
+    tilt: Jet,
+    axis: Vector3<f64>,
+    yaw_memo: &SinCos,
+) -> FrameState {
     let (p, v, a) = xyz(x, y, z);
-    let (s, c) = yaw.v.sin_cos();
+    let (s, c) = yaw_memo.of(yaw.v);
     let (st, ct) = tilt.v.sin_cos();
     // R_z(yaw) R_axis(tilt), as the product of the two `from_axis_angle` rotations it replaces
     let r = axis_rotation(2, s, c) * axis_rotation(if axis.x != 0.0 { 0 } else { 1 }, st, ct);
@@ -331,13 +343,46 @@ fn yaw_tilt_state(x: Jet, y: Jet, z: Jet, yaw: Jet, tilt: Jet, axis: Vector3<f64
 }
 
 /// Frame state from position jets and (yaw, pitch) foot angles: $R = R_z(\alpha_z)R_y(\alpha_y)$ with (2.5).
-fn foot_state(x: Jet, y: Jet, z: Jet, yaw: Jet, pitch: Jet) -> FrameState {
-    yaw_tilt_state(x, y, z, yaw, pitch, Vector3::y())
+fn foot_state(x: Jet, y: Jet, z: Jet, yaw: Jet, pitch: Jet, yaw_memo: &SinCos) -> FrameState {
+    yaw_tilt_state(x, y, z, yaw, pitch, Vector3::y(), yaw_memo)
 }
 
 /// Frame state of the hip: $R = R_z(\beta_z)R_x(\beta_x)$ with (2.5).
-fn hip_state(x: Jet, y: Jet, z: Jet, yaw: Jet, roll: Jet) -> FrameState {
-    yaw_tilt_state(x, y, z, yaw, roll, Vector3::x())
+fn hip_state(x: Jet, y: Jet, z: Jet, yaw: Jet, roll: Jet, yaw_memo: &SinCos) -> FrameState {
+    yaw_tilt_state(x, y, z, yaw, roll, Vector3::x(), yaw_memo)
+}
+
+/// `x.sin_cos()` of one angle kept: [`SinCos::of`] answers for the same bits of the angle from it (the same
+/// function of the same argument), else by the library. A segment keeps the yaws its feet and hip hold or
+/// start from, which straight walking keeps for the whole phase.
+#[derive(Clone, Copy, Debug)]
+struct SinCos {
+    x: f64,
+    sin_cos: (f64, f64),
+}
+
+impl SinCos {
+    fn new(x: f64) -> Self {
+        SinCos {
+            x,
+            sin_cos: x.sin_cos(),
+        }
+    }
+
+    /// No angle kept.
+    const NONE: SinCos = SinCos {
+        x: f64::NAN,
+        sin_cos: (f64::NAN, f64::NAN),
+    };
+
+    #[inline]
+    fn of(&self, x: f64) -> (f64, f64) {
+        if x.to_bits() == self.x.to_bits() {
+            self.sin_cos
+        } else {
+            x.sin_cos()
+        }
+    }
 }
 
 fn flat(p: &FootPlace) -> FrameState {
@@ -347,6 +392,7 @@ fn flat(p: &FootPlace) -> FrameState {
         Jet::c(0.0),
         Jet::c(p.yaw),
         Jet::c(0.0),
+        &SinCos::NONE,
     )
 }
 
@@ -618,6 +664,7 @@ impl GaitPlan {
                             Jet::c(h.z),
                             Jet::c(yaw),
                             Jet::c(0.0),
+                            &SinCos::NONE,
                         ),
                         left: flat(&left),
                         right: flat(&right),
@@ -656,6 +703,9 @@ impl GaitPlan {
                         side_dir: support.sign()
                             * Vector3::new(-support_at.yaw.sin(), support_at.yaw.cos(), 0.0),
                         fixed: flat(&support_at),
+                        from_yaw: SinCos::new(from.yaw),
+                        to_yaw: SinCos::new(to.yaw),
+                        hip_yaw: SinCos::new(y0),
                     }
                 }
             })
@@ -673,6 +723,10 @@ impl GaitPlan {
             return (Jet::c(l.x), Jet::c(l.y));
         }
         let ((ta, a), (tb, b)) = (keys[i - 1], keys[i]);
+        if a.x == b.x && a.y == b.y && a.x != 0.0 && a.y != 0.0 {
+            // resting: a + 0·s is a itself (and zero rates), bit for bit, without the cycloid's sine
+            return (Jet::c(a.x), Jet::c(a.y));
+        }
         let s = Jet::cycloid(1.0, t - ta, tb - ta);
         (Jet::c(a.x) + (b.x - a.x) * s, Jet::c(a.y) + (b.y - a.y) * s)
     }
@@ -734,6 +788,9 @@ impl GaitPlan {
                 hip_turn,
                 side_dir,
                 fixed,
+                from_yaw,
+                to_yaw,
+                hip_yaw,
             } => {
                 // swing foot (2.7)–(2.9), generalised to arbitrary start and end poses
                 let (phase, foot, k_swing) = if tau < p.t_d {
@@ -747,6 +804,7 @@ impl GaitPlan {
                         toe * sin_a,
                         Jet::c(from.yaw),
                         a,
+                        &from_yaw,
                     );
                     (Phase::Depart, f, Jet::c(1.0) - c.scaled(1.0))
                 } else if tau < p.t_d + p.t_s {
@@ -766,6 +824,7 @@ impl GaitPlan {
                         z,
                         yaw,
                         pitch,
+                        &from_yaw,
                     );
                     (Phase::Swing, f, Jet::c(0.0))
                 } else {
@@ -780,6 +839,7 @@ impl GaitPlan {
                         -(heel * sin_a),
                         Jet::c(to.yaw),
                         a,
+                        &to_yaw,
                     );
                     (Phase::Place, f, c.scaled(1.0))
                 };
@@ -792,7 +852,7 @@ impl GaitPlan {
                 let hx = Jet::c(h0.x) + (h1.x - h0.x) * s + side_dir.x * sway;
                 let hy = Jet::c(h0.y) + (h1.y - h0.y) * s + side_dir.y * sway;
                 let yaw = Jet::c(y0) + hip_turn * s;
-                let hip = hip_state(hx, hy, Jet::c(p.h_h), yaw, roll);
+                let hip = hip_state(hx, hy, Jet::c(p.h_h), yaw, roll, &hip_yaw);
                 let (left, right, contact) = match support {
                     Side::Left => (fixed, foot, (1.0, k_swing.v)),
                     Side::Right => (foot, fixed, (k_swing.v, 1.0)),
