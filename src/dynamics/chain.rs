@@ -127,7 +127,21 @@ pub fn body_inertial_wrench(body: &Body, m: &BodyMotion, gravity: &Vector3<f64>)
     // instead of two matrix products and two matrix-vector products
     let r = &m.rotation;
     let (wb, dwb) = (r.tr_mul(&m.w), r.tr_mul(&m.dw));
-    let n = r * (body.inertia * dwb + wb.cross(&(body.inertia * wb)));
+    let i = &body.inertia;
+    let n = if i.m12 == 0.0
+        && i.m13 == 0.0
+        && i.m21 == 0.0
+        && i.m23 == 0.0
+        && i.m31 == 0.0
+        && i.m32 == 0.0
+    {
+        // principal axes (every body of the biped's data): the products with the zeros dropped, which add
+        // nothing to a nonzero sum
+        let d = i.diagonal();
+        r * (d.component_mul(&dwb) + wb.cross(&d.component_mul(&wb)))
+    } else {
+        r * (i * dwb + wb.cross(&(i * wb)))
+    };
     Wrench {
         force: f,
         moment: m.com.coords.cross(&f) + n,

@@ -102,13 +102,12 @@ fn ik_frames(
     let p1y = ca1 * (c1 * p.y - s1 * p.x) + sa1 * (p.z - j[0].d);
     let (l1, l2) = (j[1].a, j[3].d);
     let r2 = p1x * p1x + p1y * p1y;
-    let dist = r2.sqrt();
     let cos_knee = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     if !(-1.0..=1.0).contains(&cos_knee) || !p.iter().all(|v| v.is_finite()) {
         return Err(GaitError::Unreachable {
             leg: side.name(),
             time,
-            distance: dist,
+            distance: r2.sqrt(),
             reach: l1 + l2,
         });
     }
