@@ -168,7 +168,11 @@ impl FrameState {
     pub fn then(&self, offset: &Pose) -> FrameState {
         let r = self.pose.rotation * offset.translation.vector;
         FrameState {
-            pose: self.pose * offset,
+            // `self.pose * offset`, whose translation is `t + r`: r once for the pose and the motion
+            pose: Pose::from_parts(
+                (self.pose.translation.vector + r).into(),
+                self.pose.rotation * offset.rotation,
+            ),
             v: self.v + self.w.cross(&r),
             w: self.w,
             a: self.a + self.dw.cross(&r) + self.w.cross(&self.w.cross(&r)),
