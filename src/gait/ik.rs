@@ -459,3 +459,73 @@ pub(crate) fn leg_loads_into(
     }
     Ok(super::LegLoads::total_of(&out.inertial))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::body_inertial_wrench;
+    use crate::gait::{experiment, BipedRobot, GaitPlan, ZmpDesign};
+
+    /// `leg_loads_into` gives the numbers of the full motion of `leg_state_into`, bit for bit (the massless
+    /// links' zero wrenches included), with and without the joint angles.
+    #[test]
+    fn leg_loads_equal_the_full_motion_bit_for_bit() {
+        let robot = BipedRobot::default_robot();
+        let g = Vector3::new(0.3, 0.0, -9.8);
+        for e in 1..=3 {
+            let p = experiment(e).unwrap().params;
+            let plan = GaitPlan::cyclic(&robot, &p, 1, ZmpDesign::default()).unwrap();
+            for k in 0..=40 {
+                let t = plan.duration() * k as f64 / 40.0;
+                let inst = plan.at(t);
+                for (leg, foot, side) in [
+                    (&robot.left, &inst.left, Side::Left),
+                    (&robot.right, &inst.right, Side::Right),
+                ] {
+                    let full = leg_state(leg, foot, &inst.hip, side, t).unwrap();
+                    let d = &leg.dynamics;
+                    let m = &full.motion;
+                    let inertial: [crate::dynamics::Wrench; 7] = std::array::from_fn(|i| {
+                        if i == 0 {
+                            body_inertial_wrench(&d.base_body, &m.base, &g)
+                        } else {
+                            body_inertial_wrench(&d.bodies[i - 1], &m.links[i - 1], &g)
+                        }
+                    });
+                    for angles in [true, false] {
+                        let mut out = crate::gait::LegLoads::ZERO;
+                        let mut mass = (0.0, Vector3::zeros());
+                        let total = leg_loads_into(
+                            leg, foot, &inst.hip, side, t, &g, angles, &mut out, &mut mass,
+                        )
+                        .unwrap();
+                        if angles {
+                            assert_eq!(out.q, full.q);
+                        } else {
+                            assert!(out.q.iter().all(|q| q.is_nan()));
+                        }
+                        assert_eq!((out.qd, out.qdd), (full.qd, full.qdd));
+                        assert_eq!(out.inertial, inertial);
+                        assert_eq!(total, crate::gait::LegLoads::total_of(&inertial));
+                        for i in 0..6 {
+                            let b = m.body(i);
+                            assert_eq!(out.axes[i], (b.rotation * Vector3::z(), b.origin));
+                        }
+                        // what Known::fill added before: every body, massless ones too
+                        let mut sum = (0.0, Vector3::zeros());
+                        for i in 0..7 {
+                            let b = if i == 0 {
+                                &d.base_body
+                            } else {
+                                &d.bodies[i - 1]
+                            };
+                            sum.0 += b.mass;
+                            sum.1 += b.mass * m.body(i).com.coords;
+                        }
+                        assert_eq!(mass, sum);
+                    }
+                }
+            }
+        }
+    }
+}
