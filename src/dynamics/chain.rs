@@ -127,7 +127,21 @@ pub fn body_inertial_wrench(body: &Body, m: &BodyMotion, gravity: &Vector3<f64>)
     // instead of two matrix products and two matrix-vector products
     let r = &m.rotation;
     let (wb, dwb) = (r.tr_mul(&m.w), r.tr_mul(&m.dw));
-    let n = r * (body.inertia * dwb + wb.cross(&(body.inertia * wb)));
+    let i = &body.inertia;
+    let n = if i.m12 == 0.0
+        && i.m13 == 0.0
+        && i.m21 == 0.0
+        && i.m23 == 0.0
+        && i.m31 == 0.0
+        && i.m32 == 0.0
+    {
+        // principal axes (every body of the biped's data): the products with the zeros dropped, which add
+        // nothing to a nonzero sum
+        let d = i.diagonal();
+        r * (d.component_mul(&dwb) + wb.cross(&d.component_mul(&wb)))
+    } else {
+        r * (i * dwb + wb.cross(&(i * wb)))
+    };
     Wrench {
         force: f,
         moment: m.com.coords.cross(&f) + n,
@@ -304,14 +318,27 @@ impl<const N: usize> ChainDynamics<N> {
         gravity: &Vector3<f64>,
         ext: &[Wrench; N],
     ) -> (SVector<f64, N>, Wrench) {
+        let (tau, support, _) = self.rnea_motion_with_total(m, gravity, ext);
+        (tau, support)
+    }
+
+    /// [`ChainDynamics::rnea_motion`] and [`ChainDynamics::total_inertial_wrench`] of the same motion, the
+    /// bodies' inertial wrenches computed once for both: (torques, support wrench, total inertial wrench).
+    pub fn rnea_motion_with_total(
+        &self,
+        m: &ChainMotion<N>,
+        gravity: &Vector3<f64>,
+        ext: &[Wrench; N],
+    ) -> (SVector<f64, N>, Wrench, Wrench) {
         let (base_in, links_in) = self.inertial_wrenches(m, gravity);
+        let total = links_in.iter().fold(base_in, |acc, w| acc + *w);
         let mut tau = SVector::<f64, N>::zeros();
         let mut acc = Wrench::ZERO;
         for i in (1..=N).rev() {
             acc += links_in[i - 1] - ext[i - 1];
             tau[i - 1] = self.axis_torque(m, i, &acc);
         }
-        (tau, acc + base_in)
+        (tau, acc + base_in, total)
     }
 
     /// Joint torques from the **base side**: the base body receives the known external wrench `base_ext`
