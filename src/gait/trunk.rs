@@ -15,8 +15,8 @@
 //! The ODE is integrated by classical RK4 on the sampling grid; the boundary-value problem is solved by multiple
 //! shooting (one shooting segment per walking segment, split to at most 0.1 s, since the trunk equation is
 //! unstable forward in time) with a damped Newton method, started from the same problem solved on a grid about
-//! ten times coarser and finished by chord steps with that grid's factorised Jacobian ([`solve_bvp`]); the
-//! shooting Jacobian of a walk from standing to standing is factorised as the band matrix it is. The Jacobian of each segment's flow is the exact
+//! fifteen times coarser that steps to every kink of the known terms (where a phase of the plan ends), and
+//! finished by chord steps with that grid's factorised Jacobian ([`solve_bvp`]); the shooting Jacobian of a walk from standing to standing is factorised as the band matrix it is. The Jacobian of each segment's flow is the exact
 //! derivative of the discrete RK4 map: the variational equation $\dot\Phi = A\Phi$ is stepped with the same
 //! stages as the state, with $A = \partial f/\partial x$ at every stage state. $A$'s lower rows
 //! $\partial\ddot q_T/\partial x = -K_1^{-1}\,\partial(\text{residual})/\partial x$ come from the exact
@@ -469,10 +469,13 @@ pub struct TrunkSolution {
     pub nodes: DVector<f64>,
 }
 
-/// Below this residual norm a Newton trial point is evaluated without the Jacobian: Newton converges
-/// quadratically here (measured |r₊|/|r|² ≤ 0.06 on the three experiments), so the trial is expected to meet
-/// the 1e-11 tolerance and the Jacobian would be wasted; if it does not, the Jacobian is computed next.
-const PLAIN_TRIAL_BELOW: f64 = 1e-5;
+/// Below this residual norm a Newton trial point is evaluated without the Jacobian, and the step from it is
+/// first tried as a chord step with the Jacobian of the point before ([`Shooting::newton`]). Newton converges
+/// quadratically here (measured |r₊|/|r|² ≤ 0.06 on the three experiments), so that Jacobian is off by
+/// ≲ 0.06·3e-3 relative: the chord step still gains three or more digits, and as the coarse grid's last
+/// factorisation it serves the chord on the sample grid as well as the Jacobian at the solution would (the two
+/// grids' Jacobians differ by ≈ 3e-4 relative).
+const PLAIN_TRIAL_BELOW: f64 = 3e-3;
 
 /// Newton tolerance on the norm of the shooting residual.
 const TOLERANCE: f64 = 1e-11;
@@ -596,28 +599,100 @@ impl Shooting<'_> {
     }
 }
 
-/// Longest step of the coarse grid for the initial guess of the trunk BVP, in samples (see [`solve_bvp`]).
-const COARSE_STEP: usize = 10;
+/// Longest step of the coarse grid for the initial guess of the trunk BVP, in samples (see [`solve_bvp`]). With
+/// the grid stepping to the kinks, 15 leaves the chord three residual evaluations on the 1 ms grid of every
+/// experiment and walk in `data/` (10 and 12 need as many, 20 four or five on some).
+const COARSE_STEP: usize = 15;
 
 /// A chord step (the coarse grid's factorised Jacobian reused on the sample grid) is kept while it divides
 /// the residual norm by at least this; otherwise Newton with the sample grid's own Jacobian takes over.
 const CHORD_CONTRACTION: f64 = 0.1;
 
-/// The coarse grid: every shooting segment `[a, b)` (samples) cut into ⌈(b − a)/COARSE_STEP⌉ steps of whole
-/// samples. Returns the grid's sample indices (last `n`) and the indices of the segment starts in it; `None`
-/// when it would not be at least three times coarser than the sample grid.
-fn coarse_grid(starts: &[usize], n: usize) -> Option<(Vec<usize>, Vec<usize>)> {
+/// The coarse grid: every shooting segment `[a, b)` (samples) cut at the kinks inside it (`kinks`, sorted;
+/// [`kinks`]) and each piece into ⌈length/COARSE_STEP⌉ steps of whole samples. Returns the grid's sample
+/// indices (last `n`) and the indices of the segment starts in it; `None` when it would not be at least three
+/// times coarser than the sample grid.
+fn coarse_grid(starts: &[usize], n: usize, kinks: &[usize]) -> Option<(Vec<usize>, Vec<usize>)> {
     let mut grid = Vec::new();
     let mut coarse_starts = Vec::with_capacity(starts.len());
+    let mut next_kink = 0;
     for (k, &a) in starts.iter().enumerate() {
         let b = starts.get(k + 1).copied().unwrap_or(n);
-        let m = (b - a).div_ceil(COARSE_STEP);
         coarse_starts.push(grid.len());
-        grid.extend((0..m).map(|p| a + (b - a) * p / m));
+        while next_kink < kinks.len() && kinks[next_kink] <= a {
+            next_kink += 1;
+        }
+        let mut u = a;
+        loop {
+            let v = match kinks.get(next_kink) {
+                Some(&c) if c < b => {
+                    next_kink += 1;
+                    c
+                }
+                _ => b,
+            };
+            let m = (v - u).div_ceil(COARSE_STEP);
+            grid.extend((0..m).map(|p| u + (v - u) * p / m));
+            if v == b {
+                break;
+            }
+            u = v;
+        }
     }
     grid.push(n);
     (3 * (grid.len() - 1) <= n).then_some((grid, coarse_starts))
 }
+
+/// Samples at which the trunk equation's known terms have a kink (a jump of their time derivative): where a
+/// phase of the plan ends, the legs' and the hip's jerk jumps. RK4's error over a step that contains a kink is
+/// O(h²) instead of O(h⁵), so the coarse grid steps to every kink ([`coarse_grid`]) and its flow stays close to
+/// the sample grid's. Found from the half-sample grid's values alone (the known moment about the desired ZMP,
+/// {T0}'s angular acceleration and the acceleration of its origin): a second difference at least
+/// [`KINK_RATIO`] times those two points away on either side, and above rounding. Only the coarse grid
+/// depends on them, so a kink missed or a point taken for one costs time, never accuracy.
+fn kinks(frames: &[TrunkFrame]) -> Vec<usize> {
+    let len = frames.len();
+    let mut found = Vec::new();
+    if len < 9 {
+        return found;
+    }
+    let components: [fn(&TrunkFrame) -> f64; 8] = [
+        |f| f.rk.x,
+        |f| f.rk.y,
+        |f| f.ao0.x,
+        |f| f.ao0.y,
+        |f| f.ao0.z,
+        |f| f.dw0.x,
+        |f| f.dw0.y,
+        |f| f.dw0.z,
+    ];
+    let mut d = vec![0.0; len];
+    for c in components {
+        let scale = frames.iter().map(|f| c(f).abs()).fold(0.0, f64::max);
+        if scale == 0.0 || !scale.is_finite() {
+            continue;
+        }
+        for j in 1..len - 1 {
+            d[j] = (c(&frames[j - 1]) - 2.0 * c(&frames[j]) + c(&frames[j + 1])).abs();
+        }
+        let floor = KINK_FLOOR * scale;
+        for j in 3..len - 3 {
+            if d[j] > floor && d[j] > KINK_RATIO * d[j - 2].max(d[j + 2]) {
+                // half-sample point j is sample j/2, or lies between two samples
+                found.push(j.div_ceil(2));
+            }
+        }
+    }
+    found.sort_unstable();
+    found.dedup();
+    found
+}
+
+/// A second difference this many times those of its neighbours two points away marks a kink ([`kinks`]).
+const KINK_RATIO: f64 = 4.0;
+
+/// Second differences below this share of a quantity's largest value are rounding ([`kinks`]).
+const KINK_FLOOR: f64 = 1e-7;
 
 /// Band widths above which the shooting Jacobian is factorised as a dense matrix.
 const MAX_BAND: usize = 24;
@@ -769,13 +844,17 @@ impl Shooting<'_> {
         }
     }
 
-    /// Damped Newton from `x` (the Jacobian of every iterate; near the solution the trial points without it).
+    /// Damped Newton from `x`. Far from the solution every iterate gets its Jacobian; below
+    /// [`PLAIN_TRIAL_BELOW`] the trial points are evaluated without it and the next step is first tried as a
+    /// chord step with the last factorisation (kept if it divides the residual by [`CHORD_CONTRACTION`]; the
+    /// Jacobian is computed otherwise): Newton with the Jacobian held over steps, Shamanskii's method (Kelley,
+    /// *Iterative Methods for Linear and Nonlinear Equations*, SIAM 1995, sec. 5.4.3).
     fn newton(&self, mut x: DVector<f64>) -> Result<Converged> {
         let mut cur = self.new_shot();
         let mut trial = self.new_shot();
         self.eval(&x, true, &mut cur)?;
         let mut iterations = 0;
-        let mut last_lu = None;
+        let mut lu: Option<Factor> = None;
         while cur.r.norm() > TOLERANCE {
             let rn = cur.r.norm();
             if iterations == MAX_ITERATIONS {
@@ -785,17 +864,29 @@ impl Shooting<'_> {
                 });
             }
             iterations += 1;
-            if cur.jac.is_none() {
-                self.eval(&x, true, &mut cur)?;
-            }
             let singular = || GaitError::TrunkNoConvergence {
                 residual: rn,
                 iterations,
             };
-            let lu =
+            if cur.jac.is_none() {
+                // a chord step with the factorisation of an earlier iterate
+                if let Some(dx) = lu.as_ref().and_then(|f| f.solve(&(-&cur.r))) {
+                    let xt = &x + dx;
+                    let kept = self.eval(&xt, false, &mut trial).is_ok()
+                        && trial.r.norm().partial_cmp(&(CHORD_CONTRACTION * rn))
+                            == Some(std::cmp::Ordering::Less);
+                    if kept {
+                        x = xt;
+                        std::mem::swap(&mut cur, &mut trial);
+                        continue;
+                    }
+                }
+                self.eval(&x, true, &mut cur)?;
+            }
+            let f =
                 Factor::new(cur.jac.take().expect("Jacobian evaluated")).ok_or_else(singular)?;
-            let dx = lu.solve(&(-&cur.r)).ok_or_else(singular)?;
-            last_lu = Some(lu);
+            let dx = f.solve(&(-&cur.r)).ok_or_else(singular)?;
+            lu = Some(f);
             // damped Newton: halve the step until the residual decreases
             let mut lambda = 1.0;
             loop {
@@ -820,7 +911,7 @@ impl Shooting<'_> {
             x,
             shot: cur,
             iterations,
-            lu: last_lu,
+            lu,
         })
     }
 
@@ -863,14 +954,17 @@ impl Shooting<'_> {
 /// first 0) and the last sample `n`.
 ///
 /// Without an initial guess, the same shooting equations are first solved by Newton from rest on a coarse
-/// grid of whole samples, each segment cut into steps of at most 10 samples ([`coarse_grid`]; at 1 ms, 7 steps
-/// of 9–10 ms for the 67 ms segments of the experiments); its nodes are the initial guess on the sample grid and its last factorised
-/// Jacobian serves the chord method there (Newton's iteration with a fixed matrix: Kelley, *Iterative Methods
-/// for Linear and Nonlinear Equations*, SIAM 1995, ch. 5): the two grids' flows differ by the RK4 error only, so each chord step
-/// gains several digits with residual evaluations alone, at a few percent of the cost of a Jacobian on the sample grid. If
-/// the coarse solve fails or the chord stops contracting, Newton runs on the sample grid from rest, as
-/// without the coarse grid. Either way the iteration stops at the same tolerance on the sample grid's
-/// residual, so the solution is that of the sample grid.
+/// grid of whole samples: each segment cut at the kinks of the known terms ([`kinks`]: where a phase of the
+/// plan ends, the legs' jerk jumps and RK4 across it loses its order) and the pieces into steps of at most
+/// [`COARSE_STEP`] samples ([`coarse_grid`]; at 1 ms, 84 steps instead of 1,200 for a cycle of the
+/// experiments). Its nodes are the initial guess on the sample grid and its last factorised Jacobian serves
+/// the chord method there (Newton's iteration with a fixed matrix: Kelley, *Iterative Methods for Linear and
+/// Nonlinear Equations*, SIAM 1995, ch. 5): the two grids' flows differ by the RK4 error only, so each chord
+/// step gains about four digits with residual evaluations alone (measured: 1.6e-4 → 1.0e-8 → 9.7e-13 on
+/// experiment 1; three residual evaluations on the sample grid in all). If the coarse solve fails or the
+/// chord stops contracting, Newton runs on the sample grid from rest, as without the coarse grid. Either way
+/// the iteration stops at the same tolerance on the sample grid's residual, so the solution is that of the
+/// sample grid.
 pub fn solve_bvp(
     trunk: &ChainDynamics<2>,
     ctx: &[TrunkContext],
@@ -935,7 +1029,7 @@ pub(crate) fn solve_bvp_on(
     );
     let TrunkGrid { model, frames, .. } = grid;
     let coarse_at = match initial {
-        None => coarse_grid(seg_starts, n),
+        None => coarse_grid(seg_starts, n, &kinks(&frames)),
         Some(_) => None,
     };
     let coarse = coarse_at.as_ref().and_then(|(grid, starts)| {
@@ -1195,6 +1289,37 @@ mod tests {
             rate > 3.5 && rate < 4.5,
             "order {rate:.2} (errors {errors:?})"
         );
+    }
+
+    #[test]
+    fn kinks_are_found_where_the_known_moment_changes_slope_and_nowhere_else() {
+        let robot = BipedRobot::default_robot();
+        let g = Vector3::new(0.0, 0.0, -9.81);
+        let m = TrunkModel::new(&robot.trunk);
+        let base = context();
+        let (n, h) = (100, 1e-3);
+        // smooth motion and moment, and a slope jump of 400 N·m/s at `kink` (s)
+        let frames = |kink: Option<f64>| -> Vec<TrunkFrame> {
+            (0..=2 * n)
+                .map(|k| {
+                    let mut c = base;
+                    c.t = 0.5 * h * k as f64;
+                    c.hip.a.x += 2.0 * (7.0 * c.t).sin();
+                    c.known.moment.x += 30.0 * (5.0 * c.t).cos();
+                    if let Some(tk) = kink {
+                        c.known.moment.y += 400.0 * (c.t - tk).max(0.0);
+                    }
+                    TrunkFrame::new(&m, &c, &g)
+                })
+                .collect()
+        };
+        assert_eq!(kinks(&frames(None)), Vec::<usize>::new());
+        assert_eq!(kinks(&frames(Some(0.037))), vec![37]);
+        assert_eq!(kinks(&frames(Some(0.0615))), vec![62]);
+        // the coarse grid steps to it
+        let (grid, starts) = coarse_grid(&[0, 50], n, &[37]).unwrap();
+        assert_eq!(grid, vec![0, 12, 24, 37, 50, 62, 75, 87, 100]);
+        assert_eq!(starts, vec![0, 4]);
     }
 
     #[test]
