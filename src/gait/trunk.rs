@@ -122,17 +122,51 @@ impl TrunkModel {
         }
     }
 
-    /// Rotation and translation of link k's DH transform at joint angle `q`.
+    /// Sine and cosine of the two DH angles $\theta_k = q_k + \theta_{0,k}$ at state `x`.
     #[inline(always)]
-    fn joint(&self, k: usize, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let (a, d, sa, ca, offset) = self.joints[k];
-        let (st, ct) = (q + offset).sin_cos();
+    fn angles(&self, x: &TrunkState) -> Angles {
+        [
+            (x[0] + self.joints[0].4).sin_cos(),
+            (x[1] + self.joints[1].4).sin_cos(),
+        ]
+    }
+
+    /// [`TrunkModel::angles`] at `y`, from those at a nearby state `x`: $\theta + \delta$ by the addition
+    /// theorem with the Taylor series of $\sin\delta$ and $\cos\delta - 1$ to $\delta^7$ and $\delta^8$
+    /// (the remainder below 1e-16 relative for $|\delta| \le$ [`SHIFT_LIMIT`]; farther, `sin_cos` of the sum).
+    /// An RK4 step's stages differ from its start by $h/2\,\dot q$ or $h\,\dot q$, a few mrad: one `sin_cos`
+    /// per joint and step instead of four.
+    #[inline(always)]
+    fn angles_near(&self, at_x: &Angles, x: &TrunkState, y: &TrunkState) -> Angles {
+        std::array::from_fn(|k| {
+            let d = y[k] - x[k];
+            if d.abs() > SHIFT_LIMIT {
+                return (y[k] + self.joints[k].4).sin_cos();
+            }
+            let (s, c) = at_x[k];
+            let d2 = d * d;
+            let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+            let cm1 = -0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+            (s + (s * cm1 + c * sd), c + (c * cm1 - s * sd))
+        })
+    }
+
+    /// Rotation and translation of link k's DH transform at the DH angle with sine and cosine `(st, ct)`.
+    #[inline(always)]
+    fn joint(&self, k: usize, (st, ct): (f64, f64)) -> (Matrix3<f64>, Vector3<f64>) {
+        let (a, d, sa, ca, _) = self.joints[k];
         (
             Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca),
             Vector3::new(a * ct, a * st, d),
         )
     }
 }
+
+/// Sine and cosine of the trunk's two DH angles.
+type Angles = [(f64, f64); 2];
+
+/// Largest angle step (rad) taken by the series of [`TrunkModel::angles_near`].
+const SHIFT_LIMIT: f64 = 0.05;
 
 /// The trunk-independent part of the trunk equation at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -148,6 +182,9 @@ struct TrunkFrame {
     w0: Vector3<f64>,
     dw0: Vector3<f64>,
     ao0: Vector3<f64>,
+    /// The first joint's axis $z_0$ and $\omega_0\times z_0$.
+    z0: Vector3<f64>,
+    w0_z0: Vector3<f64>,
     /// Desired ZMP on the ground (m).
     zmp: (f64, f64),
     /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
@@ -157,6 +194,7 @@ struct TrunkFrame {
 impl TrunkFrame {
     fn new(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> Self {
         let t0 = ctx.hip.then(&m.base);
+        let z0 = t0.pose.rotation.matrix().column(2).into_owned();
         let mut known = ctx.known;
         let base_body = &m.base_body;
         if base_body.mass != 0.0 || base_body.inertia != Matrix3::zeros() {
@@ -171,6 +209,8 @@ impl TrunkFrame {
             w0: t0.w,
             dw0: t0.dw,
             ao0: t0.a - g,
+            z0,
+            w0_z0: t0.w.cross(&z0),
             zmp: ctx.zmp,
             rk: zmp_residual(&known, ctx.zmp),
         }
@@ -190,14 +230,19 @@ impl TrunkFrame {
 /// [`PreparedChain::link_wrench`] (tested against it) with fewer operations: no spatial inertias
 /// $R I R^T$, no momenta, only the two horizontal components at the end.
 #[inline(always)]
-fn zmp_terms(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState) -> (Matrix2<f64>, Vector2<f64>) {
+fn zmp_terms(
+    m: &TrunkModel,
+    f: &TrunkFrame,
+    x: &TrunkState,
+    angles: &Angles,
+) -> (Matrix2<f64>, Vector2<f64>) {
     let r0 = f.pose.rotation.matrix();
     let o0 = f.pose.translation.vector;
-    let z0 = r0.column(2).into_owned();
-    let (rj1, tj1) = m.joint(0, x[0]);
+    let z0 = f.z0;
+    let (rj1, tj1) = m.joint(0, angles[0]);
     let o1 = o0 + r0 * tj1;
     let r1 = r0 * rj1;
-    let (rj2, tj2) = m.joint(1, x[1]);
+    let (rj2, tj2) = m.joint(1, angles[1]);
     let o2 = o1 + r1 * tj2;
     let r2 = r1 * rj2;
     let z1 = r1.column(2).into_owned();
@@ -206,7 +251,7 @@ fn zmp_terms(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState) -> (Matrix2<f64>, V
     let c2 = o2 + r2 * b2.com;
     // angular velocities, and angular accelerations at zero joint accelerations
     let w1 = f.w0 + z0 * x[2];
-    let dw1 = f.dw0 + f.w0.cross(&z0) * x[2];
+    let dw1 = f.dw0 + f.w0_z0 * x[2];
     let w2 = w1 + z1 * x[3];
     let dw2 = dw1 + w1.cross(&z1) * x[3];
     // accelerations (minus gravity) of o1 and of the centres of mass at zero joint accelerations
@@ -247,9 +292,10 @@ fn accel(
     m: &TrunkModel,
     f: &TrunkFrame,
     x: &TrunkState,
+    angles: &Angles,
     jac: Option<&mut Matrix2x4<f64>>,
 ) -> Result<Vector2<f64>> {
-    let (k1, bias) = zmp_terms(m, f, x);
+    let (k1, bias) = zmp_terms(m, f, x, angles);
     let r0 = f.rk + bias;
     let det = k1.determinant();
     let scale = k1.norm_squared();
@@ -290,7 +336,13 @@ pub fn trunk_qdd(
 ) -> Result<Vector2<f64>> {
     let m = TrunkModel::new(trunk);
     let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
-    accel(&m, &TrunkFrame::new(&m, ctx, gravity), &x, None)
+    accel(
+        &m,
+        &TrunkFrame::new(&m, ctx, gravity),
+        &x,
+        &m.angles(&x),
+        None,
+    )
 }
 
 /// [`trunk_qdd`] and its derivative $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4, columns q1, q2, q̇1, q̇2).
@@ -304,36 +356,37 @@ pub fn trunk_qdd_jacobian(
     let m = TrunkModel::new(trunk);
     let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
     let mut jac = Matrix2x4::zeros();
-    let qdd = accel(&m, &TrunkFrame::new(&m, ctx, gravity), &x, Some(&mut jac))?;
+    let f = TrunkFrame::new(&m, ctx, gravity);
+    let qdd = accel(&m, &f, &x, &m.angles(&x), Some(&mut jac))?;
     Ok((qdd, jac))
 }
 
 /// Trunk state (q1, q2, q̇1, q̇2).
 pub type TrunkState = Vector4<f64>;
 
-/// State derivative and, with `jac`, $A\,M$ for $A = \partial f/\partial x$ (upper rows: the rate rows of `mm`).
+/// State derivative at `x` (DH angles' sines and cosines `angles`).
+#[inline(always)]
+fn rate(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState, angles: &Angles) -> Result<TrunkState> {
+    let qdd = accel(m, f, x, angles, None)?;
+    Ok(TrunkState::new(x[2], x[3], qdd.x, qdd.y))
+}
+
+/// State derivative at `x` and $A\,M$ for $A = \partial f/\partial x$ (upper rows: the rate rows of `mm`).
 #[inline]
-fn deriv(
+fn rate_and_variation(
     m: &TrunkModel,
     f: &TrunkFrame,
     x: &TrunkState,
-    var: Option<&Matrix4<f64>>,
+    angles: &Angles,
+    mm: &Matrix4<f64>,
 ) -> Result<(TrunkState, Matrix4<f64>)> {
-    match var {
-        None => {
-            let qdd = accel(m, f, x, None)?;
-            Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), Matrix4::zeros()))
-        }
-        Some(mm) => {
-            let mut b = Matrix2x4::zeros();
-            let qdd = accel(m, f, x, Some(&mut b))?;
-            let lower = b * mm;
-            let mut am = Matrix4::zeros();
-            am.fixed_rows_mut::<2>(0).copy_from(&mm.fixed_rows::<2>(2));
-            am.fixed_rows_mut::<2>(2).copy_from(&lower);
-            Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), am))
-        }
-    }
+    let mut b = Matrix2x4::zeros();
+    let qdd = accel(m, f, x, angles, Some(&mut b))?;
+    let lower = b * mm;
+    let mut am = Matrix4::zeros();
+    am.fixed_rows_mut::<2>(0).copy_from(&mm.fixed_rows::<2>(2));
+    am.fixed_rows_mut::<2>(2).copy_from(&lower);
+    Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), am))
 }
 
 fn runaway() -> GaitError {
@@ -381,26 +434,49 @@ fn flow_with(
     mut rec: Option<Record<'_>>,
 ) -> Result<TrunkState> {
     let mut x = x0;
+    let finite =
+        |x: &TrunkState| x.iter().all(|v| v.is_finite()) && x[0].abs() <= 1e3 && x[1].abs() <= 1e3;
     for i in i0..i1 {
         let h = step(i);
         let (f0, fm, f1) = (&frames[2 * i], &frames[2 * i + 1], &frames[2 * i + 2]);
-        let p = phi.as_deref().copied();
-        let (k1, a1) = deriv(m, f0, &x, p.as_ref())?;
-        if let Some(r) = rec.as_mut() {
-            r.states[i - i0] = x;
-            r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+        // the stages' angles from those at the step's start ([`TrunkModel::angles_near`])
+        let a1 = m.angles(&x);
+        let y2 = |k1: &TrunkState| x + 0.5 * h * k1;
+        match phi.as_deref_mut() {
+            None => {
+                let k1 = rate(m, f0, &x, &a1)?;
+                if let Some(r) = rec.as_mut() {
+                    r.states[i - i0] = x;
+                    r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+                }
+                let x2 = y2(&k1);
+                let k2 = rate(m, fm, &x2, &m.angles_near(&a1, &x, &x2))?;
+                let x3 = x + 0.5 * h * k2;
+                let k3 = rate(m, fm, &x3, &m.angles_near(&a1, &x, &x3))?;
+                let x4 = x + h * k3;
+                let k4 = rate(m, f1, &x4, &m.angles_near(&a1, &x, &x4))?;
+                x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            }
+            Some(p) => {
+                let (k1, v1) = rate_and_variation(m, f0, &x, &a1, p)?;
+                if let Some(r) = rec.as_mut() {
+                    r.states[i - i0] = x;
+                    r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+                }
+                let x2 = y2(&k1);
+                let a2 = m.angles_near(&a1, &x, &x2);
+                let (k2, v2) = rate_and_variation(m, fm, &x2, &a2, &(*p + 0.5 * h * v1))?;
+                let x3 = x + 0.5 * h * k2;
+                let a3 = m.angles_near(&a1, &x, &x3);
+                let (k3, v3) = rate_and_variation(m, fm, &x3, &a3, &(*p + 0.5 * h * v2))?;
+                let x4 = x + h * k3;
+                let a4 = m.angles_near(&a1, &x, &x4);
+                let (k4, v4) = rate_and_variation(m, f1, &x4, &a4, &(*p + h * v3))?;
+                x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+                *p += h / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+            }
         }
-        let v2 = p.map(|p| p + 0.5 * h * a1);
-        let (k2, a2) = deriv(m, fm, &(x + 0.5 * h * k1), v2.as_ref())?;
-        let v3 = p.map(|p| p + 0.5 * h * a2);
-        let (k3, a3) = deriv(m, fm, &(x + 0.5 * h * k2), v3.as_ref())?;
-        let v4 = p.map(|p| p + h * a3);
-        let (k4, a4) = deriv(m, f1, &(x + h * k3), v4.as_ref())?;
-        x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-        if let Some(p) = phi.as_deref_mut() {
-            *p += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-        }
-        if !x.iter().all(|v| v.is_finite()) || x[0].abs() > 1e3 || x[1].abs() > 1e3 {
+        if !finite(&x) {
             return Err(runaway());
         }
     }
@@ -1078,7 +1154,8 @@ pub(crate) fn solve_bvp_on(
     let Shot {
         states, mut qdd, ..
     } = shot;
-    qdd[n] = accel(&shooting.model, &shooting.frames[2 * n], &states[n], None)?;
+    let (model, xn) = (&shooting.model, &states[n]);
+    qdd[n] = accel(model, &shooting.frames[2 * n], xn, &model.angles(xn), None)?;
     let boundary_residual = match boundary {
         TrunkBoundary::Periodic => (states[n] - states[0]).norm(),
         TrunkBoundary::RestToRest => {
@@ -1189,7 +1266,7 @@ mod tests {
                 TrunkState::new(0.4, -0.3, 1.2, -0.8),
                 TrunkState::new(-0.7, 0.5, -2.0, 1.5),
             ] {
-                let (k1, bias) = zmp_terms(&m, &f, &x);
+                let (k1, bias) = zmp_terms(&m, &f, &x, &m.angles(&x));
                 let lw = m.links.link_wrench(
                     &f.pose,
                     &Vector2::new(x[0], x[1]),
@@ -1289,6 +1366,27 @@ mod tests {
             rate > 3.5 && rate < 4.5,
             "order {rate:.2} (errors {errors:?})"
         );
+    }
+
+    #[test]
+    fn shifted_angles_equal_sin_cos_to_rounding() {
+        let m = TrunkModel::new(&trunks()[1]);
+        let mut worst: f64 = 0.0;
+        for q in [-2.9, -0.7, 0.0, 0.31, 1.6, 3.1] {
+            let x = TrunkState::new(q, 0.4 - q, 0.0, 0.0);
+            let at_x = m.angles(&x);
+            for k in -60..=60 {
+                let d = 1e-3 * k as f64;
+                let y = TrunkState::new(q + d, 0.4 - q - 0.5 * d, 0.0, 0.0);
+                let (near, exact) = (m.angles_near(&at_x, &x, &y), m.angles(&y));
+                for j in 0..2 {
+                    worst = worst
+                        .max((near[j].0 - exact[j].0).abs())
+                        .max((near[j].1 - exact[j].1).abs());
+                }
+            }
+        }
+        assert!(worst < 5e-16, "largest difference {worst:e}");
     }
 
     #[test]
