@@ -732,34 +732,41 @@ fn kinks(frames: &[TrunkFrame]) -> Vec<usize> {
     if len < 9 {
         return found;
     }
-    let components: [fn(&TrunkFrame) -> f64; 8] = [
-        |f| f.rk.x,
-        |f| f.rk.y,
-        |f| f.ao0.x,
-        |f| f.ao0.y,
-        |f| f.ao0.z,
-        |f| f.dw0.x,
-        |f| f.dw0.y,
-        |f| f.dw0.z,
-    ];
-    let mut d = vec![0.0; len];
-    for c in components {
-        let scale = frames.iter().map(|f| c(f).abs()).fold(0.0, f64::max);
-        if scale == 0.0 || !scale.is_finite() {
-            continue;
-        }
-        for j in 1..len - 1 {
-            d[j] = (c(&frames[j - 1]) - 2.0 * c(&frames[j]) + c(&frames[j + 1])).abs();
-        }
-        let floor = KINK_FLOOR * scale;
-        for j in 3..len - 3 {
-            if d[j] > floor && d[j] > KINK_RATIO * d[j - 2].max(d[j + 2]) {
-                // half-sample point j is sample j/2, or lies between two samples
-                found.push(j.div_ceil(2));
-            }
+    // one pass over the frames (a few hundred bytes each) into the eight values watched
+    let values: Vec<[f64; 8]> = frames
+        .iter()
+        .map(|f| {
+            [
+                f.rk.x, f.rk.y, f.ao0.x, f.ao0.y, f.ao0.z, f.dw0.x, f.dw0.y, f.dw0.z,
+            ]
+        })
+        .collect();
+    let mut floor = [0.0f64; 8];
+    for v in &values {
+        for c in 0..8 {
+            floor[c] = floor[c].max(v[c].abs());
         }
     }
-    found.sort_unstable();
+    for f in &mut floor {
+        // a quantity that is zero (or not finite) throughout has no kink
+        *f = if *f > 0.0 && f.is_finite() {
+            KINK_FLOOR * *f
+        } else {
+            f64::INFINITY
+        };
+    }
+    let d: Vec<[f64; 8]> = values
+        .windows(3)
+        .map(|w| std::array::from_fn(|c| (w[0][c] - 2.0 * w[1][c] + w[2][c]).abs()))
+        .collect();
+    // d[j - 1] is the second difference at half-sample point j
+    for j in 3..len - 3 {
+        let (here, before, after) = (&d[j - 1], &d[j - 3], &d[j + 1]);
+        if (0..8).any(|c| here[c] > floor[c] && here[c] > KINK_RATIO * before[c].max(after[c])) {
+            // half-sample point j is sample j/2, or lies between two samples
+            found.push(j.div_ceil(2));
+        }
+    }
     found.dedup();
     found
 }
