@@ -15,8 +15,8 @@
 //! The ODE is integrated by classical RK4 on the sampling grid; the boundary-value problem is solved by multiple
 //! shooting (one shooting segment per walking segment, split to at most 0.1 s, since the trunk equation is
 //! unstable forward in time) with a damped Newton method, started from the same problem solved on a grid about
-//! ten times coarser and finished by chord steps with that grid's factorised Jacobian ([`solve_bvp`]); the
-//! shooting Jacobian of a walk from standing to standing is factorised as the band matrix it is. The Jacobian of each segment's flow is the exact
+//! fifteen times coarser that steps to every kink of the known terms (where a phase of the plan ends), and
+//! finished by chord steps with that grid's factorised Jacobian ([`solve_bvp`]); the shooting Jacobian of a walk from standing to standing is factorised as the band matrix it is. The Jacobian of each segment's flow is the exact
 //! derivative of the discrete RK4 map: the variational equation $\dot\Phi = A\Phi$ is stepped with the same
 //! stages as the state, with $A = \partial f/\partial x$ at every stage state. $A$'s lower rows
 //! $\partial\ddot q_T/\partial x = -K_1^{-1}\,\partial(\text{residual})/\partial x$ come from the exact
@@ -122,17 +122,51 @@ impl TrunkModel {
         }
     }
 
-    /// Rotation and translation of link k's DH transform at joint angle `q`.
+    /// Sine and cosine of the two DH angles $\theta_k = q_k + \theta_{0,k}$ at state `x`.
     #[inline(always)]
-    fn joint(&self, k: usize, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let (a, d, sa, ca, offset) = self.joints[k];
-        let (st, ct) = (q + offset).sin_cos();
+    fn angles(&self, x: &TrunkState) -> Angles {
+        [
+            (x[0] + self.joints[0].4).sin_cos(),
+            (x[1] + self.joints[1].4).sin_cos(),
+        ]
+    }
+
+    /// [`TrunkModel::angles`] at `y`, from those at a nearby state `x`: $\theta + \delta$ by the addition
+    /// theorem with the Taylor series of $\sin\delta$ and $\cos\delta - 1$ to $\delta^7$ and $\delta^8$
+    /// (the remainder below 1e-16 relative for $|\delta| \le$ [`SHIFT_LIMIT`]; farther, `sin_cos` of the sum).
+    /// An RK4 step's stages differ from its start by $h/2\,\dot q$ or $h\,\dot q$, a few mrad: one `sin_cos`
+    /// per joint and step instead of four.
+    #[inline(always)]
+    fn angles_near(&self, at_x: &Angles, x: &TrunkState, y: &TrunkState) -> Angles {
+        std::array::from_fn(|k| {
+            let d = y[k] - x[k];
+            if d.abs() > SHIFT_LIMIT {
+                return (y[k] + self.joints[k].4).sin_cos();
+            }
+            let (s, c) = at_x[k];
+            let d2 = d * d;
+            let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+            let cm1 = -0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+            (s + (s * cm1 + c * sd), c + (c * cm1 - s * sd))
+        })
+    }
+
+    /// Rotation and translation of link k's DH transform at the DH angle with sine and cosine `(st, ct)`.
+    #[inline(always)]
+    fn joint(&self, k: usize, (st, ct): (f64, f64)) -> (Matrix3<f64>, Vector3<f64>) {
+        let (a, d, sa, ca, _) = self.joints[k];
         (
             Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca),
             Vector3::new(a * ct, a * st, d),
         )
     }
 }
+
+/// Sine and cosine of the trunk's two DH angles.
+type Angles = [(f64, f64); 2];
+
+/// Largest angle step (rad) taken by the series of [`TrunkModel::angles_near`].
+const SHIFT_LIMIT: f64 = 0.05;
 
 /// The trunk-independent part of the trunk equation at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -148,6 +182,9 @@ struct TrunkFrame {
     w0: Vector3<f64>,
     dw0: Vector3<f64>,
     ao0: Vector3<f64>,
+    /// The first joint's axis $z_0$ and $\omega_0\times z_0$.
+    z0: Vector3<f64>,
+    w0_z0: Vector3<f64>,
     /// Desired ZMP on the ground (m).
     zmp: (f64, f64),
     /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
@@ -157,6 +194,7 @@ struct TrunkFrame {
 impl TrunkFrame {
     fn new(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> Self {
         let t0 = ctx.hip.then(&m.base);
+        let z0 = t0.pose.rotation.matrix().column(2).into_owned();
         let mut known = ctx.known;
         let base_body = &m.base_body;
         if base_body.mass != 0.0 || base_body.inertia != Matrix3::zeros() {
@@ -171,6 +209,8 @@ impl TrunkFrame {
             w0: t0.w,
             dw0: t0.dw,
             ao0: t0.a - g,
+            z0,
+            w0_z0: t0.w.cross(&z0),
             zmp: ctx.zmp,
             rk: zmp_residual(&known, ctx.zmp),
         }
@@ -190,14 +230,19 @@ impl TrunkFrame {
 /// [`PreparedChain::link_wrench`] (tested against it) with fewer operations: no spatial inertias
 /// $R I R^T$, no momenta, only the two horizontal components at the end.
 #[inline(always)]
-fn zmp_terms(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState) -> (Matrix2<f64>, Vector2<f64>) {
+fn zmp_terms(
+    m: &TrunkModel,
+    f: &TrunkFrame,
+    x: &TrunkState,
+    angles: &Angles,
+) -> (Matrix2<f64>, Vector2<f64>) {
     let r0 = f.pose.rotation.matrix();
     let o0 = f.pose.translation.vector;
-    let z0 = r0.column(2).into_owned();
-    let (rj1, tj1) = m.joint(0, x[0]);
+    let z0 = f.z0;
+    let (rj1, tj1) = m.joint(0, angles[0]);
     let o1 = o0 + r0 * tj1;
     let r1 = r0 * rj1;
-    let (rj2, tj2) = m.joint(1, x[1]);
+    let (rj2, tj2) = m.joint(1, angles[1]);
     let o2 = o1 + r1 * tj2;
     let r2 = r1 * rj2;
     let z1 = r1.column(2).into_owned();
@@ -206,7 +251,7 @@ fn zmp_terms(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState) -> (Matrix2<f64>, V
     let c2 = o2 + r2 * b2.com;
     // angular velocities, and angular accelerations at zero joint accelerations
     let w1 = f.w0 + z0 * x[2];
-    let dw1 = f.dw0 + f.w0.cross(&z0) * x[2];
+    let dw1 = f.dw0 + f.w0_z0 * x[2];
     let w2 = w1 + z1 * x[3];
     let dw2 = dw1 + w1.cross(&z1) * x[3];
     // accelerations (minus gravity) of o1 and of the centres of mass at zero joint accelerations
@@ -247,9 +292,10 @@ fn accel(
     m: &TrunkModel,
     f: &TrunkFrame,
     x: &TrunkState,
+    angles: &Angles,
     jac: Option<&mut Matrix2x4<f64>>,
 ) -> Result<Vector2<f64>> {
-    let (k1, bias) = zmp_terms(m, f, x);
+    let (k1, bias) = zmp_terms(m, f, x, angles);
     let r0 = f.rk + bias;
     let det = k1.determinant();
     let scale = k1.norm_squared();
@@ -290,7 +336,13 @@ pub fn trunk_qdd(
 ) -> Result<Vector2<f64>> {
     let m = TrunkModel::new(trunk);
     let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
-    accel(&m, &TrunkFrame::new(&m, ctx, gravity), &x, None)
+    accel(
+        &m,
+        &TrunkFrame::new(&m, ctx, gravity),
+        &x,
+        &m.angles(&x),
+        None,
+    )
 }
 
 /// [`trunk_qdd`] and its derivative $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4, columns q1, q2, q̇1, q̇2).
@@ -304,36 +356,37 @@ pub fn trunk_qdd_jacobian(
     let m = TrunkModel::new(trunk);
     let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
     let mut jac = Matrix2x4::zeros();
-    let qdd = accel(&m, &TrunkFrame::new(&m, ctx, gravity), &x, Some(&mut jac))?;
+    let f = TrunkFrame::new(&m, ctx, gravity);
+    let qdd = accel(&m, &f, &x, &m.angles(&x), Some(&mut jac))?;
     Ok((qdd, jac))
 }
 
 /// Trunk state (q1, q2, q̇1, q̇2).
 pub type TrunkState = Vector4<f64>;
 
-/// State derivative and, with `jac`, $A\,M$ for $A = \partial f/\partial x$ (upper rows: the rate rows of `mm`).
+/// State derivative at `x` (DH angles' sines and cosines `angles`).
+#[inline(always)]
+fn rate(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState, angles: &Angles) -> Result<TrunkState> {
+    let qdd = accel(m, f, x, angles, None)?;
+    Ok(TrunkState::new(x[2], x[3], qdd.x, qdd.y))
+}
+
+/// State derivative at `x` and $A\,M$ for $A = \partial f/\partial x$ (upper rows: the rate rows of `mm`).
 #[inline]
-fn deriv(
+fn rate_and_variation(
     m: &TrunkModel,
     f: &TrunkFrame,
     x: &TrunkState,
-    var: Option<&Matrix4<f64>>,
+    angles: &Angles,
+    mm: &Matrix4<f64>,
 ) -> Result<(TrunkState, Matrix4<f64>)> {
-    match var {
-        None => {
-            let qdd = accel(m, f, x, None)?;
-            Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), Matrix4::zeros()))
-        }
-        Some(mm) => {
-            let mut b = Matrix2x4::zeros();
-            let qdd = accel(m, f, x, Some(&mut b))?;
-            let lower = b * mm;
-            let mut am = Matrix4::zeros();
-            am.fixed_rows_mut::<2>(0).copy_from(&mm.fixed_rows::<2>(2));
-            am.fixed_rows_mut::<2>(2).copy_from(&lower);
-            Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), am))
-        }
-    }
+    let mut b = Matrix2x4::zeros();
+    let qdd = accel(m, f, x, angles, Some(&mut b))?;
+    let lower = b * mm;
+    let mut am = Matrix4::zeros();
+    am.fixed_rows_mut::<2>(0).copy_from(&mm.fixed_rows::<2>(2));
+    am.fixed_rows_mut::<2>(2).copy_from(&lower);
+    Ok((TrunkState::new(x[2], x[3], qdd.x, qdd.y), am))
 }
 
 fn runaway() -> GaitError {
@@ -381,26 +434,49 @@ fn flow_with(
     mut rec: Option<Record<'_>>,
 ) -> Result<TrunkState> {
     let mut x = x0;
+    let finite =
+        |x: &TrunkState| x.iter().all(|v| v.is_finite()) && x[0].abs() <= 1e3 && x[1].abs() <= 1e3;
     for i in i0..i1 {
         let h = step(i);
         let (f0, fm, f1) = (&frames[2 * i], &frames[2 * i + 1], &frames[2 * i + 2]);
-        let p = phi.as_deref().copied();
-        let (k1, a1) = deriv(m, f0, &x, p.as_ref())?;
-        if let Some(r) = rec.as_mut() {
-            r.states[i - i0] = x;
-            r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+        // the stages' angles from those at the step's start ([`TrunkModel::angles_near`])
+        let a1 = m.angles(&x);
+        let y2 = |k1: &TrunkState| x + 0.5 * h * k1;
+        match phi.as_deref_mut() {
+            None => {
+                let k1 = rate(m, f0, &x, &a1)?;
+                if let Some(r) = rec.as_mut() {
+                    r.states[i - i0] = x;
+                    r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+                }
+                let x2 = y2(&k1);
+                let k2 = rate(m, fm, &x2, &m.angles_near(&a1, &x, &x2))?;
+                let x3 = x + 0.5 * h * k2;
+                let k3 = rate(m, fm, &x3, &m.angles_near(&a1, &x, &x3))?;
+                let x4 = x + h * k3;
+                let k4 = rate(m, f1, &x4, &m.angles_near(&a1, &x, &x4))?;
+                x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            }
+            Some(p) => {
+                let (k1, v1) = rate_and_variation(m, f0, &x, &a1, p)?;
+                if let Some(r) = rec.as_mut() {
+                    r.states[i - i0] = x;
+                    r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
+                }
+                let x2 = y2(&k1);
+                let a2 = m.angles_near(&a1, &x, &x2);
+                let (k2, v2) = rate_and_variation(m, fm, &x2, &a2, &(*p + 0.5 * h * v1))?;
+                let x3 = x + 0.5 * h * k2;
+                let a3 = m.angles_near(&a1, &x, &x3);
+                let (k3, v3) = rate_and_variation(m, fm, &x3, &a3, &(*p + 0.5 * h * v2))?;
+                let x4 = x + h * k3;
+                let a4 = m.angles_near(&a1, &x, &x4);
+                let (k4, v4) = rate_and_variation(m, f1, &x4, &a4, &(*p + h * v3))?;
+                x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+                *p += h / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+            }
         }
-        let v2 = p.map(|p| p + 0.5 * h * a1);
-        let (k2, a2) = deriv(m, fm, &(x + 0.5 * h * k1), v2.as_ref())?;
-        let v3 = p.map(|p| p + 0.5 * h * a2);
-        let (k3, a3) = deriv(m, fm, &(x + 0.5 * h * k2), v3.as_ref())?;
-        let v4 = p.map(|p| p + h * a3);
-        let (k4, a4) = deriv(m, f1, &(x + h * k3), v4.as_ref())?;
-        x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-        if let Some(p) = phi.as_deref_mut() {
-            *p += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-        }
-        if !x.iter().all(|v| v.is_finite()) || x[0].abs() > 1e3 || x[1].abs() > 1e3 {
+        if !finite(&x) {
             return Err(runaway());
         }
     }
@@ -469,10 +545,13 @@ pub struct TrunkSolution {
     pub nodes: DVector<f64>,
 }
 
-/// Below this residual norm a Newton trial point is evaluated without the Jacobian: Newton converges
-/// quadratically here (measured |r₊|/|r|² ≤ 0.06 on the three experiments), so the trial is expected to meet
-/// the 1e-11 tolerance and the Jacobian would be wasted; if it does not, the Jacobian is computed next.
-const PLAIN_TRIAL_BELOW: f64 = 1e-5;
+/// Below this residual norm a Newton trial point is evaluated without the Jacobian, and the step from it is
+/// first tried as a chord step with the Jacobian of the point before ([`Shooting::newton`]). Newton converges
+/// quadratically here (measured |r₊|/|r|² ≤ 0.06 on the three experiments), so that Jacobian is off by
+/// ≲ 0.06·3e-3 relative: the chord step still gains three or more digits, and as the coarse grid's last
+/// factorisation it serves the chord on the sample grid as well as the Jacobian at the solution would (the two
+/// grids' Jacobians differ by ≈ 3e-4 relative).
+const PLAIN_TRIAL_BELOW: f64 = 3e-3;
 
 /// Newton tolerance on the norm of the shooting residual.
 const TOLERANCE: f64 = 1e-11;
@@ -596,28 +675,107 @@ impl Shooting<'_> {
     }
 }
 
-/// Longest step of the coarse grid for the initial guess of the trunk BVP, in samples (see [`solve_bvp`]).
-const COARSE_STEP: usize = 10;
+/// Longest step of the coarse grid for the initial guess of the trunk BVP, in samples (see [`solve_bvp`]). With
+/// the grid stepping to the kinks, 15 leaves the chord three residual evaluations on the 1 ms grid of every
+/// experiment and walk in `data/` (10 and 12 need as many, 20 four or five on some).
+const COARSE_STEP: usize = 15;
 
 /// A chord step (the coarse grid's factorised Jacobian reused on the sample grid) is kept while it divides
 /// the residual norm by at least this; otherwise Newton with the sample grid's own Jacobian takes over.
 const CHORD_CONTRACTION: f64 = 0.1;
 
-/// The coarse grid: every shooting segment `[a, b)` (samples) cut into ⌈(b − a)/COARSE_STEP⌉ steps of whole
-/// samples. Returns the grid's sample indices (last `n`) and the indices of the segment starts in it; `None`
-/// when it would not be at least three times coarser than the sample grid.
-fn coarse_grid(starts: &[usize], n: usize) -> Option<(Vec<usize>, Vec<usize>)> {
+/// The coarse grid: every shooting segment `[a, b)` (samples) cut at the kinks inside it (`kinks`, sorted;
+/// [`kinks`]) and each piece into ⌈length/COARSE_STEP⌉ steps of whole samples. Returns the grid's sample
+/// indices (last `n`) and the indices of the segment starts in it; `None` when it would not be at least three
+/// times coarser than the sample grid.
+fn coarse_grid(starts: &[usize], n: usize, kinks: &[usize]) -> Option<(Vec<usize>, Vec<usize>)> {
     let mut grid = Vec::new();
     let mut coarse_starts = Vec::with_capacity(starts.len());
+    let mut next_kink = 0;
     for (k, &a) in starts.iter().enumerate() {
         let b = starts.get(k + 1).copied().unwrap_or(n);
-        let m = (b - a).div_ceil(COARSE_STEP);
         coarse_starts.push(grid.len());
-        grid.extend((0..m).map(|p| a + (b - a) * p / m));
+        while next_kink < kinks.len() && kinks[next_kink] <= a {
+            next_kink += 1;
+        }
+        let mut u = a;
+        loop {
+            let v = match kinks.get(next_kink) {
+                Some(&c) if c < b => {
+                    next_kink += 1;
+                    c
+                }
+                _ => b,
+            };
+            let m = (v - u).div_ceil(COARSE_STEP);
+            grid.extend((0..m).map(|p| u + (v - u) * p / m));
+            if v == b {
+                break;
+            }
+            u = v;
+        }
     }
     grid.push(n);
     (3 * (grid.len() - 1) <= n).then_some((grid, coarse_starts))
 }
+
+/// Samples at which the trunk equation's known terms have a kink (a jump of their time derivative): where a
+/// phase of the plan ends, the legs' and the hip's jerk jumps. RK4's error over a step that contains a kink is
+/// O(h²) instead of O(h⁵), so the coarse grid steps to every kink ([`coarse_grid`]) and its flow stays close to
+/// the sample grid's. Found from the half-sample grid's values alone (the known moment about the desired ZMP,
+/// {T0}'s angular acceleration and the acceleration of its origin): a second difference at least
+/// [`KINK_RATIO`] times those two points away on either side, and above rounding. Only the coarse grid
+/// depends on them, so a kink missed or a point taken for one costs time, never accuracy.
+fn kinks(frames: &[TrunkFrame]) -> Vec<usize> {
+    let len = frames.len();
+    let mut found = Vec::new();
+    if len < 9 {
+        return found;
+    }
+    // one pass over the frames (a few hundred bytes each) into the eight values watched
+    let values: Vec<[f64; 8]> = frames
+        .iter()
+        .map(|f| {
+            [
+                f.rk.x, f.rk.y, f.ao0.x, f.ao0.y, f.ao0.z, f.dw0.x, f.dw0.y, f.dw0.z,
+            ]
+        })
+        .collect();
+    let mut floor = [0.0f64; 8];
+    for v in &values {
+        for c in 0..8 {
+            floor[c] = floor[c].max(v[c].abs());
+        }
+    }
+    for f in &mut floor {
+        // a quantity that is zero (or not finite) throughout has no kink
+        *f = if *f > 0.0 && f.is_finite() {
+            KINK_FLOOR * *f
+        } else {
+            f64::INFINITY
+        };
+    }
+    let d: Vec<[f64; 8]> = values
+        .windows(3)
+        .map(|w| std::array::from_fn(|c| (w[0][c] - 2.0 * w[1][c] + w[2][c]).abs()))
+        .collect();
+    // d[j - 1] is the second difference at half-sample point j
+    for j in 3..len - 3 {
+        let (here, before, after) = (&d[j - 1], &d[j - 3], &d[j + 1]);
+        if (0..8).any(|c| here[c] > floor[c] && here[c] > KINK_RATIO * before[c].max(after[c])) {
+            // half-sample point j is sample j/2, or lies between two samples
+            found.push(j.div_ceil(2));
+        }
+    }
+    found.dedup();
+    found
+}
+
+/// A second difference this many times those of its neighbours two points away marks a kink ([`kinks`]).
+const KINK_RATIO: f64 = 4.0;
+
+/// Second differences below this share of a quantity's largest value are rounding ([`kinks`]).
+const KINK_FLOOR: f64 = 1e-7;
 
 /// Band widths above which the shooting Jacobian is factorised as a dense matrix.
 const MAX_BAND: usize = 24;
@@ -769,13 +927,17 @@ impl Shooting<'_> {
         }
     }
 
-    /// Damped Newton from `x` (the Jacobian of every iterate; near the solution the trial points without it).
+    /// Damped Newton from `x`. Far from the solution every iterate gets its Jacobian; below
+    /// [`PLAIN_TRIAL_BELOW`] the trial points are evaluated without it and the next step is first tried as a
+    /// chord step with the last factorisation (kept if it divides the residual by [`CHORD_CONTRACTION`]; the
+    /// Jacobian is computed otherwise): Newton with the Jacobian held over steps, Shamanskii's method (Kelley,
+    /// *Iterative Methods for Linear and Nonlinear Equations*, SIAM 1995, sec. 5.4.3).
     fn newton(&self, mut x: DVector<f64>) -> Result<Converged> {
         let mut cur = self.new_shot();
         let mut trial = self.new_shot();
         self.eval(&x, true, &mut cur)?;
         let mut iterations = 0;
-        let mut last_lu = None;
+        let mut lu: Option<Factor> = None;
         while cur.r.norm() > TOLERANCE {
             let rn = cur.r.norm();
             if iterations == MAX_ITERATIONS {
@@ -785,17 +947,29 @@ impl Shooting<'_> {
                 });
             }
             iterations += 1;
-            if cur.jac.is_none() {
-                self.eval(&x, true, &mut cur)?;
-            }
             let singular = || GaitError::TrunkNoConvergence {
                 residual: rn,
                 iterations,
             };
-            let lu =
+            if cur.jac.is_none() {
+                // a chord step with the factorisation of an earlier iterate
+                if let Some(dx) = lu.as_ref().and_then(|f| f.solve(&(-&cur.r))) {
+                    let xt = &x + dx;
+                    let kept = self.eval(&xt, false, &mut trial).is_ok()
+                        && trial.r.norm().partial_cmp(&(CHORD_CONTRACTION * rn))
+                            == Some(std::cmp::Ordering::Less);
+                    if kept {
+                        x = xt;
+                        std::mem::swap(&mut cur, &mut trial);
+                        continue;
+                    }
+                }
+                self.eval(&x, true, &mut cur)?;
+            }
+            let f =
                 Factor::new(cur.jac.take().expect("Jacobian evaluated")).ok_or_else(singular)?;
-            let dx = lu.solve(&(-&cur.r)).ok_or_else(singular)?;
-            last_lu = Some(lu);
+            let dx = f.solve(&(-&cur.r)).ok_or_else(singular)?;
+            lu = Some(f);
             // damped Newton: halve the step until the residual decreases
             let mut lambda = 1.0;
             loop {
@@ -820,7 +994,7 @@ impl Shooting<'_> {
             x,
             shot: cur,
             iterations,
-            lu: last_lu,
+            lu,
         })
     }
 
@@ -863,14 +1037,17 @@ impl Shooting<'_> {
 /// first 0) and the last sample `n`.
 ///
 /// Without an initial guess, the same shooting equations are first solved by Newton from rest on a coarse
-/// grid of whole samples, each segment cut into steps of at most 10 samples ([`coarse_grid`]; at 1 ms, 7 steps
-/// of 9–10 ms for the 67 ms segments of the experiments); its nodes are the initial guess on the sample grid and its last factorised
-/// Jacobian serves the chord method there (Newton's iteration with a fixed matrix: Kelley, *Iterative Methods
-/// for Linear and Nonlinear Equations*, SIAM 1995, ch. 5): the two grids' flows differ by the RK4 error only, so each chord step
-/// gains several digits with residual evaluations alone, at a few percent of the cost of a Jacobian on the sample grid. If
-/// the coarse solve fails or the chord stops contracting, Newton runs on the sample grid from rest, as
-/// without the coarse grid. Either way the iteration stops at the same tolerance on the sample grid's
-/// residual, so the solution is that of the sample grid.
+/// grid of whole samples: each segment cut at the kinks of the known terms ([`kinks`]: where a phase of the
+/// plan ends, the legs' jerk jumps and RK4 across it loses its order) and the pieces into steps of at most
+/// [`COARSE_STEP`] samples ([`coarse_grid`]; at 1 ms, 84 steps instead of 1,200 for a cycle of the
+/// experiments). Its nodes are the initial guess on the sample grid and its last factorised Jacobian serves
+/// the chord method there (Newton's iteration with a fixed matrix: Kelley, *Iterative Methods for Linear and
+/// Nonlinear Equations*, SIAM 1995, ch. 5): the two grids' flows differ by the RK4 error only, so each chord
+/// step gains about four digits with residual evaluations alone (measured: 1.6e-4 → 1.0e-8 → 9.7e-13 on
+/// experiment 1; three residual evaluations on the sample grid in all). If the coarse solve fails or the
+/// chord stops contracting, Newton runs on the sample grid from rest, as without the coarse grid. Either way
+/// the iteration stops at the same tolerance on the sample grid's residual, so the solution is that of the
+/// sample grid.
 pub fn solve_bvp(
     trunk: &ChainDynamics<2>,
     ctx: &[TrunkContext],
@@ -935,7 +1112,7 @@ pub(crate) fn solve_bvp_on(
     );
     let TrunkGrid { model, frames, .. } = grid;
     let coarse_at = match initial {
-        None => coarse_grid(seg_starts, n),
+        None => coarse_grid(seg_starts, n, &kinks(&frames)),
         Some(_) => None,
     };
     let coarse = coarse_at.as_ref().and_then(|(grid, starts)| {
@@ -984,7 +1161,8 @@ pub(crate) fn solve_bvp_on(
     let Shot {
         states, mut qdd, ..
     } = shot;
-    qdd[n] = accel(&shooting.model, &shooting.frames[2 * n], &states[n], None)?;
+    let (model, xn) = (&shooting.model, &states[n]);
+    qdd[n] = accel(model, &shooting.frames[2 * n], xn, &model.angles(xn), None)?;
     let boundary_residual = match boundary {
         TrunkBoundary::Periodic => (states[n] - states[0]).norm(),
         TrunkBoundary::RestToRest => {
@@ -1095,7 +1273,7 @@ mod tests {
                 TrunkState::new(0.4, -0.3, 1.2, -0.8),
                 TrunkState::new(-0.7, 0.5, -2.0, 1.5),
             ] {
-                let (k1, bias) = zmp_terms(&m, &f, &x);
+                let (k1, bias) = zmp_terms(&m, &f, &x, &m.angles(&x));
                 let lw = m.links.link_wrench(
                     &f.pose,
                     &Vector2::new(x[0], x[1]),
@@ -1195,6 +1373,58 @@ mod tests {
             rate > 3.5 && rate < 4.5,
             "order {rate:.2} (errors {errors:?})"
         );
+    }
+
+    #[test]
+    fn shifted_angles_equal_sin_cos_to_rounding() {
+        let m = TrunkModel::new(&trunks()[1]);
+        let mut worst: f64 = 0.0;
+        for q in [-2.9, -0.7, 0.0, 0.31, 1.6, 3.1] {
+            let x = TrunkState::new(q, 0.4 - q, 0.0, 0.0);
+            let at_x = m.angles(&x);
+            for k in -60..=60 {
+                let d = 1e-3 * k as f64;
+                let y = TrunkState::new(q + d, 0.4 - q - 0.5 * d, 0.0, 0.0);
+                let (near, exact) = (m.angles_near(&at_x, &x, &y), m.angles(&y));
+                for j in 0..2 {
+                    worst = worst
+                        .max((near[j].0 - exact[j].0).abs())
+                        .max((near[j].1 - exact[j].1).abs());
+                }
+            }
+        }
+        assert!(worst < 5e-16, "largest difference {worst:e}");
+    }
+
+    #[test]
+    fn kinks_are_found_where_the_known_moment_changes_slope_and_nowhere_else() {
+        let robot = BipedRobot::default_robot();
+        let g = Vector3::new(0.0, 0.0, -9.81);
+        let m = TrunkModel::new(&robot.trunk);
+        let base = context();
+        let (n, h) = (100, 1e-3);
+        // smooth motion and moment, and a slope jump of 400 N·m/s at `kink` (s)
+        let frames = |kink: Option<f64>| -> Vec<TrunkFrame> {
+            (0..=2 * n)
+                .map(|k| {
+                    let mut c = base;
+                    c.t = 0.5 * h * k as f64;
+                    c.hip.a.x += 2.0 * (7.0 * c.t).sin();
+                    c.known.moment.x += 30.0 * (5.0 * c.t).cos();
+                    if let Some(tk) = kink {
+                        c.known.moment.y += 400.0 * (c.t - tk).max(0.0);
+                    }
+                    TrunkFrame::new(&m, &c, &g)
+                })
+                .collect()
+        };
+        assert_eq!(kinks(&frames(None)), Vec::<usize>::new());
+        assert_eq!(kinks(&frames(Some(0.037))), vec![37]);
+        assert_eq!(kinks(&frames(Some(0.0615))), vec![62]);
+        // the coarse grid steps to it
+        let (grid, starts) = coarse_grid(&[0, 50], n, &[37]).unwrap();
+        assert_eq!(grid, vec![0, 12, 24, 37, 50, 62, 75, 87, 100]);
+        assert_eq!(starts, vec![0, 4]);
     }
 
     #[test]
