@@ -85,11 +85,14 @@ pub fn solve_cases(
     let asm = Assembly::new(m)?;
     let t_assembly = t0.elapsed().as_secs_f64();
     if opts.verbose {
+        let (tp, tv) = asm.times();
         eprintln!(
-            "fea: {} equations, {} non-zeros, assembled in {:.2} s",
+            "fea: {} equations, {} non-zeros, assembled in {:.2} s [pattern {:.2}, values {:.2}]",
             asm.dofs.n_eq(),
             asm.k.nnz(),
-            t_assembly
+            t_assembly,
+            tp,
+            tv
         );
     }
     check_rigid_modes(&asm.k, &asm.dofs, &m.nodes)?;

@@ -233,22 +233,94 @@ fn scatter(out: &mut [[f64; 6]], e: &Element, per: usize, fe: &[f64]) {
     }
 }
 
+/// Adds $T^T K_e T$ of an element (equation terms of its local DOFs as in [`DofMap`]) to the rows
+/// `r0..r1` of a CSR value slice that starts at entry `base`, term by term in local DOF order.
+#[allow(clippy::too_many_arguments)]
+fn scatter_terms(
+    dofs: &DofMap,
+    e: &Element,
+    ke: &DMatrix<f64>,
+    indptr: &[u32],
+    indices: &[u32],
+    r0: usize,
+    r1: usize,
+    base: usize,
+    vals: &mut [f64],
+) {
+    let terms = dofs.element_terms(e);
+    for (a, ta) in terms.iter().enumerate() {
+        for &(ra, ca) in ta {
+            if ra < r0 || ra >= r1 {
+                continue;
+            }
+            let (s, e) = (indptr[ra] as usize, indptr[ra + 1] as usize);
+            let cols = &indices[s..e];
+            for (b, tb) in terms.iter().enumerate() {
+                let kab = ke[(a, b)];
+                if kab == 0.0 {
+                    continue;
+                }
+                for &(rb, cb) in tb {
+                    let p = cols.binary_search(&(rb as u32)).expect("pattern entry");
+                    vals[s + p - base] += ca * cb * kab;
+                }
+            }
+        }
+    }
+}
+
 /// Global stiffness with a pattern built once and values refilled in parallel.
 pub struct Assembly {
     pub dofs: DofMap,
     /// Symmetric stiffness, full pattern, CSR (equal to CSC by symmetry).
     pub k: CsMatI<f64, u32>,
     props: Vec<SectionProps>,
+    /// Nodal blocks (the equations of a node are consecutive): block `b` holds equations
+    /// `block_start[b]..block_start[b + 1]`.
+    block_start: Vec<usize>,
+    /// Block of each node's own equations (`u32::MAX`: none, e.g. fully supported or a coupling slave).
+    node_block: Vec<u32>,
+    /// Whether a node's DOFs are dependent (rigid-coupling slave).
+    node_dep: Vec<bool>,
+    /// Seconds of the pattern and of the values in the last [`Assembly::new`].
+    times: (f64, f64),
 }
 
 const CHUNK: usize = 2048;
 
-/// Equation terms of each local DOF and the element matrix.
-type Contribution = (Vec<Vec<(usize, f64)>>, DMatrix<f64>);
+/// The nodal blocks an element couples: its nodes' own blocks, or for a coupling slave the blocks of the
+/// master equations it depends on; sorted, without repeats.
+fn element_blocks(
+    dofs: &DofMap,
+    blk: &[u32],
+    node_block: &[u32],
+    node_dep: &[bool],
+    e: &Element,
+) -> Vec<u32> {
+    let per = e.dofs_per_node();
+    let mut bl: Vec<u32> = Vec::with_capacity(e.nodes().len());
+    for &n in e.nodes() {
+        if node_dep[n] {
+            for d in 0..per {
+                bl.extend(dofs.node[n][d].terms().map(|(q, _)| blk[q]));
+            }
+        } else if node_block[n] != u32::MAX {
+            bl.push(node_block[n]);
+        }
+    }
+    bl.sort_unstable();
+    bl.dedup();
+    bl
+}
 
 impl Assembly {
-    /// Validates the model, numbers DOFs and builds the sparsity pattern (values zero).
+    /// Validates the model, numbers DOFs and builds the sparsity pattern, then fills the values.
+    ///
+    /// The pattern is built on the graph of nodal blocks (an element couples every equation of the blocks it
+    /// touches, a ninth of the scalar work for solids), in parallel over block rows from the list of the
+    /// elements at each block; every equation of a block has the same columns.
     pub fn new(m: &Model) -> Result<Self> {
+        let t0 = std::time::Instant::now();
         let props = m.validate()?;
         let dofs = DofMap::new(m)?;
         let n = dofs.n_eq();
@@ -257,8 +329,6 @@ impl Assembly {
                 "model has no free degrees of freedom".into(),
             ));
         }
-        // The pattern on the graph of nodal blocks (the equations of a node are consecutive): an element
-        // couples every equation of the blocks it touches, a ninth (solids) of the scalar work.
         let mut blk = vec![0u32; n];
         let mut start = vec![0usize];
         for e in 1..n {
@@ -269,53 +339,115 @@ impl Assembly {
         }
         let nb = start.len();
         start.push(n);
-        let mut rows: Vec<Vec<u32>> = vec![Vec::new(); nb];
-        let mut last_dedup: Vec<usize> = vec![0; nb];
-        for e in &m.elements {
-            let mut bl: Vec<u32> = dofs
-                .element_terms(e)
-                .into_iter()
-                .flatten()
-                .map(|(q, _)| blk[q])
-                .collect();
-            bl.sort_unstable();
-            bl.dedup();
-            for &a in &bl {
-                let r = &mut rows[a as usize];
-                r.extend_from_slice(&bl);
-                if r.len() > 2 * last_dedup[a as usize] + 256 {
-                    r.sort_unstable();
-                    r.dedup();
-                    last_dedup[a as usize] = r.len();
-                }
+        let mut node_block = vec![u32::MAX; m.nodes.len()];
+        for (b, &s) in start[..nb].iter().enumerate() {
+            node_block[dofs.eq_owner[s].0] = b as u32;
+        }
+        let node_dep: Vec<bool> = dofs
+            .node
+            .iter()
+            .map(|d| d.iter().any(|r| matches!(r, DofRef::Dep { .. })))
+            .collect();
+        // Blocks of each element (flattened), then the elements of each block.
+        let per_elem: Vec<Vec<u32>> = m
+            .elements
+            .par_iter()
+            .with_min_len(1024)
+            .map(|e| element_blocks(&dofs, &blk, &node_block, &node_dep, e))
+            .collect();
+        let mut count = vec![0u32; nb + 1];
+        for bl in &per_elem {
+            for &b in bl {
+                count[b as usize + 1] += 1;
             }
         }
+        for b in 0..nb {
+            count[b + 1] += count[b];
+        }
+        let mut fill = count.clone();
+        let mut elems_of = vec![0u32; count[nb] as usize];
+        for (ei, bl) in per_elem.iter().enumerate() {
+            for &b in bl {
+                elems_of[fill[b as usize] as usize] = ei as u32;
+                fill[b as usize] += 1;
+            }
+        }
+        drop(fill);
+        // Block columns of each block row.
+        let rows: Vec<Vec<u32>> = (0..nb)
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|b| {
+                let mut r: Vec<u32> = vec![b as u32];
+                for &ei in &elems_of[count[b] as usize..count[b + 1] as usize] {
+                    r.extend_from_slice(&per_elem[ei as usize]);
+                }
+                r.sort_unstable();
+                r.dedup();
+                r
+            })
+            .collect();
+        drop(per_elem);
+        drop(elems_of);
+        // Row pointers: every equation of block b has the equations of its block columns.
         let mut indptr = Vec::with_capacity(n + 1);
         indptr.push(0u32);
-        let mut indices: Vec<u32> = Vec::new();
-        for (b, r) in rows.iter_mut().enumerate() {
-            r.sort_unstable();
-            r.dedup();
-            if r.binary_search(&(b as u32)).is_err() {
-                // A block with no stiffness at all (e.g. a coupling master with nothing attached).
-                r.push(b as u32);
-                r.sort_unstable();
-            }
+        let mut total = 0usize;
+        for (b, r) in rows.iter().enumerate() {
+            let len: usize = r
+                .iter()
+                .map(|&c| start[c as usize + 1] - start[c as usize])
+                .sum();
             for _ in start[b]..start[b + 1] {
-                for &c in r.iter() {
-                    indices.extend((start[c as usize]..start[c as usize + 1]).map(|q| q as u32));
-                }
-                let len = u32::try_from(indices.len()).map_err(|_| {
+                total += len;
+                let p = u32::try_from(total).map_err(|_| {
                     FeaError::Invalid(format!("more than {} matrix entries", u32::MAX))
                 })?;
-                indptr.push(len);
+                indptr.push(p);
             }
-            *r = Vec::new();
         }
+        let mut indices = vec![0u32; total];
+        {
+            let mut dst: Vec<&mut [u32]> = Vec::with_capacity(nb);
+            let mut rest = indices.as_mut_slice();
+            for b in 0..nb {
+                let len = (indptr[start[b + 1]] - indptr[start[b]]) as usize;
+                let (head, tail) = std::mem::take(&mut rest).split_at_mut(len);
+                dst.push(head);
+                rest = tail;
+            }
+            dst.par_iter_mut()
+                .zip(&rows)
+                .enumerate()
+                .with_min_len(256)
+                .for_each(|(b, (out, r))| {
+                    let mut k = 0;
+                    for _ in start[b]..start[b + 1] {
+                        for &c in r.iter() {
+                            for q in start[c as usize]..start[c as usize + 1] {
+                                out[k] = q as u32;
+                                k += 1;
+                            }
+                        }
+                    }
+                });
+        }
+        drop(rows);
         let data = vec![0.0; indices.len()];
         let k = CsMatI::new((n, n), indptr, indices, data);
-        let mut a = Assembly { dofs, k, props };
+        let t_pattern = t0.elapsed().as_secs_f64();
+        let mut a = Assembly {
+            dofs,
+            k,
+            props,
+            block_start: start,
+            node_block,
+            node_dep,
+            times: (t_pattern, 0.0),
+        };
+        let t1 = std::time::Instant::now();
         a.refill(m);
+        a.times.1 = t1.elapsed().as_secs_f64();
         Ok(a)
     }
 
@@ -324,19 +456,24 @@ impl Assembly {
         &self.props
     }
 
-    /// Recomputes all stiffness values (same model topology), in parallel over elements.
+    /// Seconds of the sparsity pattern (validation and DOF numbering included) and of the values in
+    /// [`Assembly::new`].
+    pub fn times(&self) -> (f64, f64) {
+        self.times
+    }
+
+    /// Recomputes all stiffness values (same model topology), in parallel: element matrices over elements,
+    /// the scatter over row ranges (each entry sums its element contributions in element order).
+    ///
+    /// An element without coupling slaves adds its matrix block by block: the position of a block column in
+    /// a block row is searched once, the same for every equation of the block. An element with slaves adds
+    /// $T^T K_e T$ term by term.
     pub fn refill(&mut self, m: &Model) {
-        let (indptr, indices, data) = {
-            let (p, i, d) = (
-                self.k.indptr().raw_storage().to_vec(),
-                self.k.indices().to_vec(),
-                self.k.data().len(),
-            );
-            (p, i, d)
-        };
-        let mut values = vec![0.0f64; data];
-        let nthreads = rayon::current_num_threads().max(1);
         let n = self.dofs.n_eq();
+        let k = std::mem::replace(&mut self.k, CsMatI::zero((n, n)));
+        let (indptr, indices, mut values) = k.into_raw_storage();
+        values.iter_mut().for_each(|v| *v = 0.0);
+        let nthreads = rayon::current_num_threads().max(1);
         // Row ranges of equal nnz for the parallel scatter.
         let total = indptr[n] as usize;
         let mut bounds = vec![0usize];
@@ -348,10 +485,12 @@ impl Assembly {
         bounds.push(n);
         let dofs = &self.dofs;
         let props = &self.props;
+        let (start, node_block, node_dep) = (&self.block_start, &self.node_block, &self.node_dep);
+        let (indptr_s, indices_s) = (&indptr[..], &indices[..]);
         for chunk in m.elements.chunks(CHUNK) {
-            let contrib: Vec<Contribution> = chunk
+            let contrib: Vec<DMatrix<f64>> = chunk
                 .par_iter()
-                .map(|e| (dofs.element_terms(e), element_matrix(m, props, e)))
+                .map(|e| element_matrix(m, props, e))
                 .collect();
             // Split the value array into the row ranges and scatter in parallel.
             let mut slices: Vec<(usize, usize, &mut [f64])> = Vec::new();
@@ -366,24 +505,45 @@ impl Assembly {
                 offset = end;
             }
             slices.par_iter_mut().for_each(|(r0, r1, vals)| {
-                let base = indptr[*r0] as usize;
-                for (terms, ke) in &contrib {
-                    for (a, ta) in terms.iter().enumerate() {
-                        for &(ra, ca) in ta {
-                            if ra < *r0 || ra >= *r1 {
+                let (r0, r1) = (*r0, *r1);
+                let base = indptr_s[r0] as usize;
+                for (e, ke) in chunk.iter().zip(&contrib) {
+                    let nodes = e.nodes();
+                    if nodes.iter().any(|&q| node_dep[q]) {
+                        scatter_terms(dofs, e, ke, indptr_s, indices_s, r0, r1, base, vals);
+                        continue;
+                    }
+                    let per = e.dofs_per_node();
+                    for (i, &ni) in nodes.iter().enumerate() {
+                        let bi = node_block[ni];
+                        if bi == u32::MAX {
+                            continue;
+                        }
+                        let si = start[bi as usize];
+                        if start[bi as usize + 1] <= r0 || si >= r1 {
+                            continue;
+                        }
+                        let cols = &indices_s[indptr_s[si] as usize..indptr_s[si + 1] as usize];
+                        for (j, &nj) in nodes.iter().enumerate() {
+                            let bj = node_block[nj];
+                            if bj == u32::MAX {
                                 continue;
                             }
-                            let (s, e) = (indptr[ra] as usize, indptr[ra + 1] as usize);
-                            let cols = &indices[s..e];
-                            for (b, tb) in terms.iter().enumerate() {
-                                let kab = ke[(a, b)];
-                                if kab == 0.0 {
+                            let sj = start[bj as usize];
+                            // Offset of block column bj in the rows of block bi.
+                            let off = cols.binary_search(&(sj as u32)).expect("pattern entry");
+                            for di in 0..per {
+                                let DofRef::Eq(ra) = dofs.node[ni][di] else {
+                                    continue;
+                                };
+                                if ra < r0 || ra >= r1 {
                                     continue;
                                 }
-                                for &(rb, cb) in tb {
-                                    let p =
-                                        cols.binary_search(&(rb as u32)).expect("pattern entry");
-                                    vals[s + p - base] += ca * cb * kab;
+                                let row = indptr_s[ra] as usize + off - base;
+                                for dj in 0..per {
+                                    if let DofRef::Eq(rb) = dofs.node[nj][dj] {
+                                        vals[row + rb - sj] += ke[(per * i + di, per * j + dj)];
+                                    }
                                 }
                             }
                         }

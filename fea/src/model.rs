@@ -5,6 +5,7 @@ use crate::error::{FeaError, Result};
 use crate::material::Material;
 use crate::solid::{self, SolidKind};
 use nalgebra::Vector3;
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 
 /// One element. Node indices are 0-based into [`Model::nodes`].
@@ -168,6 +169,24 @@ impl Model {
                 Ok(())
             }
         };
+        // The geometry of the solids, checked in parallel: the first bad element (in element order) among
+        // those with valid node indices and counts, reported when the sequential checks below reach it.
+        let bad_geometry = self
+            .elements
+            .par_iter()
+            .enumerate()
+            .with_min_len(256)
+            .find_map_first(|(ei, e)| match e {
+                Element::Solid { kind, nodes, .. }
+                    if nodes.len() == kind.n_nodes() && nodes.iter().all(|&n| n < nn) =>
+                {
+                    solid::check_geometry(*kind, &self.coords(nodes), ei)
+                        .err()
+                        .map(|err| (ei, err))
+                }
+                _ => None,
+            });
+        let mut bad_geometry = bad_geometry.map(|(ei, e)| (ei, Some(e)));
         for (ei, e) in self.elements.iter().enumerate() {
             for &n in e.nodes() {
                 chk(&|| format!("element {ei}"), n)?;
@@ -216,26 +235,28 @@ impl Model {
                             nodes.len()
                         )));
                     }
-                    solid::check_geometry(*kind, &self.coords(nodes), ei).map_err(|e| {
-                        match (e, self.element_origin.get(ei)) {
-                            (
-                                FeaError::BadElement {
-                                    element,
-                                    kind,
-                                    det_j,
-                                    where_,
-                                    ..
-                                },
-                                Some(o),
-                            ) => FeaError::BadElement {
+                    let geometry = match &mut bad_geometry {
+                        Some((g, err)) if *g == ei => Err(err.take().expect("reported once")),
+                        _ => Ok(()),
+                    };
+                    geometry.map_err(|e| match (e, self.element_origin.get(ei)) {
+                        (
+                            FeaError::BadElement {
                                 element,
                                 kind,
                                 det_j,
                                 where_,
-                                origin: Some(o.clone()),
+                                ..
                             },
-                            (e, _) => e,
-                        }
+                            Some(o),
+                        ) => FeaError::BadElement {
+                            element,
+                            kind,
+                            det_j,
+                            where_,
+                            origin: Some(o.clone()),
+                        },
+                        (e, _) => e,
                     })?;
                 }
             }

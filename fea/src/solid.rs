@@ -239,20 +239,24 @@ pub fn check_geometry(kind: SolidKind, coords: &[Vector3<f64>], element: usize) 
         scale = scale.max((c - coords[0]).norm());
     }
     let tol = 1e-12 * scale.powi(3).max(f64::MIN_POSITIVE);
-    let pts: Vec<([f64; 3], String)> = quadrature(kind)
+    // (natural point, whether a corner, index); the message is formatted only for a bad element.
+    let pts = quadrature(kind)
         .into_iter()
         .enumerate()
-        .map(|(i, (p, _))| (p, format!("quadrature point {i}")))
-        .chain((0..kind.n_corners()).map(|i| (node_natural(kind, i), format!("corner node {i}"))))
-        .collect();
-    for (p, wh) in pts {
+        .map(|(i, (p, _))| (p, false, i))
+        .chain((0..kind.n_corners()).map(|i| (node_natural(kind, i), true, i)));
+    for (p, corner, i) in pts {
         let det = global_derivs(kind, coords, p, &mut n, &mut dn, &mut dg);
         if !(det > tol) {
             return Err(FeaError::BadElement {
                 element,
                 kind: kind.name(),
                 det_j: det,
-                where_: wh,
+                where_: if corner {
+                    format!("corner node {i}")
+                } else {
+                    format!("quadrature point {i}")
+                },
                 origin: None,
             });
         }
