@@ -64,7 +64,8 @@ def main():
     ap.add_argument("--tolerance", type=float, default=0.03,
                     help="relative tolerance on the count (%(default)s; else the closest try within 10 %%)")
     ap.add_argument("--out", required=True, help="output .msh file")
-    ap.add_argument("--threads", type=int, default=2, help="Gmsh threads (%(default)s)")
+    ap.add_argument("--threads", type=int, default=1,
+                    help="Gmsh threads (%(default)s; with more, the mesh and its count vary from run to run)")
     a = ap.parse_args()
     if a.elements < 100:
         sys.exit(f"--elements {a.elements}: at least 100 are needed for a solid mesh of the housings")
@@ -95,7 +96,9 @@ def main():
         h, n = min(tried, key=lambda t: abs(t[1] / a.elements - 1))
         if abs(n / a.elements - 1) > 0.10:
             sys.exit(f"could not reach {a.elements} elements within 10 %: tried (h m, n) {tried}")
-        mesh_count(h)
+        n = mesh_count(h)
+        if abs(n / a.elements - 1) > 0.10:
+            sys.exit(f"meshing again at h = {h} m gave {n} elements, not within 10 % of {a.elements}")
     gmsh.model.mesh.setOrder(2)
     n_el = len(gmsh.model.mesh.getElementsByType(11)[0])
     n_nodes = len(gmsh.model.mesh.getNodes()[0])
