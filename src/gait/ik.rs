@@ -301,22 +301,33 @@ impl LegState {
     }
 }
 
-/// [`leg_state`] written into `out` (the state is 2.4 kB: built in place rather than moved through
-/// `Result`s; `out` is unchanged on error).
-pub fn leg_state_into(
+/// A leg's closed-form IK and joint rates: its base frame {L0} and hip frame {L6} as they move, the link frames,
+/// the joint angles (as `want` asks), the prepared Jacobian and $\dot q$. What [`leg_state_into`] and
+/// [`leg_loads_into`] share, so their numbers agree bit for bit.
+struct LegRates {
+    l0: FrameState,
+    l6: FrameState,
+    frames: [Pose; 6],
+    q: SVector<f64, 6>,
+    jac: LegJacobian,
+    qd: SVector<f64, 6>,
+}
+
+/// [`LegRates`] of a leg whose foot base frame moves as `foot` and whose hip frame moves as `hip`; a singular
+/// Jacobian ($|\det J| < 10^{-8}$) is an error.
+#[inline(always)]
+fn leg_rates(
     leg: &Leg,
     foot: &FrameState,
     hip: &FrameState,
     side: Side,
     time: f64,
-    out: &mut LegState,
-) -> Result<()> {
+    want: Want,
+) -> Result<LegRates> {
     let l0 = foot.then(&leg.foot_to_l0);
     let l6 = hip.then(&leg.hip_to_l6);
     let mut frames = [Pose::identity(); 6];
-    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames, FULL)?;
-    let d = &leg.dynamics;
-    let base = l0.base_motion();
+    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames, want)?;
     let o6 = Point3::from(frames[5].translation.vector);
     let jac = LegJacobian::new(leg, &l0.pose, &frames);
     let det = jac.determinant();
@@ -330,6 +341,36 @@ pub fn leg_state_into(
     let r = o6 - Point3::from(l0.pose.translation.vector);
     let v_base = l0.v + l0.w.cross(&r);
     let qd = jac.solve(&(l6.v - v_base), &(l6.w - l0.w));
+    Ok(LegRates {
+        l0,
+        l6,
+        frames,
+        q,
+        jac,
+        qd,
+    })
+}
+
+/// [`leg_state`] written into `out` (the state is 2.4 kB: built in place rather than moved through
+/// `Result`s; `out` is unchanged on error).
+pub fn leg_state_into(
+    leg: &Leg,
+    foot: &FrameState,
+    hip: &FrameState,
+    side: Side,
+    time: f64,
+    out: &mut LegState,
+) -> Result<()> {
+    let LegRates {
+        l0,
+        l6,
+        frames,
+        q,
+        jac,
+        qd,
+    } = leg_rates(leg, foot, hip, side, time, FULL)?;
+    let d = &leg.dynamics;
+    let base = l0.base_motion();
     // {L6}'s acceleration at q̈ = 0 from the velocity pass, which the motion then completes with the q̈ terms
     let pass = d.rate_pass(&l0.pose, &frames, &qd, &base);
     let qdd = jac.solve(&(l6.a - pass.a[5]), &(l6.dw - pass.dw[5]));
@@ -367,29 +408,20 @@ pub(crate) fn leg_loads_into(
     mass: &mut (f64, Vector3<f64>),
 ) -> Result<crate::dynamics::Wrench> {
     use crate::dynamics::{body_inertial_wrench, chain_body_motion, Wrench};
-    let l0 = foot.then(&leg.foot_to_l0);
-    let l6 = hip.then(&leg.hip_to_l6);
-    let mut frames = [Pose::identity(); 6];
     let want = Want {
         angles,
         last_rotation: false,
     };
-    let q = ik_frames(leg, &l0.pose, &l6.pose, side, time, &mut frames, want)?;
+    let LegRates {
+        l0,
+        l6,
+        frames,
+        q,
+        jac,
+        qd,
+    } = leg_rates(leg, foot, hip, side, time, want)?;
     let d = &leg.dynamics;
     let base = l0.base_motion();
-    let o6 = Point3::from(frames[5].translation.vector);
-    let jac = LegJacobian::new(leg, &l0.pose, &frames);
-    let det = jac.determinant();
-    if det.abs() < 1e-8 {
-        return Err(GaitError::Singular {
-            leg: side.name(),
-            time,
-            det,
-        });
-    }
-    let r = o6 - Point3::from(l0.pose.translation.vector);
-    let v_base = l0.v + l0.w.cross(&r);
-    let qd = jac.solve(&(l6.v - v_base), &(l6.w - l0.w));
     // ChainDynamics::rate_pass without the origins' velocities: angular velocities, and accelerations at q̈ = 0
     let mut z = [Vector3::zeros(); 6];
     let mut link = [Vector3::zeros(); 6];
