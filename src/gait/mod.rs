@@ -22,6 +22,7 @@ pub mod error;
 pub mod eval;
 pub mod ik;
 pub mod jet;
+pub mod par;
 pub mod params;
 pub mod plan;
 pub mod robot;
@@ -104,6 +105,10 @@ pub const CONTINUATION_STEPS: usize = 10;
 
 /// Longest shooting segment of the trunk boundary-value problem (s).
 pub const SHOOTING_SPAN: f64 = 0.1;
+
+/// Fewest half-sample points of stages 1–2 (or samples of stage 4) given to a thread of their own ([`par`]):
+/// about 0.1 ms of work at 1.7 µs a point, a few times the cost of starting the thread.
+const MIN_POINTS_PER_THREAD: usize = 64;
 
 /// What stage 4 needs of one leg at one instant: the joint state, the bodies' inertial wrenches minus weights
 /// (about the world origin; foot first, then links 1–6) and the joint axes $z_{i-1}$ through $o_{i-1}$ — a
@@ -376,6 +381,8 @@ pub(crate) struct TrunkSolved {
     pub(crate) sol: trunk::TrunkSolution,
     /// Stages 1–2 at every sample when kept (else empty).
     grid: Vec<Known>,
+    /// The runs of samples the threads computed stages 1–2 of (stage 4 keeps them).
+    runs: Vec<std::ops::Range<usize>>,
 }
 
 /// Stages 1–3 for `plan` at sample spacing `dt` (s): the plan and leg IK on the half-sample grid (the trunk
@@ -400,27 +407,55 @@ pub(crate) fn solve_stages_1_to_3(
     let h = duration / n as f64;
     let gravity = gravity_vector(robot.gravity, plan.params.g_theta);
     // the trunk equation's points are built as stages 1–2 run (no grid of contexts); the legs' loads only
-    // on the samples, where stage 4 needs them
-    let mut points = trunk::TrunkGrid::new(&robot.trunk, &gravity, 2 * n + 1);
-    let mut grid = Vec::with_capacity(if keep { n + 1 } else { 0 });
-    let mut known = Known::placeholder(plan);
-    let mut scratch = leg_scratch();
-    for k in 0..=2 * n {
-        let with_legs = keep && k % 2 == 0;
-        known.fill(
-            robot,
-            plan,
-            &gravity,
-            0.5 * h * k as f64,
-            with_legs,
-            &mut scratch,
-        )?;
-        points.push(&known.ctx());
-        if with_legs {
-            // one copy of 2.3 kB, straight into the grid
-            grid.push(known);
-        }
+    // on the samples, where stage 4 needs them. The points split over threads in contiguous runs ([`par`]),
+    // each run written in place into the whole grid: no run is allocated, copied and freed apart from it
+    // (the allocator then returned the solve's memory to the system at its end, and the next solve met a
+    // page fault for every 4 kB of it).
+    let runs = par::split(2 * n + 1, par::threads(), MIN_POINTS_PER_THREAD);
+    // sample i is half-sample point 2i
+    let sample_runs: Vec<_> = runs
+        .iter()
+        .map(|r| r.start.div_ceil(2)..r.end.div_ceil(2))
+        .collect();
+    let mut points = trunk::TrunkGrid::with_len(&robot.trunk, &gravity, 2 * n + 1);
+    let first = Known::placeholder(plan);
+    let mut grid = vec![first; if keep { n + 1 } else { 0 }];
+    let mut grid_rest = &mut grid[..];
+    let mut work = Vec::with_capacity(runs.len());
+    for (p, run) in points
+        .runs(runs.iter().map(|r| r.len()))
+        .into_iter()
+        .enumerate()
+    {
+        let len = if keep { sample_runs[p].len() } else { 0 };
+        let (kept, after) = std::mem::take(&mut grid_rest).split_at_mut(len);
+        grid_rest = after;
+        work.push((runs[p].clone(), run, kept));
     }
+    let parts = par::map(work, |(run, mut points, kept)| -> Result<()> {
+        let mut known = first;
+        let mut scratch = leg_scratch();
+        let start = run.start;
+        for k in run {
+            let with_legs = keep && k % 2 == 0;
+            known.fill(
+                robot,
+                plan,
+                &gravity,
+                0.5 * h * k as f64,
+                with_legs,
+                &mut scratch,
+            )?;
+            points.set(k - start, &known.ctx());
+            if with_legs {
+                // one copy of 2.3 kB, straight into the grid
+                kept[k / 2 - start.div_ceil(2)] = known;
+            }
+        }
+        Ok(())
+    });
+    // the first error in time order, as one thread would meet it
+    parts.into_iter().collect::<Result<()>>()?;
     // stage 3
     // shooting segments: every walking segment, split to at most SHOOTING_SPAN so that the unstable trunk
     // equation cannot run away inside one segment from the zero initial guess
@@ -485,6 +520,7 @@ pub(crate) fn solve_stages_1_to_3(
         gravity,
         sol,
         grid,
+        runs: sample_runs,
     })
 }
 
@@ -500,29 +536,64 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         gravity,
         sol,
         grid,
+        runs,
     } = solve_stages_1_to_3(robot, &plan, dt, keep)?;
-    // stage 4
-    let mut samples = Vec::with_capacity(sol.states.len());
-    let mut hulls = Hulls::default();
-    let mut again = (!keep).then(|| (Known::placeholder(&plan), leg_scratch()));
-    for (i, x) in sol.states.iter().enumerate() {
-        let k = match again.as_mut() {
-            None => &grid[i],
-            Some((a, scratch)) => {
-                a.fill(
-                    robot,
-                    &plan,
-                    &gravity,
-                    0.5 * h * (2 * i) as f64,
-                    true,
-                    scratch,
-                )?;
-                a
+    // stage 4, over threads in the runs of samples stages 1–2 kept (or in even runs, computing those again)
+    let runs: Vec<(std::ops::Range<usize>, Option<&[Known]>)> = if keep {
+        runs.into_iter()
+            .map(|r| (r.clone(), Some(&grid[r])))
+            .collect()
+    } else {
+        par::split(sol.states.len(), par::threads(), MIN_POINTS_PER_THREAD)
+            .into_iter()
+            .map(|r| (r, None))
+            .collect()
+    };
+    // the parts' storage from this thread, the first with room for all samples (as stages 1–2 above)
+    let total = sol.states.len();
+    let work: Vec<_> = runs
+        .into_iter()
+        .enumerate()
+        .map(|(p, (run, kept))| {
+            let room = if p == 0 { total } else { run.len() };
+            (run, kept, Vec::with_capacity(room))
+        })
+        .collect();
+    let parts = par::map(
+        work,
+        |(run, kept, mut samples)| -> Result<Vec<GaitSample>> {
+            let mut hulls = Hulls::default();
+            let mut again = kept
+                .is_none()
+                .then(|| (Known::placeholder(&plan), leg_scratch()));
+            for i in run.clone() {
+                let k = match (kept, again.as_mut()) {
+                    (Some(g), _) => &g[i - run.start],
+                    (None, Some((a, scratch))) => {
+                        a.fill(
+                            robot,
+                            &plan,
+                            &gravity,
+                            0.5 * h * (2 * i) as f64,
+                            true,
+                            scratch,
+                        )?;
+                        a
+                    }
+                    (None, None) => unreachable!("stages 1-2 kept or computed again"),
+                };
+                let x = &sol.states[i];
+                let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
+                let qddt = sol.accelerations[i];
+                samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt, &mut hulls));
             }
-        };
-        let (qt, qdt) = (Vector2::new(x[0], x[1]), Vector2::new(x[2], x[3]));
-        let qddt = sol.accelerations[i];
-        samples.push(sample(robot, &plan, &gravity, k, qt, qdt, qddt, &mut hulls));
+            Ok(samples)
+        },
+    );
+    let mut parts = parts.into_iter();
+    let mut samples = parts.next().expect("one part at least")?;
+    for part in parts {
+        samples.extend(part?);
     }
     Ok(GaitResult {
         plan,

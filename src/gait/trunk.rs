@@ -24,6 +24,7 @@
 //! Pinocchio keeps its RNEA derivatives).
 
 use super::error::{GaitError, Result};
+use super::par;
 use crate::dynamics::{
     body_inertial_wrench, chain_body_motion, Body, ChainDynamics, ChainMotion, Motion,
     PreparedChain, Wrench,
@@ -405,7 +406,7 @@ struct Record<'a> {
 /// RK4 flow over samples `i0..i1` on the half-sample grid `frames` (`frames[2i]` at sample i, `frames[2i+1]`
 /// halfway). With `phi`, also the flow's derivative ∂x(i1)/∂x(i0) of the discrete map (stepped with the same
 /// stages). With `rec`, stores x and q̈ at samples `i0..i1` into `rec[..i1-i0]` and x(i1) into
-/// `rec.states[i1-i0]`.
+/// `rec.states[i1-i0]` when `rec.states` is that long.
 #[allow(clippy::too_many_arguments)]
 fn flow(
     m: &TrunkModel,
@@ -480,7 +481,7 @@ fn flow_with(
             return Err(runaway());
         }
     }
-    if let Some(r) = rec.as_mut() {
+    if let Some(r) = rec.as_mut().filter(|r| r.states.len() > i1 - i0) {
         r.states[i1 - i0] = x;
     }
     Ok(x)
@@ -553,6 +554,10 @@ pub struct TrunkSolution {
 /// grids' Jacobians differ by ≈ 3e-4 relative).
 const PLAIN_TRIAL_BELOW: f64 = 3e-3;
 
+/// Fewest RK4 steps of shooting segments given to a thread of their own in one residual evaluation ([`par`]):
+/// about 20 µs of work without the Jacobian, the cost of starting the thread.
+const MIN_STEPS_PER_THREAD: usize = 32;
+
 /// Newton tolerance on the norm of the shooting residual.
 const TOLERANCE: f64 = 1e-11;
 
@@ -599,7 +604,49 @@ impl Shooting<'_> {
         }
     }
 
+    /// The flow of segment `k` from node state `x0`: its end state and, `with_jac`, its derivative
+    /// ∂x(end)/∂x0. Writes the segment's samples into `rec` (states from its start, the end state too when
+    /// `rec.states` reaches it).
+    fn segment(
+        &self,
+        k: usize,
+        x0: TrunkState,
+        with_jac: bool,
+        rec: Record<'_>,
+    ) -> Result<(TrunkState, Matrix4<f64>)> {
+        let (i0, i1) = (self.starts[k], self.ends[k]);
+        let mut phi = Matrix4::identity();
+        let phi_arg = with_jac.then_some(&mut phi);
+        let end = match &self.steps {
+            None => flow(
+                &self.model,
+                &self.frames,
+                self.h,
+                i0,
+                i1,
+                x0,
+                phi_arg,
+                Some(rec),
+            ),
+            Some(hs) => flow_with(
+                &self.model,
+                &self.frames,
+                |i| hs[i],
+                i0,
+                i1,
+                x0,
+                phi_arg,
+                Some(rec),
+            ),
+        }?;
+        Ok((end, phi))
+    }
+
     /// Evaluates the residual at the nodes `x` into `out` (and its Jacobian when `with_jac`).
+    ///
+    /// The segments' flows are independent: they run over threads in contiguous groups of about equal numbers
+    /// of steps ([`par`]), each group writing its own run of samples; segment k writes samples i0..=i1 and the
+    /// next one overwrites i1 with its node, within a group and across groups alike.
     fn eval(&self, x: &DVector<f64>, with_jac: bool, out: &mut Shot) -> Result<()> {
         let s = self.starts.len();
         let dim = self.dim;
@@ -610,51 +657,54 @@ impl Shooting<'_> {
         } else {
             None
         };
-        for k in 0..s {
-            let (i0, i1) = (self.starts[k], self.ends[k]);
-            let mut phi = Matrix4::identity();
-            // segment k writes samples i0..=i1; the next one overwrites i1 with its node
-            let rec = Record {
-                states: &mut out.states[i0..=i1],
-                qdd: &mut out.qdd[i0..i1],
+        let steps: Vec<usize> = (0..s).map(|k| self.ends[k] - self.starts[k]).collect();
+        let groups = par::split_weighted(&steps, par::threads(), MIN_STEPS_PER_THREAD);
+        // each group's run of samples: from its first segment's start to the next group's (to the end, n
+        // included, for the last)
+        let mut work = Vec::with_capacity(groups.len());
+        let (mut states, mut qdd) = (&mut out.states[..], &mut out.qdd[..]);
+        for (g, segs) in groups.iter().enumerate() {
+            let len = match groups.get(g + 1) {
+                Some(next) => self.starts[next.start] - self.starts[segs.start],
+                None => states.len(),
             };
-            let (x0, phi_arg) = (self.block(x, k), jac.is_some().then_some(&mut phi));
-            let end = match &self.steps {
-                None => flow(
-                    &self.model,
-                    &self.frames,
-                    self.h,
-                    i0,
-                    i1,
-                    x0,
-                    phi_arg,
-                    Some(rec),
-                ),
-                Some(hs) => flow_with(
-                    &self.model,
-                    &self.frames,
-                    |i| hs[i],
-                    i0,
-                    i1,
-                    x0,
-                    phi_arg,
-                    Some(rec),
-                ),
-            }?;
-            let next = self.block(x, k + 1);
-            for c in 0..4 {
-                out.r[4 * k + c] = end[c] - next[c];
-            }
-            if let Some(jm) = jac.as_mut() {
-                let next_col = match self.boundary {
-                    TrunkBoundary::Periodic => 4 * ((k + 1) % s),
-                    TrunkBoundary::RestToRest => 4 * (k + 1),
+            let (st, rest_st) = std::mem::take(&mut states).split_at_mut(len);
+            let (qd, rest_qd) = std::mem::take(&mut qdd).split_at_mut(len);
+            (states, qdd) = (rest_st, rest_qd);
+            work.push((segs.clone(), st, qd));
+        }
+        let ends = par::map(work, |(segs, st, qd)| -> Result<Vec<_>> {
+            let base = self.starts[segs.start];
+            segs.map(|k| {
+                let (a, b) = (self.starts[k] - base, self.ends[k] - base);
+                let last = (b + 1).min(st.len());
+                let rec = Record {
+                    states: &mut st[a..last],
+                    qdd: &mut qd[a..b],
                 };
-                let mut blk = jm.fixed_view_mut::<4, 4>(4 * k, 4 * k);
-                blk += phi;
+                self.segment(k, self.block(x, k), with_jac, rec)
+            })
+            .collect()
+        });
+        let mut k = 0;
+        for group in ends {
+            for (end, phi) in group? {
+                let next = self.block(x, k + 1);
                 for c in 0..4 {
-                    jm[(4 * k + c, next_col + c)] -= 1.0;
+                    out.r[4 * k + c] = end[c] - next[c];
                 }
+                if let Some(jm) = jac.as_mut() {
+                    let next_col = match self.boundary {
+                        TrunkBoundary::Periodic => 4 * ((k + 1) % s),
+                        TrunkBoundary::RestToRest => 4 * (k + 1),
+                    };
+                    let mut blk = jm.fixed_view_mut::<4, 4>(4 * k, 4 * k);
+                    blk += phi;
+                    for c in 0..4 {
+                        jm[(4 * k + c, next_col + c)] -= 1.0;
+                    }
+                }
+                k += 1;
             }
         }
         if self.boundary == TrunkBoundary::RestToRest {
@@ -1092,6 +1142,53 @@ impl TrunkGrid {
     /// Appends the point of context `ctx`.
     pub(crate) fn push(&mut self, ctx: &TrunkContext) {
         self.frames.push(TrunkFrame::new(&self.model, ctx, &self.g));
+    }
+
+    /// A grid of `len` points for `trunk` under gravity `g`, every point to be set through [`TrunkGrid::runs`]
+    /// (a standing hip at the origin until then).
+    pub(crate) fn with_len(trunk: &ChainDynamics<2>, g: &Vector3<f64>, len: usize) -> Self {
+        let model = TrunkModel::new(trunk);
+        let rest = TrunkContext {
+            t: 0.0,
+            hip: FrameState::at_rest(Pose::identity()),
+            known: Wrench::ZERO,
+            mass: (0.0, Vector3::zeros()),
+            zmp: (0.0, 0.0),
+        };
+        let frames = vec![TrunkFrame::new(&model, &rest, g); len];
+        Self {
+            model,
+            g: *g,
+            frames,
+        }
+    }
+
+    /// The grid cut into the contiguous runs of points `lens` long (in order), each to be written by
+    /// [`GridRun::set`] on a thread of its own.
+    pub(crate) fn runs(&mut self, lens: impl IntoIterator<Item = usize>) -> Vec<GridRun<'_>> {
+        let (model, g) = (&self.model, &self.g);
+        let mut rest = &mut self.frames[..];
+        lens.into_iter()
+            .map(|len| {
+                let (frames, after) = std::mem::take(&mut rest).split_at_mut(len);
+                rest = after;
+                GridRun { model, g, frames }
+            })
+            .collect()
+    }
+}
+
+/// A run of points of a [`TrunkGrid`] ([`TrunkGrid::runs`]).
+pub(crate) struct GridRun<'a> {
+    model: &'a TrunkModel,
+    g: &'a Vector3<f64>,
+    frames: &'a mut [TrunkFrame],
+}
+
+impl GridRun<'_> {
+    /// Sets point `i` of the run to that of context `ctx`.
+    pub(crate) fn set(&mut self, i: usize, ctx: &TrunkContext) {
+        self.frames[i] = TrunkFrame::new(self.model, ctx, self.g);
     }
 }
 

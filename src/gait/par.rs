@@ -1,0 +1,168 @@
+//! The gait solve's work split over threads: stages 1–2 point by point on the half-sample grid, the shooting
+//! segments of every residual evaluation of the trunk's boundary-value problem, and stage 4 sample by sample.
+//!
+//! Each part is a contiguous run of points (or segments), computed exactly as one thread computes it alone and
+//! put back in order, so a result does not depend on the number of threads, bit for bit (tested). The parts
+//! run on rayon's global pool, whose threads live as long as the process: a solve starts a dozen parallel
+//! parts, and threads started for each (scoped threads) cost a quarter of what two threads saved (their
+//! start and their stacks' page faults). In an FMU's shared library the pool's threads keep the library
+//! loaded (their thread-local destructors pin it, as the C runtime does for any such thread), so a host's
+//! unload never pulls code from under them.
+//!
+//! How many parts: [`set_threads`], else the environment variable [`THREADS_ENV`], else the pool's threads
+//! (the cores, or `RAYON_NUM_THREADS`) up to [`MAX_THREADS`]. One part runs on the calling thread, without the
+//! pool. A host that already runs one FMU instance per core (a parameter sweep) may set
+//! `BIPED_COSIM_THREADS=1`.
+
+use std::ops::Range;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::OnceLock;
+
+/// The environment variable that sets the number of threads of a gait solve (a whole number ≥ 1).
+pub const THREADS_ENV: &str = "BIPED_COSIM_THREADS";
+
+/// Most threads a gait solve uses by default (its parts get too short to pay for a thread beyond).
+pub const MAX_THREADS: usize = 8;
+
+/// Threads set by [`set_threads`] (0: not set).
+static SET: AtomicUsize = AtomicUsize::new(0);
+
+/// Sets the number of threads of every gait solve in this process from now on (`0`: back to the default).
+pub fn set_threads(n: usize) {
+    SET.store(n, Ordering::Relaxed);
+}
+
+/// The number of threads a gait solve uses now (see the module's documentation).
+pub fn threads() -> usize {
+    match SET.load(Ordering::Relaxed) {
+        0 => default_threads(),
+        n => n,
+    }
+}
+
+/// [`THREADS_ENV`] if set to a whole number ≥ 1, else the pool's threads up to [`MAX_THREADS`]; read once. A
+/// value that is not such a number is reported once on standard error and ignored.
+fn default_threads() -> usize {
+    static DEFAULT: OnceLock<usize> = OnceLock::new();
+    *DEFAULT.get_or_init(|| {
+        let cores = rayon::current_num_threads().clamp(1, MAX_THREADS);
+        match std::env::var(THREADS_ENV) {
+            Err(_) => cores,
+            Ok(v) => match v.trim().parse::<usize>() {
+                Ok(n) if n >= 1 => n,
+                _ => {
+                    eprintln!(
+                        "biped-cosim: {THREADS_ENV}={v:?} is not a whole number >= 1; using {cores} thread(s)"
+                    );
+                    cores
+                }
+            },
+        }
+    })
+}
+
+/// `0..len` cut into at most `parts` contiguous ranges of near-equal length, none shorter than `min_len`
+/// (one range when `len < 2 * min_len`).
+pub(crate) fn split(len: usize, parts: usize, min_len: usize) -> Vec<Range<usize>> {
+    let parts = parts.min(len / min_len.max(1)).max(1);
+    (0..parts)
+        .map(|p| len * p / parts..len * (p + 1) / parts)
+        .collect()
+}
+
+/// The items `0..weights.len()` cut into at most `parts` contiguous ranges of near-equal total weight, none
+/// lighter than `min_weight` (one range when the total is below `2 * min_weight`).
+pub(crate) fn split_weighted(
+    weights: &[usize],
+    parts: usize,
+    min_weight: usize,
+) -> Vec<Range<usize>> {
+    let total: usize = weights.iter().sum();
+    let parts = parts
+        .min(total / min_weight.max(1))
+        .min(weights.len())
+        .max(1);
+    let mut ranges = Vec::with_capacity(parts);
+    let (mut start, mut acc) = (0, 0);
+    for (i, w) in weights.iter().enumerate() {
+        acc += w;
+        // close a range once its share of the total is reached, or when only one item is left for each range
+        // still to come
+        let (p, left) = (ranges.len() + 1, weights.len() - (i + 1));
+        if p < parts && left >= parts - p && (acc * parts >= total * p || left == parts - p) {
+            ranges.push(start..i + 1);
+            start = i + 1;
+        }
+    }
+    ranges.push(start..weights.len());
+    ranges
+}
+
+/// `f` of every item, each a task of its own on rayon's pool (on this thread when there is one item); the
+/// results in the items' order. A panic in any of them is resumed here.
+pub(crate) fn map<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) -> Vec<T> {
+    if items.len() <= 1 {
+        return items.into_iter().map(f).collect();
+    }
+    use rayon::prelude::*;
+    let f = &f;
+    items.into_par_iter().with_max_len(1).map(f).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn split_covers_the_range_in_order() {
+        for (len, parts, min) in [
+            (0, 2, 1),
+            (1, 4, 1),
+            (10, 3, 1),
+            (3201, 2, 64),
+            (100, 8, 64),
+        ] {
+            let r = split(len, parts, min);
+            assert_eq!(r.first().unwrap().start, 0);
+            assert_eq!(r.last().unwrap().end, len);
+            assert!(r.windows(2).all(|w| w[0].end == w[1].start));
+            assert!(r.len() <= parts.max(1));
+            assert!(r.len() == 1 || r.iter().all(|x| x.len() >= min));
+        }
+        assert_eq!(split(100, 8, 64).len(), 1);
+        assert_eq!(split(3201, 2, 64), vec![0..1600, 1600..3201]);
+    }
+
+    #[test]
+    fn split_weighted_balances_and_keeps_every_item() {
+        let w = [10, 10, 10, 10, 1, 1, 1, 37];
+        let r = split_weighted(&w, 2, 1);
+        assert_eq!(r, vec![0..4, 4..8]);
+        let r = split_weighted(&w, 8, 1);
+        assert_eq!(r.len(), 8);
+        assert!(r.iter().all(|x| x.len() == 1));
+        assert_eq!(split_weighted(&w, 3, 100), vec![0..8]);
+        assert_eq!(split_weighted(&[], 2, 1), vec![0..0]);
+        for parts in 1..6 {
+            let r = split_weighted(&[5, 0, 0, 9, 2, 7, 7, 1, 3], parts, 2);
+            assert_eq!(r[0].start, 0);
+            assert_eq!(r.last().unwrap().end, 9);
+            assert!(r
+                .windows(2)
+                .all(|w| w[0].end == w[1].start && !w[0].is_empty()));
+        }
+    }
+
+    #[test]
+    fn map_keeps_the_order_and_resumes_panics() {
+        let out = map((0..5).collect(), |i: usize| i * i);
+        assert_eq!(out, vec![0, 1, 4, 9, 16]);
+        let caught = std::panic::catch_unwind(|| {
+            map(vec![1, 2, 3], |i: i32| {
+                assert!(i != 3, "item three");
+                i
+            })
+        });
+        assert!(caught.is_err());
+    }
+}
