@@ -31,7 +31,8 @@ use crate::dynamics::{
 use crate::gait::plan::FrameState;
 use crate::kinematics::Pose;
 use nalgebra::{
-    DMatrix, DVector, Matrix2, Matrix2x4, Matrix3, Matrix4, Point3, Vector2, Vector3, Vector4,
+    DMatrix, DVector, Matrix2, Matrix2x3, Matrix2x4, Matrix3, Matrix4, Point3, Vector2, Vector3,
+    Vector4,
 };
 
 /// What the trunk equation needs at one instant.
@@ -98,6 +99,8 @@ struct TrunkModel {
     /// $I_k R_k^T z_{k-1}$: link k's inertia (own axes) applied to its joint axis, which is
     /// $(0, \sin\alpha_k, \cos\alpha_k)$ in link k's frame.
     inertia_axis: [Vector3<f64>; 2],
+    /// Whether the first link has a mass or an inertia ([`zmp_terms`] skips it otherwise).
+    first_link_massive: bool,
 }
 
 impl TrunkModel {
@@ -119,6 +122,7 @@ impl TrunkModel {
             joints,
             bodies,
             inertia_axis,
+            first_link_massive: bodies[0].mass != 0.0 || bodies[0].inertia != Matrix3::zeros(),
         }
     }
 
@@ -168,133 +172,192 @@ type Angles = [(f64, f64); 2];
 /// Largest angle step (rad) taken by the series of [`TrunkModel::angles_near`].
 const SHIFT_LIMIT: f64 = 0.05;
 
-/// The trunk-independent part of the trunk equation at one instant.
+/// The trunk-independent part of the trunk equation at one instant that the state derivative reads
+/// ([`zmp_terms`]), in {T0}'s own axes: 168 bytes, which the RK4 passes stream ([`Frames`]).
 #[derive(Clone, Copy, Debug)]
-struct TrunkFrame {
+struct ZmpFrame {
     /// Time (s), for error messages.
     t: f64,
+    /// Angular velocity and acceleration of {T0}, and the acceleration of its origin minus gravity, in {T0}'s
+    /// axes.
+    w: Vector3<f64>,
+    dw: Vector3<f64>,
+    a: Vector3<f64>,
+    /// {T0}'s origin seen from the desired ZMP, in {T0}'s axes.
+    r: Vector3<f64>,
+    /// The first two rows of {T0}'s rotation: the world x and y components of a vector in {T0}'s axes.
+    horizontal: Matrix2x3<f64>,
+    /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
+    rk: Vector2<f64>,
+}
+
+/// The rest of the trunk-independent values at one instant, in world axes: what the spatial pass of the
+/// derivatives ([`accel_jacobian`]) and the search for kinks ([`kinks`]) read.
+#[derive(Clone, Copy, Debug)]
+struct SpatialFrame {
     /// World pose of {T0}.
     pose: Pose,
     /// Spatial velocity and acceleration of {T0}, gravity included ([`Motion::acceleration_of`]).
     v0: Motion,
     a0: Motion,
-    /// Angular velocity and acceleration of {T0}, and the acceleration of its origin minus gravity.
-    w0: Vector3<f64>,
-    dw0: Vector3<f64>,
+    /// Acceleration of {T0}'s origin minus gravity.
     ao0: Vector3<f64>,
-    /// The first joint's axis $z_0$ and $\omega_0\times z_0$.
-    z0: Vector3<f64>,
-    w0_z0: Vector3<f64>,
     /// Desired ZMP on the ground (m).
     zmp: (f64, f64),
-    /// Horizontal moment about the desired ZMP of the known wrench and of the chain's base body (N·m).
-    rk: Vector2<f64>,
 }
 
-impl TrunkFrame {
-    fn new(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> Self {
-        let t0 = ctx.hip.then(&m.base);
-        let z0 = t0.pose.rotation.matrix().column(2).into_owned();
-        let mut known = ctx.known;
-        let base_body = &m.base_body;
-        if base_body.mass != 0.0 || base_body.inertia != Matrix3::zeros() {
-            let bm = chain_body_motion(base_body, &t0.pose, &t0.base_motion());
-            known += body_inertial_wrench(base_body, &bm, g);
-        }
-        Self {
-            t: ctx.t,
-            pose: t0.pose,
-            v0: Motion::velocity_of(&t0),
-            a0: Motion::acceleration_of(&t0, g),
-            w0: t0.w,
-            dw0: t0.dw,
-            ao0: t0.a - g,
-            z0,
-            w0_z0: t0.w.cross(&z0),
-            zmp: ctx.zmp,
-            rk: zmp_residual(&known, ctx.zmp),
-        }
+/// Both parts of the trunk-independent values at the instant of `ctx`.
+fn frame(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> (ZmpFrame, SpatialFrame) {
+    let t0 = ctx.hip.then(&m.base);
+    let mut known = ctx.known;
+    let base_body = &m.base_body;
+    if base_body.mass != 0.0 || base_body.inertia != Matrix3::zeros() {
+        let bm = chain_body_motion(base_body, &t0.pose, &t0.base_motion());
+        known += body_inertial_wrench(base_body, &bm, g);
+    }
+    let r0 = t0.pose.rotation.matrix();
+    let o0 = t0.pose.translation.vector;
+    let ao0 = t0.a - g;
+    let p = Vector3::new(ctx.zmp.0, ctx.zmp.1, 0.0);
+    let z = ZmpFrame {
+        t: ctx.t,
+        w: r0.tr_mul(&t0.w),
+        dw: r0.tr_mul(&t0.dw),
+        a: r0.tr_mul(&ao0),
+        r: r0.tr_mul(&(o0 - p)),
+        horizontal: r0.fixed_rows::<2>(0).into_owned(),
+        rk: zmp_residual(&known, ctx.zmp),
+    };
+    let s = SpatialFrame {
+        pose: t0.pose,
+        v0: Motion::velocity_of(&t0),
+        a0: Motion::acceleration_of(&t0, g),
+        ao0,
+        zmp: ctx.zmp,
+    };
+    (z, s)
+}
+
+/// The trunk-independent values on a grid of instants, each point's [`ZmpFrame`] first: the RK4 passes without
+/// the derivative read only that (168 of the point's 400 bytes). One array, not two: two allocations of
+/// half the size each let the allocator return their pages to the system between solves (measured: 8 % of
+/// a cycle in page faults).
+#[derive(Clone, Debug, Default)]
+struct Frames(Vec<(ZmpFrame, SpatialFrame)>);
+
+impl Frames {
+    fn with_capacity(capacity: usize) -> Self {
+        Self(Vec::with_capacity(capacity))
+    }
+
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// The state derivative's part of point `i`.
+    #[inline(always)]
+    fn zmp(&self, i: usize) -> &ZmpFrame {
+        &self.0[i].0
+    }
+
+    /// The spatial part of point `i`.
+    #[inline(always)]
+    fn spatial(&self, i: usize) -> &SpatialFrame {
+        &self.0[i].1
+    }
+
+    /// Appends the instant of `ctx`.
+    fn push(&mut self, m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) {
+        self.0.push(frame(m, ctx, g));
+    }
+
+    /// Appends point `i` of `other`.
+    fn push_from(&mut self, other: &Frames, i: usize) {
+        self.0.push(other.0[i]);
+    }
+}
+
+impl FromIterator<(ZmpFrame, SpatialFrame)> for Frames {
+    fn from_iter<I: IntoIterator<Item = (ZmpFrame, SpatialFrame)>>(iter: I) -> Self {
+        Self(iter.into_iter().collect())
     }
 }
 
 /// The trunk links' inertial wrench (minus weight) as the horizontal moment about the desired ZMP,
 /// $K_1\ddot q_T + K_2$ of (3.5): returns $(K_1, K_2)$.
 ///
-/// Only what that moment needs, by the classical Newton–Euler recursion of the two links: the links' angular
-/// velocities and accelerations, the accelerations of their centres of mass (through the joint origins $o_0$
-/// and $o_1$, which lie on the joint axes), and each link's moment about its centre of mass
+/// Only what that moment needs, by the classical Newton–Euler recursion of the two links in {T0}'s axes (where
+/// the first joint's axis is $z_0 = e_z$ and its origin $o_0 = 0$): the links' angular velocities and
+/// accelerations, the accelerations of their centres of mass (through the joint origins $o_0$ and $o_1$, which
+/// lie on the joint axes), and each link's moment about its centre of mass
 /// $R(I R^T\dot\omega) + \omega\times R(I R^T\omega)$ with the inertia in the link's own axes. The
 /// $\ddot q_T$ columns are $\partial\dot\omega/\partial\ddot q_j = z_{j-1}$ and
 /// $\partial a_c/\partial\ddot q_j = z_{j-1}\times(c - o_{j-1})$; $R_k^T z_{k-1}$ is a constant of the
-/// link ([`TrunkModel::inertia_axis`]). The same quantity as the spatial pass
+/// link ([`TrunkModel::inertia_axis`]). The moment about the desired ZMP $p$ of the links' wrench
+/// $(F, M_c)$ is $R_0\big(\sum (c + r)\times F + M_c\big)$ with $r = R_0^T(o_0 - p)$
+/// ([`ZmpFrame::r`]); its horizontal part takes the first two rows of $R_0$ only. A link without mass and
+/// inertia (the biped's first trunk link) is skipped. The same quantity as the spatial pass
 /// [`PreparedChain::link_wrench`] (tested against it) with fewer operations: no spatial inertias
-/// $R I R^T$, no momenta, only the two horizontal components at the end.
+/// $R I R^T$, no momenta, no world axes.
 #[inline(always)]
 fn zmp_terms(
     m: &TrunkModel,
-    f: &TrunkFrame,
+    f: &ZmpFrame,
     x: &TrunkState,
     angles: &Angles,
 ) -> (Matrix2<f64>, Vector2<f64>) {
-    let r0 = f.pose.rotation.matrix();
-    let o0 = f.pose.translation.vector;
-    let z0 = f.z0;
-    let (rj1, tj1) = m.joint(0, angles[0]);
-    let o1 = o0 + r0 * tj1;
-    let r1 = r0 * rj1;
+    let (r1, o1) = m.joint(0, angles[0]);
     let (rj2, tj2) = m.joint(1, angles[1]);
     let o2 = o1 + r1 * tj2;
     let r2 = r1 * rj2;
     let z1 = r1.column(2).into_owned();
     let [b1, b2] = &m.bodies;
-    let c1 = o1 + r1 * b1.com;
     let c2 = o2 + r2 * b2.com;
-    // angular velocities, and angular accelerations at zero joint accelerations
-    let w1 = f.w0 + z0 * x[2];
-    let dw1 = f.dw0 + f.w0_z0 * x[2];
-    let w2 = w1 + z1 * x[3];
-    let dw2 = dw1 + w1.cross(&z1) * x[3];
+    let (qd1, qd2) = (x[2], x[3]);
+    // angular velocities, and angular accelerations at zero joint accelerations (ω₀ × e_z = (ω_y, −ω_x, 0))
+    let w1 = Vector3::new(f.w.x, f.w.y, f.w.z + qd1);
+    let dw1 = Vector3::new(f.dw.x + f.w.y * qd1, f.dw.y - f.w.x * qd1, f.dw.z);
+    let w2 = w1 + z1 * qd2;
+    let dw2 = dw1 + w1.cross(&z1) * qd2;
     // accelerations (minus gravity) of o1 and of the centres of mass at zero joint accelerations
-    let (e1, d1, d2) = (o1 - o0, c1 - o0, c2 - o1);
-    let a1 = f.ao0 + dw1.cross(&d1) + w1.cross(&w1.cross(&d1));
-    let ao1 = f.ao0 + dw1.cross(&e1) + w1.cross(&w1.cross(&e1));
+    let ao1 = f.a + dw1.cross(&o1) + w1.cross(&w1.cross(&o1));
+    let d2 = c2 - o1;
     let a2 = ao1 + dw2.cross(&d2) + w2.cross(&w2.cross(&d2));
-    // moments about the centres of mass, in the links' own axes then turned to the world
+    // moments about the centres of mass, in the links' own axes then turned to {T0}'s
     let about_com = |r: &Matrix3<f64>, b: &Body, w: &Vector3<f64>, dw: &Vector3<f64>| {
         let (lw, ldw) = (r.tr_mul(w), r.tr_mul(dw));
         r * (b.inertia * ldw + lw.cross(&(b.inertia * lw)))
     };
-    let p = Vector3::new(f.zmp.0, f.zmp.1, 0.0);
-    let (p1, p2) = (c1 - p, c2 - p);
-    let bias = about_com(&r1, b1, &w1, &dw1)
-        + p1.cross(&(b1.mass * a1))
-        + about_com(&r2, b2, &w2, &dw2)
-        + p2.cross(&(b2.mass * a2));
-    let col1 = r1 * m.inertia_axis[0]
-        + p1.cross(&(b1.mass * z0.cross(&d1)))
-        + r2 * (b2.inertia * r2.tr_mul(&z0))
-        + p2.cross(&(b2.mass * z0.cross(&(c2 - o0))));
+    // e_z × v = (−v_y, v_x, 0); R₂ᵀ e_z is R₂'s last row
+    let ez_cross = |v: &Vector3<f64>| Vector3::new(-v.y, v.x, 0.0);
+    let p2 = c2 + f.r;
+    let r2t_ez = Vector3::new(r2[(2, 0)], r2[(2, 1)], r2[(2, 2)]);
+    let mut bias = about_com(&r2, b2, &w2, &dw2) + p2.cross(&(b2.mass * a2));
+    let mut col1 = r2 * (b2.inertia * r2t_ez) + p2.cross(&(b2.mass * ez_cross(&c2)));
     let col2 = r2 * m.inertia_axis[1] + p2.cross(&(b2.mass * z1.cross(&d2)));
-    (
-        Matrix2::new(col1.x, col2.x, col1.y, col2.y),
-        Vector2::new(bias.x, bias.y),
-    )
+    if m.first_link_massive {
+        let c1 = o1 + r1 * b1.com;
+        let a1 = f.a + dw1.cross(&c1) + w1.cross(&w1.cross(&c1));
+        let p1 = c1 + f.r;
+        bias += about_com(&r1, b1, &w1, &dw1) + p1.cross(&(b1.mass * a1));
+        col1 += r1 * m.inertia_axis[0] + p1.cross(&(b1.mass * ez_cross(&c1)));
+    }
+    let hz = &f.horizontal;
+    let (k1c1, k1c2) = (hz * col1, hz * col2);
+    (Matrix2::new(k1c1.x, k1c2.x, k1c1.y, k1c2.y), hz * bias)
 }
 
-/// Trunk accelerations from (3.5) at state `x` and, when `jac` is given, their derivative
-/// $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4).
+/// Trunk accelerations from (3.5) at state `x`, and $K_1^{-1}$.
 ///
 /// The horizontal moment about the desired ZMP of the trunk links' wrench is $K_1\ddot q_T + K_2$
-/// ([`zmp_terms`]), so (3.5) is the 2×2 solve $\ddot q_T = -K_1^{-1}(K_2 + r_k)$; its derivative follows from
-/// the exact state derivatives of the spatial Newton–Euler pass ([`crate::dynamics::LinkWrench`]),
-/// $-K_1^{-1}\,\partial(\text{residual})/\partial x$ at the solution.
+/// ([`zmp_terms`]), so (3.5) is the 2×2 solve $\ddot q_T = -K_1^{-1}(K_2 + r_k)$.
+#[inline(always)]
 fn accel(
     m: &TrunkModel,
-    f: &TrunkFrame,
+    f: &ZmpFrame,
     x: &TrunkState,
     angles: &Angles,
-    jac: Option<&mut Matrix2x4<f64>>,
-) -> Result<Vector2<f64>> {
+) -> Result<(Vector2<f64>, Matrix2<f64>)> {
     let (k1, bias) = zmp_terms(m, f, x, angles);
     let r0 = f.rk + bias;
     let det = k1.determinant();
@@ -303,10 +366,19 @@ fn accel(
         return Err(GaitError::TrunkSingular { time: f.t, det });
     }
     let k1inv = Matrix2::new(k1[(1, 1)], -k1[(0, 1)], -k1[(1, 0)], k1[(0, 0)]) / det;
-    let qdd = -(k1inv * r0);
-    let Some(jac) = jac else {
-        return Ok(qdd);
-    };
+    Ok((-(k1inv * r0), k1inv))
+}
+
+/// The derivative $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4) of [`accel`]'s accelerations `qdd` at
+/// state `x` ($K_1^{-1}$ = `k1inv`), from the exact state derivatives of the spatial Newton–Euler pass
+/// ([`crate::dynamics::LinkWrench`]): $-K_1^{-1}\,\partial(\text{residual})/\partial x$ at the solution.
+fn accel_jacobian(
+    m: &TrunkModel,
+    f: &SpatialFrame,
+    x: &TrunkState,
+    qdd: &Vector2<f64>,
+    k1inv: &Matrix2<f64>,
+) -> Matrix2x4<f64> {
     let lw = m.links.link_wrench(
         &f.pose,
         &Vector2::new(x[0], x[1]),
@@ -315,15 +387,14 @@ fn accel(
         &f.a0,
     );
     let horizontal = |w: &Wrench| zmp_residual(w, f.zmp);
-    let (d_q, d_qd) = lw.state_derivatives(&qdd);
+    let (d_q, d_qd) = lw.state_derivatives(qdd);
     let d = Matrix2x4::from_columns(&[
         horizontal(&d_q[0]),
         horizontal(&d_q[1]),
         horizontal(&d_qd[0]),
         horizontal(&d_qd[1]),
     ]);
-    *jac = -(k1inv * d);
-    Ok(qdd)
+    -(k1inv * d)
 }
 
 /// Trunk accelerations that keep the ZMP on plan, from (3.5).
@@ -336,13 +407,7 @@ pub fn trunk_qdd(
 ) -> Result<Vector2<f64>> {
     let m = TrunkModel::new(trunk);
     let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
-    accel(
-        &m,
-        &TrunkFrame::new(&m, ctx, gravity),
-        &x,
-        &m.angles(&x),
-        None,
-    )
+    Ok(accel(&m, &frame(&m, ctx, gravity).0, &x, &m.angles(&x))?.0)
 }
 
 /// [`trunk_qdd`] and its derivative $\partial\ddot q_T/\partial(q_T,\dot q_T)$ (2×4, columns q1, q2, q̇1, q̇2).
@@ -355,10 +420,9 @@ pub fn trunk_qdd_jacobian(
 ) -> Result<(Vector2<f64>, Matrix2x4<f64>)> {
     let m = TrunkModel::new(trunk);
     let x = TrunkState::new(q.x, q.y, qd.x, qd.y);
-    let mut jac = Matrix2x4::zeros();
-    let f = TrunkFrame::new(&m, ctx, gravity);
-    let qdd = accel(&m, &f, &x, &m.angles(&x), Some(&mut jac))?;
-    Ok((qdd, jac))
+    let (z, s) = frame(&m, ctx, gravity);
+    let (qdd, k1inv) = accel(&m, &z, &x, &m.angles(&x))?;
+    Ok((qdd, accel_jacobian(&m, &s, &x, &qdd, &k1inv)))
 }
 
 /// Trunk state (q1, q2, q̇1, q̇2).
@@ -366,8 +430,8 @@ pub type TrunkState = Vector4<f64>;
 
 /// State derivative at `x` (DH angles' sines and cosines `angles`).
 #[inline(always)]
-fn rate(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState, angles: &Angles) -> Result<TrunkState> {
-    let qdd = accel(m, f, x, angles, None)?;
+fn rate(m: &TrunkModel, f: &ZmpFrame, x: &TrunkState, angles: &Angles) -> Result<TrunkState> {
+    let (qdd, _) = accel(m, f, x, angles)?;
     Ok(TrunkState::new(x[2], x[3], qdd.x, qdd.y))
 }
 
@@ -375,14 +439,13 @@ fn rate(m: &TrunkModel, f: &TrunkFrame, x: &TrunkState, angles: &Angles) -> Resu
 #[inline]
 fn rate_and_variation(
     m: &TrunkModel,
-    f: &TrunkFrame,
+    (z, s): (&ZmpFrame, &SpatialFrame),
     x: &TrunkState,
     angles: &Angles,
     mm: &Matrix4<f64>,
 ) -> Result<(TrunkState, Matrix4<f64>)> {
-    let mut b = Matrix2x4::zeros();
-    let qdd = accel(m, f, x, angles, Some(&mut b))?;
-    let lower = b * mm;
+    let (qdd, k1inv) = accel(m, z, x, angles)?;
+    let lower = accel_jacobian(m, s, x, &qdd, &k1inv) * mm;
     let mut am = Matrix4::zeros();
     am.fixed_rows_mut::<2>(0).copy_from(&mm.fixed_rows::<2>(2));
     am.fixed_rows_mut::<2>(2).copy_from(&lower);
@@ -409,7 +472,7 @@ struct Record<'a> {
 #[allow(clippy::too_many_arguments)]
 fn flow(
     m: &TrunkModel,
-    frames: &[TrunkFrame],
+    frames: &Frames,
     h: f64,
     i0: usize,
     i1: usize,
@@ -425,7 +488,7 @@ fn flow(
 #[inline(always)]
 fn flow_with(
     m: &TrunkModel,
-    frames: &[TrunkFrame],
+    frames: &Frames,
     step: impl Fn(usize) -> f64,
     i0: usize,
     i1: usize,
@@ -438,7 +501,11 @@ fn flow_with(
         |x: &TrunkState| x.iter().all(|v| v.is_finite()) && x[0].abs() <= 1e3 && x[1].abs() <= 1e3;
     for i in i0..i1 {
         let h = step(i);
-        let (f0, fm, f1) = (&frames[2 * i], &frames[2 * i + 1], &frames[2 * i + 2]);
+        let (f0, fm, f1) = (
+            frames.zmp(2 * i),
+            frames.zmp(2 * i + 1),
+            frames.zmp(2 * i + 2),
+        );
         // the stages' angles from those at the step's start ([`TrunkModel::angles_near`])
         let a1 = m.angles(&x);
         let y2 = |k1: &TrunkState| x + 0.5 * h * k1;
@@ -458,20 +525,25 @@ fn flow_with(
                 x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
             }
             Some(p) => {
-                let (k1, v1) = rate_and_variation(m, f0, &x, &a1, p)?;
+                let (s0, sm, s1) = (
+                    frames.spatial(2 * i),
+                    frames.spatial(2 * i + 1),
+                    frames.spatial(2 * i + 2),
+                );
+                let (k1, v1) = rate_and_variation(m, (f0, s0), &x, &a1, p)?;
                 if let Some(r) = rec.as_mut() {
                     r.states[i - i0] = x;
                     r.qdd[i - i0] = Vector2::new(k1[2], k1[3]);
                 }
                 let x2 = y2(&k1);
                 let a2 = m.angles_near(&a1, &x, &x2);
-                let (k2, v2) = rate_and_variation(m, fm, &x2, &a2, &(*p + 0.5 * h * v1))?;
+                let (k2, v2) = rate_and_variation(m, (fm, sm), &x2, &a2, &(*p + 0.5 * h * v1))?;
                 let x3 = x + 0.5 * h * k2;
                 let a3 = m.angles_near(&a1, &x, &x3);
-                let (k3, v3) = rate_and_variation(m, fm, &x3, &a3, &(*p + 0.5 * h * v2))?;
+                let (k3, v3) = rate_and_variation(m, (fm, sm), &x3, &a3, &(*p + 0.5 * h * v2))?;
                 let x4 = x + h * k3;
                 let a4 = m.angles_near(&a1, &x, &x4);
-                let (k4, v4) = rate_and_variation(m, f1, &x4, &a4, &(*p + h * v3))?;
+                let (k4, v4) = rate_and_variation(m, (f1, s1), &x4, &a4, &(*p + h * v3))?;
                 x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
                 *p += h / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
             }
@@ -500,9 +572,9 @@ pub fn integrate(
     out: Option<&mut Vec<TrunkState>>,
 ) -> Result<TrunkState> {
     let m = TrunkModel::new(trunk);
-    let frames: Vec<TrunkFrame> = ctx[2 * i0..=2 * i1]
+    let frames: Frames = ctx[2 * i0..=2 * i1]
         .iter()
-        .map(|c| TrunkFrame::new(&m, c, g))
+        .map(|c| frame(&m, c, g))
         .collect();
     let steps = i1 - i0;
     match out {
@@ -570,7 +642,7 @@ struct Shot {
 /// The multiple-shooting equations of one trunk BVP.
 struct Shooting<'a> {
     model: TrunkModel,
-    frames: Vec<TrunkFrame>,
+    frames: Frames,
     h: f64,
     /// Step lengths of a non-uniform grid (s; `None`: every step `h`).
     steps: Option<Vec<f64>>,
@@ -726,7 +798,7 @@ fn coarse_grid(starts: &[usize], n: usize, kinks: &[usize]) -> Option<(Vec<usize
 /// {T0}'s angular acceleration and the acceleration of its origin): a second difference at least
 /// [`KINK_RATIO`] times those two points away on either side, and above rounding. Only the coarse grid
 /// depends on them, so a kink missed or a point taken for one costs time, never accuracy.
-fn kinks(frames: &[TrunkFrame]) -> Vec<usize> {
+fn kinks(frames: &Frames) -> Vec<usize> {
     let len = frames.len();
     let mut found = Vec::new();
     if len < 9 {
@@ -734,11 +806,11 @@ fn kinks(frames: &[TrunkFrame]) -> Vec<usize> {
     }
     // one pass over the frames (a few hundred bytes each) into the eight values watched
     let values: Vec<[f64; 8]> = frames
+        .0
         .iter()
-        .map(|f| {
-            [
-                f.rk.x, f.rk.y, f.ao0.x, f.ao0.y, f.ao0.z, f.dw0.x, f.dw0.y, f.dw0.z,
-            ]
+        .map(|(z, s)| {
+            let (a, dw) = (&s.ao0, &s.a0.angular);
+            [z.rk.x, z.rk.y, a.x, a.y, a.z, dw.x, dw.y, dw.z]
         })
         .collect();
     let mut floor = [0.0f64; 8];
@@ -902,7 +974,7 @@ impl Shooting<'_> {
     #[allow(clippy::too_many_arguments)]
     fn new<'a>(
         model: TrunkModel,
-        frames: Vec<TrunkFrame>,
+        frames: Frames,
         h: f64,
         starts: &'a [usize],
         n: usize,
@@ -1076,7 +1148,7 @@ pub fn solve_bvp(
 pub(crate) struct TrunkGrid {
     model: TrunkModel,
     g: Vector3<f64>,
-    frames: Vec<TrunkFrame>,
+    frames: Frames,
 }
 
 impl TrunkGrid {
@@ -1085,13 +1157,13 @@ impl TrunkGrid {
         Self {
             model: TrunkModel::new(trunk),
             g: *g,
-            frames: Vec::with_capacity(capacity),
+            frames: Frames::with_capacity(capacity),
         }
     }
 
     /// Appends the point of context `ctx`.
     pub(crate) fn push(&mut self, ctx: &TrunkContext) {
-        self.frames.push(TrunkFrame::new(&self.model, ctx, &self.g));
+        self.frames.push(&self.model, ctx, &self.g);
     }
 }
 
@@ -1117,12 +1189,12 @@ pub(crate) fn solve_bvp_on(
     };
     let coarse = coarse_at.as_ref().and_then(|(grid, starts)| {
         // sample j of the coarse grid is sample grid[j]; the middle of its step, half-sample grid[j] + grid[j+1]
-        let mut frames_c = Vec::with_capacity(2 * grid.len() - 1);
+        let mut frames_c = Frames::with_capacity(2 * grid.len() - 1);
         for w in grid.windows(2) {
-            frames_c.push(frames[2 * w[0]]);
-            frames_c.push(frames[w[0] + w[1]]);
+            frames_c.push_from(&frames, 2 * w[0]);
+            frames_c.push_from(&frames, w[0] + w[1]);
         }
-        frames_c.push(frames[2 * n]);
+        frames_c.push_from(&frames, 2 * n);
         let mut sh = Shooting::new(model.clone(), frames_c, h, starts, grid.len() - 1, boundary);
         sh.steps = Some(grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect());
         sh.newton(DVector::zeros(sh.dim)).ok()
@@ -1162,7 +1234,7 @@ pub(crate) fn solve_bvp_on(
         states, mut qdd, ..
     } = shot;
     let (model, xn) = (&shooting.model, &states[n]);
-    qdd[n] = accel(model, &shooting.frames[2 * n], xn, &model.angles(xn), None)?;
+    qdd[n] = accel(model, shooting.frames.zmp(2 * n), xn, &model.angles(xn))?.0;
     let boundary_residual = match boundary {
         TrunkBoundary::Periodic => (states[n] - states[0]).norm(),
         TrunkBoundary::RestToRest => {
@@ -1267,13 +1339,13 @@ mod tests {
         let ctx = context();
         for trunk in trunks() {
             let m = TrunkModel::new(&trunk);
-            let f = TrunkFrame::new(&m, &ctx, &g);
+            let (z, f) = frame(&m, &ctx, &g);
             for x in [
                 TrunkState::new(0.0, 0.0, 0.0, 0.0),
                 TrunkState::new(0.4, -0.3, 1.2, -0.8),
                 TrunkState::new(-0.7, 0.5, -2.0, 1.5),
             ] {
-                let (k1, bias) = zmp_terms(&m, &f, &x, &m.angles(&x));
+                let (k1, bias) = zmp_terms(&m, &z, &x, &m.angles(&x));
                 let lw = m.links.link_wrench(
                     &f.pose,
                     &Vector2::new(x[0], x[1]),
@@ -1404,7 +1476,7 @@ mod tests {
         let base = context();
         let (n, h) = (100, 1e-3);
         // smooth motion and moment, and a slope jump of 400 N·m/s at `kink` (s)
-        let frames = |kink: Option<f64>| -> Vec<TrunkFrame> {
+        let frames = |kink: Option<f64>| -> Frames {
             (0..=2 * n)
                 .map(|k| {
                     let mut c = base;
@@ -1414,7 +1486,7 @@ mod tests {
                     if let Some(tk) = kink {
                         c.known.moment.y += 400.0 * (c.t - tk).max(0.0);
                     }
-                    TrunkFrame::new(&m, &c, &g)
+                    frame(&m, &c, &g)
                 })
                 .collect()
         };
@@ -1444,7 +1516,7 @@ mod tests {
             })
             .collect();
         let m = TrunkModel::new(&robot.trunk);
-        let frames: Vec<TrunkFrame> = ctx.iter().map(|c| TrunkFrame::new(&m, c, &g)).collect();
+        let frames: Frames = ctx.iter().map(|c| frame(&m, c, &g)).collect();
         let x0 = TrunkState::new(0.1, -0.05, 0.3, 0.2);
         let mut phi = Matrix4::identity();
         let end = flow(&m, &frames, h, 0, n, x0, Some(&mut phi), None).unwrap();
