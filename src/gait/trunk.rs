@@ -239,9 +239,7 @@ fn frame(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> (ZmpFrame, Spa
 }
 
 /// The trunk-independent values on a grid of instants, each point's [`ZmpFrame`] first: the RK4 passes without
-/// the derivative read only that (168 of the point's 400 bytes). One array, not two: two allocations of
-/// half the size each let the allocator return their pages to the system between solves (measured: 8 % of
-/// a cycle in page faults).
+/// the derivative read only that (168 of the point's 400 bytes).
 #[derive(Clone, Debug, Default)]
 struct Frames(Vec<(ZmpFrame, SpatialFrame)>);
 
