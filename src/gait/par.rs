@@ -9,6 +9,10 @@
 //! loaded (their thread-local destructors pin it, as the C runtime does for any such thread), so a host's
 //! unload never pulls code from under them.
 //!
+//! A process forked after the pool started (Python's `multiprocessing` forks by default on Linux) has no pool
+//! threads: there the parts run on scoped threads started for them ([`std::thread::scope`]), which a fork
+//! cannot leave behind (tested through FMPy, `tests/python/test_fmu_fork.py`).
+//!
 //! How many parts: [`set_threads`], else the environment variable [`THREADS_ENV`], else the pool's threads
 //! (the cores, or `RAYON_NUM_THREADS`) up to [`MAX_THREADS`]. One part runs on the calling thread, without the
 //! pool. A host that already runs one FMU instance per core (a parameter sweep) may set
@@ -23,6 +27,14 @@ pub const THREADS_ENV: &str = "BIPED_COSIM_THREADS";
 
 /// Most threads a gait solve uses by default (its parts get too short to pay for a thread beyond).
 pub const MAX_THREADS: usize = 8;
+
+/// The process rayon's pool was started in (its threads exist only there).
+static POOL_PROCESS: OnceLock<u32> = OnceLock::new();
+
+/// Whether this process is the one rayon's pool started in (starting it now if not started yet).
+fn pool_is_here() -> bool {
+    *POOL_PROCESS.get_or_init(std::process::id) == std::process::id()
+}
 
 /// Threads set by [`set_threads`] (0: not set).
 static SET: AtomicUsize = AtomicUsize::new(0);
@@ -45,7 +57,11 @@ pub fn threads() -> usize {
 fn default_threads() -> usize {
     static DEFAULT: OnceLock<usize> = OnceLock::new();
     *DEFAULT.get_or_init(|| {
-        let cores = rayon::current_num_threads().clamp(1, MAX_THREADS);
+        let cores = if pool_is_here() {
+            rayon::current_num_threads().clamp(1, MAX_THREADS)
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get().min(MAX_THREADS))
+        };
         match std::env::var(THREADS_ENV) {
             Err(_) => cores,
             Ok(v) => match v.trim().parse::<usize>() {
@@ -104,9 +120,29 @@ pub(crate) fn map<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) ->
     if items.len() <= 1 {
         return items.into_iter().map(f).collect();
     }
+    if !pool_is_here() {
+        return map_scoped(items, f);
+    }
     use rayon::prelude::*;
     let f = &f;
     items.into_par_iter().with_max_len(1).map(f).collect()
+}
+
+/// [`map`] without the pool: the first item on this thread, each other on a thread started for it.
+fn map_scoped<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) -> Vec<T> {
+    let f = &f;
+    std::thread::scope(|s| {
+        let mut items = items.into_iter();
+        let first = items.next().map(f);
+        let others: Vec<_> = items.map(|i| s.spawn(move || f(i))).collect();
+        first
+            .into_iter()
+            .chain(others.into_iter().map(|h| match h.join() {
+                Ok(t) => t,
+                Err(e) => std::panic::resume_unwind(e),
+            }))
+            .collect()
+    })
 }
 
 #[cfg(test)]
@@ -151,6 +187,21 @@ mod tests {
                 .windows(2)
                 .all(|w| w[0].end == w[1].start && !w[0].is_empty()));
         }
+    }
+
+    #[test]
+    fn map_without_the_pool_keeps_the_order_and_resumes_panics() {
+        assert_eq!(
+            map_scoped((0..5).collect(), |i: usize| i * i),
+            vec![0, 1, 4, 9, 16]
+        );
+        let caught = std::panic::catch_unwind(|| {
+            map_scoped(vec![1, 2, 3], |i: i32| {
+                assert!(i != 2, "item two");
+                i
+            })
+        });
+        assert!(caught.is_err());
     }
 
     #[test]
