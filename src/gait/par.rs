@@ -2,10 +2,10 @@
 //! segments of every residual evaluation of the trunk's boundary-value problem, and stage 4 sample by sample.
 //!
 //! Each part is a contiguous run of points (or segments), computed exactly as one thread computes it alone and
-//! put back in order, so a result does not depend on the number of threads, bit for bit (tested). The parts
-//! run on rayon's global pool, whose threads live as long as the process: a solve starts a dozen parallel
-//! parts, and threads started for each (scoped threads) cost a quarter of what two threads saved (their
-//! start and their stacks' page faults). In an FMU's shared library the pool's threads keep the library
+//! put back in order, so a result does not depend on the number of threads, bit for bit (tested). The calling
+//! thread computes the first part and rayon's global pool the others ([`map`]); the pool's threads live as long
+//! as the process: a solve starts a dozen parallel parts, and threads started for each (scoped threads) cost a
+//! quarter of what two threads saved (their start and their stacks' page faults). In an FMU's shared library the pool's threads keep the library
 //! loaded (their thread-local destructors pin it, as the C runtime does for any such thread), so a host's
 //! unload never pulls code from under them.
 //!
@@ -14,8 +14,7 @@
 //! cannot leave behind (tested through FMPy, `tests/python/test_fmu_fork.py`).
 //!
 //! How many parts: [`set_threads`], else the environment variable [`THREADS_ENV`], else the pool's threads
-//! (the cores, or `RAYON_NUM_THREADS`) up to [`MAX_THREADS`]. One part runs on the calling thread, without the
-//! pool. A host that already runs one FMU instance per core (a parameter sweep) may set
+//! (the cores, or `RAYON_NUM_THREADS`) up to [`MAX_THREADS`]. With one part, the calling thread alone runs it. A host that already runs one FMU instance per core (a parameter sweep) may set
 //! `BIPED_COSIM_THREADS=1`.
 
 use std::ops::Range;
@@ -114,8 +113,13 @@ pub(crate) fn split_weighted(
     ranges
 }
 
-/// `f` of every item, each a task of its own on rayon's pool (on this thread when there is one item); the
-/// results in the items' order. A panic in any of them is resumed here.
+/// `f` of every item, the first on this thread and each other a task on rayon's pool; the results in the
+/// items' order. A panic in any of them is resumed here.
+///
+/// The calling thread computes a part itself rather than hand all of them to the pool and wait: after the
+/// caller has been busy elsewhere (a host running other models between two solves), a solve whose parts all
+/// went to the pool took 18–23 ms instead of 12 (the default walk, 25 ms of other work before each solve), one
+/// that keeps a part 12–14 ms.
 pub(crate) fn map<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) -> Vec<T> {
     if items.len() <= 1 {
         return items.into_iter().map(f).collect();
@@ -123,9 +127,22 @@ pub(crate) fn map<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) ->
     if !pool_is_here() {
         return map_scoped(items, f);
     }
-    use rayon::prelude::*;
     let f = &f;
-    items.into_par_iter().with_max_len(1).map(f).collect()
+    let mut out: Vec<Option<T>> = items.iter().map(|_| None).collect();
+    rayon::in_place_scope(|s| {
+        let mut items = items.into_iter();
+        let mut slots = out.iter_mut();
+        let (first, first_slot) = (items.next(), slots.next());
+        for (item, slot) in items.zip(slots) {
+            s.spawn(move |_| *slot = Some(f(item)));
+        }
+        if let (Some(item), Some(slot)) = (first, first_slot) {
+            *slot = Some(f(item));
+        }
+    });
+    out.into_iter()
+        .map(|t| t.expect("every part computed"))
+        .collect()
 }
 
 /// [`map`] without the pool: the first item on this thread, each other on a thread started for it.
@@ -133,8 +150,10 @@ fn map_scoped<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) -> Vec
     let f = &f;
     std::thread::scope(|s| {
         let mut items = items.into_iter();
-        let first = items.next().map(f);
+        let first = items.next();
+        // the others started before this thread computes the first
         let others: Vec<_> = items.map(|i| s.spawn(move || f(i))).collect();
+        let first = first.map(f);
         first
             .into_iter()
             .chain(others.into_iter().map(|h| match h.join() {
