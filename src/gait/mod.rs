@@ -106,8 +106,8 @@ pub const CONTINUATION_STEPS: usize = 10;
 /// Longest shooting segment of the trunk boundary-value problem (s).
 pub const SHOOTING_SPAN: f64 = 0.1;
 
-/// Fewest half-sample points of stages 1–2 (or samples of stage 4) given to a thread of their own ([`par`]):
-/// about 0.1 ms of work at 1.7 µs a point, a few times the cost of starting the thread.
+/// Fewest half-sample points of stages 1–2 (or samples of stage 4) given to a part of their own ([`par`]):
+/// about 0.1 ms of work at 1.7 µs a point, several times what handing a part to another thread costs.
 const MIN_POINTS_PER_THREAD: usize = 64;
 
 /// What stage 4 needs of one leg at one instant: the joint state, the bodies' inertial wrenches minus weights

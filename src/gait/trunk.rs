@@ -624,8 +624,9 @@ pub struct TrunkSolution {
 /// grids' Jacobians differ by ≈ 3e-4 relative).
 const PLAIN_TRIAL_BELOW: f64 = 3e-3;
 
-/// Fewest RK4 steps of shooting segments given to a thread of their own in one residual evaluation ([`par`]):
-/// about 20 µs of work without the Jacobian, the cost of starting the thread.
+/// Fewest RK4 steps of shooting segments given to a part of their own in one residual evaluation ([`par`]):
+/// about 15 µs of work without the Jacobian, what handing a part to another thread costs. (400 left the
+/// coarse grid's evaluations on one thread and made the default walk's solve 1.5–2.5 ms slower.)
 const MIN_STEPS_PER_THREAD: usize = 32;
 
 /// Newton tolerance on the norm of the shooting residual.
