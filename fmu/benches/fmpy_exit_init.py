@@ -3,8 +3,9 @@ parameters: 4 steps from standing to standing), FMI 2 and FMI 3, for one or more
 interleaved in one process (A2, A3, B2, B3, A2, ...), so that a loaded machine slows all of them alike.
 
 Each call: instantiate, enter initialisation mode, then `exitInitializationMode()` timed by the wall clock and
-by the calling thread's CPU time (the FMU computes in that thread; on a loaded machine the wall time also holds
-the time the thread waited for a core), terminate, free. One warm-up call per FMU first. Prints the medians.
+by the calling thread's CPU time (on a loaded machine the wall time also holds the time the thread waited for a
+core; the walk solve runs its parts on both cores, the calling thread computing one of them, so its CPU time is
+only that part's: read the wall time), terminate, free. One warm-up call per FMU first. Prints the medians.
 
 Usage: .venv/bin/python fmu/benches/fmpy_exit_init.py DIR [DIR ...] [--runs N] [--reverse]
        (DIR/fmi2/BipedGait.fmu and DIR/fmi3/BipedGait.fmu, as `biped-cosim fmu --out DIR --model BipedGait` writes;
