@@ -3,18 +3,21 @@
 //!
 //! Each part is a contiguous run of points (or segments), computed exactly as one thread computes it alone and
 //! put back in order, so a result does not depend on the number of threads, bit for bit (tested). The calling
-//! thread computes the first part and rayon's global pool the others ([`map`]); the pool's threads live as long
-//! as the process: a solve starts a dozen parallel parts, and threads started for each (scoped threads) cost a
-//! quarter of what two threads saved (their start and their stacks' page faults). In an FMU's shared library the pool's threads keep the library
-//! loaded (their thread-local destructors pin it, as the C runtime does for any such thread), so a host's
-//! unload never pulls code from under them.
+//! thread computes the first part and a thread pool of the solve's own (rayon, named `biped-cosim-gait-N`,
+//! started at the first solve) the others ([`map`]). Its threads live as long as the process: a solve has a
+//! dozen parallel steps, and threads started for each (scoped threads) cost a quarter of what two threads saved
+//! (their start and their stacks' page faults). The pool is not rayon's global one, which a host application
+//! may configure itself. In an FMU's shared library the pool's threads keep the library loaded (their
+//! thread-local destructors pin it, as the C runtime does for any such thread), so a host's unload never pulls
+//! code from under them.
 //!
 //! A process forked after the pool started (Python's `multiprocessing` forks by default on Linux) has no pool
 //! threads: there the parts run on scoped threads started for them ([`std::thread::scope`]), which a fork
 //! cannot leave behind (tested through FMPy, `tests/python/test_fmu_fork.py`).
 //!
-//! How many parts: [`set_threads`], else the environment variable [`THREADS_ENV`], else the pool's threads
-//! (the cores, or `RAYON_NUM_THREADS`) up to [`MAX_THREADS`]. With one part, the calling thread alone runs it. A host that already runs one FMU instance per core (a parameter sweep) may set
+//! How many parts: [`set_threads`], else the environment variable [`THREADS_ENV`], else the cores up to
+//! [`MAX_THREADS`]; the pool has one thread fewer than that default. With one part, the calling thread alone
+//! runs it. A host that already runs one FMU instance per core (a parameter sweep) may set
 //! `BIPED_COSIM_THREADS=1`.
 
 use std::ops::Range;
@@ -27,12 +30,19 @@ pub const THREADS_ENV: &str = "BIPED_COSIM_THREADS";
 /// Most threads a gait solve uses by default (its parts get too short to pay for a thread beyond).
 pub const MAX_THREADS: usize = 8;
 
-/// The process rayon's pool was started in (its threads exist only there).
-static POOL_PROCESS: OnceLock<u32> = OnceLock::new();
-
-/// Whether this process is the one rayon's pool started in (starting it now if not started yet).
-fn pool_is_here() -> bool {
-    *POOL_PROCESS.get_or_init(std::process::id) == std::process::id()
+/// The solve's own thread pool (rayon), started at its first use: [`default_threads`] − 1 threads, the calling
+/// thread computing a part too; with the process it was started in (its threads exist only there). `None`
+/// when the threads could not be started (the parts then run on scoped threads).
+fn pool() -> &'static (u32, Option<rayon::ThreadPool>) {
+    static POOL: OnceLock<(u32, Option<rayon::ThreadPool>)> = OnceLock::new();
+    POOL.get_or_init(|| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(default_threads().saturating_sub(1).max(1))
+            .thread_name(|i| format!("biped-cosim-gait-{i}"))
+            .build()
+            .ok();
+        (std::process::id(), pool)
+    })
 }
 
 /// Threads set by [`set_threads`] (0: not set).
@@ -51,16 +61,12 @@ pub fn threads() -> usize {
     }
 }
 
-/// [`THREADS_ENV`] if set to a whole number ≥ 1, else the pool's threads up to [`MAX_THREADS`]; read once. A
-/// value that is not such a number is reported once on standard error and ignored.
+/// [`THREADS_ENV`] if set to a whole number ≥ 1, else the cores up to [`MAX_THREADS`]; read once. A value that
+/// is not such a number is reported once on standard error and ignored.
 fn default_threads() -> usize {
     static DEFAULT: OnceLock<usize> = OnceLock::new();
     *DEFAULT.get_or_init(|| {
-        let cores = if pool_is_here() {
-            rayon::current_num_threads().clamp(1, MAX_THREADS)
-        } else {
-            std::thread::available_parallelism().map_or(1, |n| n.get().min(MAX_THREADS))
-        };
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get().min(MAX_THREADS));
         match std::env::var(THREADS_ENV) {
             Err(_) => cores,
             Ok(v) => match v.trim().parse::<usize>() {
@@ -113,7 +119,7 @@ pub(crate) fn split_weighted(
     ranges
 }
 
-/// `f` of every item, the first on this thread and each other a task on rayon's pool; the results in the
+/// `f` of every item, the first on this thread and each other a task on the solve's pool; the results in the
 /// items' order. A panic in any of them is resumed here.
 ///
 /// The calling thread computes a part itself rather than hand all of them to the pool and wait: after the
@@ -124,12 +130,14 @@ pub(crate) fn map<I: Send, T: Send>(items: Vec<I>, f: impl Fn(I) -> T + Sync) ->
     if items.len() <= 1 {
         return items.into_iter().map(f).collect();
     }
-    if !pool_is_here() {
-        return map_scoped(items, f);
-    }
+    let pool = match pool() {
+        (process, Some(pool)) if *process == std::process::id() => pool,
+        // forked from the process the pool runs in, or no pool
+        _ => return map_scoped(items, f),
+    };
     let f = &f;
     let mut out: Vec<Option<T>> = items.iter().map(|_| None).collect();
-    rayon::in_place_scope(|s| {
+    pool.in_place_scope(|s| {
         let mut items = items.into_iter();
         let mut slots = out.iter_mut();
         let (first, first_slot) = (items.next(), slots.next());
