@@ -78,3 +78,59 @@ fn a_solved_walk_is_the_same_on_one_and_two_threads() {
     par::set_threads(0);
     assert!(one == two, "two threads differ from one");
 }
+
+/// A solve after others reuses their buffers (`gait::reuse`: the trunk equation's points, the shooting states
+/// and Jacobians, stages 1–2 of the samples), holding the values those solves left: its results are those of a
+/// solve on new buffers, bit for bit, as it writes every value it reads. A cycle on the buffers of a longer
+/// walk, and of a gait with as many samples; a walk on those of the same walk at 0.5 ms.
+#[test]
+fn a_solve_on_the_buffers_of_other_solves_gives_the_same_results() {
+    use biped_cosim::gait::release_buffers;
+    let robot = BipedRobot::default_robot();
+    let e = experiment(2).unwrap();
+    let cyclic = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).unwrap();
+    // as many samples, other values: shorter steps, a lower hip
+    let mut shorter = e.params;
+    shorter.s_x *= 0.8;
+    shorter.h_h -= 0.02;
+    let other = GaitPlan::cyclic(&robot, &shorter, 1, ZmpDesign::default()).unwrap();
+    let steps = step_pattern(&e.params, robot.geometry.hip_width, 3);
+    let walk = GaitPlan::sequence(
+        &robot,
+        &e.params,
+        &steps,
+        Side::Left,
+        0.4,
+        ZmpDesign::default(),
+    )
+    .unwrap();
+    for threads in [1, 2] {
+        par::set_threads(threads);
+        release_buffers();
+        let (cycle_new, len) = fingerprint(&robot, &cyclic, 1e-3);
+        release_buffers();
+        let (walk_new, walk_len) = fingerprint(&robot, &walk, 1e-3);
+        assert!(walk_len > len);
+        let on_walk = fingerprint(&robot, &cyclic, 1e-3).0;
+        assert!(
+            on_walk == cycle_new,
+            "cycle on a walk's buffers, {threads} threads"
+        );
+        release_buffers();
+        let (different, other_len) = fingerprint(&robot, &other, 1e-3);
+        assert!(other_len == len && different != cycle_new);
+        let on_other = fingerprint(&robot, &cyclic, 1e-3).0;
+        assert!(
+            on_other == cycle_new,
+            "cycle on another cycle's buffers, {threads} threads"
+        );
+        release_buffers();
+        fingerprint(&robot, &walk, 5e-4);
+        let on_finer = fingerprint(&robot, &walk, 1e-3).0;
+        assert!(
+            on_finer == walk_new,
+            "walk on a finer walk's buffers, {threads} threads"
+        );
+    }
+    par::set_threads(0);
+}

@@ -198,16 +198,19 @@ impl SolvedGait {
             let (a, b) = (plan.at(0.0).left.pose, plan.at(plan.duration()).left.pose);
             b * a.inverse()
         });
+        let (gravity, h) = (solved.gravity, solved.h);
+        let (trunk_residual, trunk_iterations) = (sol.boundary_residual, sol.iterations);
+        solved.recycle();
         Ok(Self {
             robot: robot.clone(),
             planning,
-            gravity: solved.gravity,
-            h: solved.h,
+            gravity,
+            h,
             trunk,
             cycle,
             plan,
-            trunk_residual: solved.sol.boundary_residual,
-            trunk_iterations: solved.sol.iterations,
+            trunk_residual,
+            trunk_iterations,
         })
     }
 

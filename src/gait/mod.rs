@@ -25,6 +25,7 @@ pub mod jet;
 pub mod par;
 pub mod params;
 pub mod plan;
+mod reuse;
 pub mod robot;
 pub mod trunk;
 
@@ -39,7 +40,7 @@ use plan::{FrameState, Phase};
 use trunk::{TrunkBoundary, TrunkContext};
 
 /// One output sample.
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 pub struct GaitSample {
     /// Time (s).
     pub t: f64,
@@ -371,6 +372,23 @@ pub fn distribute(
     ((fl, wl * mo), (fr, wr * mo))
 }
 
+/// The buffers of stages 1–2 kept for stage 4 ([`TrunkSolved`]), kept in turn between solves ([`reuse`]).
+static KEPT: reuse::Pool<Known> = reuse::Pool::new();
+
+/// The buffers of stage 4's parts after the first (whose samples are appended to the first's), kept between
+/// solves ([`reuse`]).
+static PARTS: reuse::Pool<GaitSample> = reuse::Pool::new();
+
+/// Frees the buffers the gait solve keeps for the next solve in this process (a few megabytes per walk of a few
+/// seconds at 1 ms, which every solve after the first reuses without the page faults of new memory): for a host
+/// done with its solves that wants the memory back.
+/// Buffers in use by a solve running in that instant stay with it (and are kept after it).
+pub fn release_buffers() {
+    trunk::release_buffers();
+    KEPT.release();
+    PARTS.release();
+}
+
 /// Stages 1–3 of a walk on its sample grid.
 pub(crate) struct TrunkSolved {
     /// Sample spacing (s).
@@ -383,6 +401,14 @@ pub(crate) struct TrunkSolved {
     grid: Vec<Known>,
     /// The runs of samples the threads computed stages 1–2 of (stage 4 keeps them).
     runs: Vec<std::ops::Range<usize>>,
+}
+
+impl TrunkSolved {
+    /// Gives the buffers back for the next solve ([`reuse`]) once they are no longer needed.
+    pub(crate) fn recycle(self) {
+        KEPT.give(self.grid);
+        self.sol.recycle();
+    }
 }
 
 /// Stages 1–3 for `plan` at sample spacing `dt` (s): the plan and leg IK on the half-sample grid (the trunk
@@ -419,7 +445,8 @@ pub(crate) fn solve_stages_1_to_3(
         .collect();
     let mut points = trunk::TrunkGrid::with_len(&robot.trunk, &gravity, 2 * n + 1);
     let first = Known::placeholder(plan);
-    let mut grid = vec![first; if keep { n + 1 } else { 0 }];
+    // every sample is written below before stage 4 reads it
+    let mut grid = KEPT.take(if keep { n + 1 } else { 0 }, first);
     let mut grid_rest = &mut grid[..];
     let mut work = Vec::with_capacity(runs.len());
     for (p, run) in points
@@ -555,8 +582,12 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         .into_iter()
         .enumerate()
         .map(|(p, (run, kept))| {
-            let room = if p == 0 { total } else { run.len() };
-            (run, kept, Vec::with_capacity(room))
+            // the first part's buffer is the result's; the others' go back to PARTS once appended
+            let samples = match p {
+                0 => Vec::with_capacity(total),
+                _ => PARTS.take_empty(run.len()),
+            };
+            (run, kept, samples)
         })
         .collect();
     let parts = par::map(
@@ -593,15 +624,20 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     let mut parts = parts.into_iter();
     let mut samples = parts.next().expect("one part at least")?;
     for part in parts {
-        samples.extend(part?);
+        let part = part?;
+        samples.extend_from_slice(&part);
+        PARTS.give(part);
     }
+    KEPT.give(grid);
+    let (trunk_residual, trunk_iterations) = (sol.boundary_residual, sol.iterations);
+    sol.recycle();
     Ok(GaitResult {
         plan,
         gravity,
         samples,
         dt: h,
-        trunk_residual: sol.boundary_residual,
-        trunk_iterations: sol.iterations,
+        trunk_residual,
+        trunk_iterations,
     })
 }
 

@@ -25,6 +25,7 @@
 
 use super::error::{GaitError, Result};
 use super::par;
+use super::reuse::Pool;
 use crate::dynamics::{
     body_inertial_wrench, chain_body_motion, Body, ChainDynamics, ChainMotion, Motion,
     PreparedChain, Wrench,
@@ -240,13 +241,29 @@ fn frame(m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) -> (ZmpFrame, Spa
 }
 
 /// The trunk-independent values on a grid of instants, each point's [`ZmpFrame`] first: the RK4 passes without
-/// the derivative read only that (168 of the point's 400 bytes).
+/// the derivative read only that (168 of the point's 400 bytes). Its buffer comes from and goes back to
+/// [`FRAMES`], for the next solve ([`super::reuse`]).
 #[derive(Clone, Debug, Default)]
 struct Frames(Vec<(ZmpFrame, SpatialFrame)>);
 
+/// The buffers of [`Frames`] kept between solves.
+static FRAMES: Pool<(ZmpFrame, SpatialFrame)> = Pool::new();
+
+impl Drop for Frames {
+    fn drop(&mut self) {
+        FRAMES.give(std::mem::take(&mut self.0));
+    }
+}
+
 impl Frames {
     fn with_capacity(capacity: usize) -> Self {
-        Self(Vec::with_capacity(capacity))
+        Self(FRAMES.take_empty(capacity))
+    }
+
+    /// `len` points whose values are to be set before they are read (a kept buffer's are left in place, a new
+    /// one's are `fill`).
+    fn with_len(len: usize, fill: (ZmpFrame, SpatialFrame)) -> Self {
+        Self(FRAMES.take(len, fill))
     }
 
     fn len(&self) -> usize {
@@ -643,6 +660,43 @@ struct Shot {
     qdd: Vec<Vector2<f64>>,
 }
 
+/// The buffers of [`Shot`]s and of the shooting Jacobians and their band factors, kept between solves
+/// ([`super::reuse`]).
+static STATES: Pool<TrunkState> = Pool::new();
+static ACCELERATIONS: Pool<Vector2<f64>> = Pool::new();
+static MATRICES: Pool<f64> = Pool::new();
+
+/// A `rows` × `cols` matrix on a kept buffer, to be written before it is read.
+fn kept_matrix(rows: usize, cols: usize) -> DMatrix<f64> {
+    DMatrix::from_vec(rows, cols, MATRICES.take(rows * cols, 0.0))
+}
+
+/// Frees the buffers this module keeps ([`super::release_buffers`]).
+pub(crate) fn release_buffers() {
+    FRAMES.release();
+    STATES.release();
+    ACCELERATIONS.release();
+    MATRICES.release();
+}
+
+impl Drop for Shot {
+    fn drop(&mut self) {
+        STATES.give(std::mem::take(&mut self.states));
+        ACCELERATIONS.give(std::mem::take(&mut self.qdd));
+        if let Some(j) = self.jac.take() {
+            MATRICES.give(j.data.into());
+        }
+    }
+}
+
+impl TrunkSolution {
+    /// Gives the solution's buffers back for the next solve ([`super::reuse`]) once they are no longer needed.
+    pub(crate) fn recycle(self) {
+        STATES.give(self.states);
+        ACCELERATIONS.give(self.accelerations);
+    }
+}
+
 /// The multiple-shooting equations of one trunk BVP.
 struct Shooting<'a> {
     model: TrunkModel,
@@ -670,8 +724,9 @@ impl Shooting<'_> {
         Shot {
             r: DVector::zeros(self.dim),
             jac: None,
-            states: vec![TrunkState::zeros(); self.n + 1],
-            qdd: vec![Vector2::zeros(); self.n + 1],
+            // every sample is written by each evaluation
+            states: STATES.take(self.n + 1, TrunkState::zeros()),
+            qdd: ACCELERATIONS.take(self.n + 1, Vector2::zeros()),
         }
     }
 
@@ -722,7 +777,7 @@ impl Shooting<'_> {
         let s = self.starts.len();
         let dim = self.dim;
         let mut jac = if with_jac {
-            let mut j = out.jac.take().unwrap_or_else(|| DMatrix::zeros(dim, dim));
+            let mut j = out.jac.take().unwrap_or_else(|| kept_matrix(dim, dim));
             j.fill(0.0);
             Some(j)
         } else {
@@ -797,19 +852,62 @@ impl Shooting<'_> {
 }
 
 /// Longest step of the coarse grid for the initial guess of the trunk BVP, in samples (see [`solve_bvp`]). With
-/// the grid stepping to the kinks, 15 leaves the chord three residual evaluations on the 1 ms grid of every
+/// the grid stepping to the kinks, 15 left the chord three residual evaluations on the 1 ms grid of every
 /// experiment and walk in `data/` (10 and 12 need as many, 20 four or five on some).
 const COARSE_STEP: usize = 15;
+
+/// Longest step of the medium grid, in samples (see [`solve_bvp`]): one chord step there from the coarse
+/// solution leaves the sample grid's chord a residual about (2/15)⁴ of the coarse solution's, which one chord
+/// step brings below the tolerance. Measured at 1 ms: 6.3e-8 on experiment 1 (1.6e-4 from the coarse solution)
+/// and 6.6e-8 on the default walk of BipedGait (7.5e-5); 3 leaves the walk 3.6e-7, which needs two steps again.
+const MEDIUM_STEP: usize = 2;
 
 /// A chord step (the coarse grid's factorised Jacobian reused on the sample grid) is kept while it divides
 /// the residual norm by at least this; otherwise Newton with the sample grid's own Jacobian takes over.
 const CHORD_CONTRACTION: f64 = 0.1;
 
-/// The coarse grid: every shooting segment `[a, b)` (samples) cut at the kinks inside it (`kinks`, sorted;
-/// [`kinks`]) and each piece into ⌈length/COARSE_STEP⌉ steps of whole samples. Returns the grid's sample
-/// indices (last `n`) and the indices of the segment starts in it; `None` when it would not be at least three
-/// times coarser than the sample grid.
-fn coarse_grid(starts: &[usize], n: usize, kinks: &[usize]) -> Option<(Vec<usize>, Vec<usize>)> {
+/// Above this predicted residual on the sample grid from the coarse solution ([`predicted_residual`]) the
+/// medium grid's chord step is taken (see [`MEDIUM_STEP`]). Below, one chord step on the sample grid reaches the
+/// tolerance from the coarse solution itself and the medium step would cost half a residual evaluation there
+/// for nothing: the walks of `data/examples/gait_sequence.toml` and `data/walks/carry.toml`, predicted 3.0e-7
+/// and 4.5e-7 (5.0e-7 and 7.4e-7 measured), against 1.1e-4 to 1.1e-3 for the experiments' cycles and BipedGait's
+/// default walk (7.5e-5 to 1.7e-4 measured). The prediction is only a choice of path, never of the solution.
+const MEDIUM_ABOVE: f64 = 1e-5;
+
+/// The shooting residual on the sample grid at the coarse grid's solution `x`, predicted from the residual on a
+/// grid twice as coarse: RK4's error goes as the fourth power of the step, so the coarse grid's flow is off the
+/// sample grid's by about 1/(2⁴ − 1) of the difference between the two coarse grids, which is that residual.
+/// One residual evaluation on a grid of about 1/30 of the samples.
+#[allow(clippy::too_many_arguments)]
+fn predicted_residual(
+    model: &TrunkModel,
+    frames: &Frames,
+    h: f64,
+    seg_starts: &[usize],
+    n: usize,
+    kinks: &[usize],
+    boundary: TrunkBoundary,
+    x: &DVector<f64>,
+) -> f64 {
+    let (grid, starts) = coarse_grid(seg_starts, n, kinks, 2 * COARSE_STEP);
+    let sh = Shooting::on_samples(model, frames, h, &grid, &starts, boundary);
+    let mut shot = sh.new_shot();
+    match sh.eval(x, false, &mut shot) {
+        Ok(()) => shot.r.norm() / 15.0,
+        // a flow that fails there: take the medium step, which costs time only
+        Err(_) => f64::INFINITY,
+    }
+}
+
+/// A grid of whole samples stepping to the kinks: every shooting segment `[a, b)` (samples) cut at the kinks
+/// inside it (`kinks`, sorted; [`kinks`]) and each piece into ⌈length/`step`⌉ steps. Returns the grid's
+/// sample indices (last `n`) and the indices of the segment starts in it.
+fn coarse_grid(
+    starts: &[usize],
+    n: usize,
+    kinks: &[usize],
+    step: usize,
+) -> (Vec<usize>, Vec<usize>) {
     let mut grid = Vec::new();
     let mut coarse_starts = Vec::with_capacity(starts.len());
     let mut next_kink = 0;
@@ -828,7 +926,7 @@ fn coarse_grid(starts: &[usize], n: usize, kinks: &[usize]) -> Option<(Vec<usize
                 }
                 _ => b,
             };
-            let m = (v - u).div_ceil(COARSE_STEP);
+            let m = (v - u).div_ceil(step);
             grid.extend((0..m).map(|p| u + (v - u) * p / m));
             if v == b {
                 break;
@@ -837,7 +935,7 @@ fn coarse_grid(starts: &[usize], n: usize, kinks: &[usize]) -> Option<(Vec<usize
         }
     }
     grid.push(n);
-    (3 * (grid.len() - 1) <= n).then_some((grid, coarse_starts))
+    (grid, coarse_starts)
 }
 
 /// Samples at which the trunk equation's known terms have a kink (a jump of their time derivative): where a
@@ -853,17 +951,16 @@ fn kinks(frames: &Frames) -> Vec<usize> {
     if len < 9 {
         return found;
     }
-    // one pass over the frames (a few hundred bytes each) into the eight values watched
-    let values: Vec<[f64; 8]> = frames
-        .0
-        .iter()
-        .map(|(z, s)| {
-            let (a, dw) = (&s.ao0, &s.a0.angular);
-            [z.rk.x, z.rk.y, a.x, a.y, a.z, dw.x, dw.y, dw.z]
-        })
-        .collect();
+    // the eight values watched at a point (two passes over the frames, a few hundred bytes each, and no copy
+    // of them)
+    let value = |i: usize| {
+        let (z, s) = &frames.0[i];
+        let (a, dw) = (&s.ao0, &s.a0.angular);
+        [z.rk.x, z.rk.y, a.x, a.y, a.z, dw.x, dw.y, dw.z]
+    };
     let mut floor = [0.0f64; 8];
-    for v in &values {
+    for i in 0..len {
+        let v = value(i);
         for c in 0..8 {
             floor[c] = floor[c].max(v[c].abs());
         }
@@ -876,14 +973,19 @@ fn kinks(frames: &Frames) -> Vec<usize> {
             f64::INFINITY
         };
     }
-    let d: Vec<[f64; 8]> = values
-        .windows(3)
-        .map(|w| std::array::from_fn(|c| (w[0][c] - 2.0 * w[1][c] + w[2][c]).abs()))
-        .collect();
-    // d[j - 1] is the second difference at half-sample point j
-    for j in 3..len - 3 {
-        let (here, before, after) = (&d[j - 1], &d[j - 3], &d[j + 1]);
-        if (0..8).any(|c| here[c] > floor[c] && here[c] > KINK_RATIO * before[c].max(after[c])) {
+    // the second differences at points p - 4 ..= p (at p % 5), from the values at p - 1, p, p + 1
+    let mut d = [[0.0f64; 8]; 5];
+    let (mut before, mut here) = (value(0), value(1));
+    for p in 1..len - 1 {
+        let after = value(p + 1);
+        d[p % 5] = std::array::from_fn(|c| (before[c] - 2.0 * here[c] + after[c]).abs());
+        (before, here) = (here, after);
+        // half-sample point j = p - 2, against the points two away on either side
+        let Some(j) = p.checked_sub(2).filter(|&j| j >= 3) else {
+            continue;
+        };
+        let (dj, dl, dr) = (&d[j % 5], &d[(j - 2) % 5], &d[p % 5]);
+        if (0..8).any(|c| dj[c] > floor[c] && dj[c] > KINK_RATIO * dl[c].max(dr[c])) {
             // half-sample point j is sample j/2, or lies between two samples
             found.push(j.div_ceil(2));
         }
@@ -913,6 +1015,7 @@ enum Factor {
 
 /// A band LU: the row-ordered matrix with L's multipliers below the diagonal and U on and above it.
 struct BandLu {
+    /// L and U (on a buffer of [`MATRICES`]).
     a: DMatrix<f64>,
     /// Row p of the band matrix is row `order[p]` of the Jacobian.
     order: Vec<usize>,
@@ -921,6 +1024,13 @@ struct BandLu {
     /// Lower band width, and upper band width of U (the matrix's plus the lower one, from the exchanges).
     lower: usize,
     upper: usize,
+}
+
+impl Drop for BandLu {
+    fn drop(&mut self) {
+        let a = std::mem::replace(&mut self.a, DMatrix::zeros(0, 0));
+        MATRICES.give(a.data.into());
+    }
 }
 
 impl Factor {
@@ -945,7 +1055,16 @@ impl Factor {
             let lu = j.lu();
             return lu.is_invertible().then_some(Factor::Dense(lu));
         }
-        let mut a = j.select_rows(&order);
+        // the rows in band order, in place (`select_rows` without a copy of the matrix)
+        let mut a = j;
+        let mut column = vec![0.0; n];
+        for c in 0..n {
+            let mut col = a.column_mut(c);
+            for (p, &i) in order.iter().enumerate() {
+                column[p] = col[i];
+            }
+            col.copy_from_slice(&column);
+        }
         let upper = upper + lower;
         let mut pivots = vec![0; n];
         for k in 0..n {
@@ -1020,6 +1139,28 @@ struct Converged {
 }
 
 impl Shooting<'_> {
+    /// The shooting equations of the sample grid whose points are `frames` (spacing `h`) on a grid of whole
+    /// samples `grid` (the last one n) whose segments start at `starts` (indices into `grid`): sample j of the
+    /// grid is sample `grid[j]`, the middle of its step half-sample `grid[j] + grid[j+1]`.
+    fn on_samples<'a>(
+        model: &TrunkModel,
+        frames: &Frames,
+        h: f64,
+        grid: &[usize],
+        starts: &'a [usize],
+        boundary: TrunkBoundary,
+    ) -> Shooting<'a> {
+        let mut sub = Frames::with_capacity(2 * grid.len() - 1);
+        for w in grid.windows(2) {
+            sub.push_from(frames, 2 * w[0]);
+            sub.push_from(frames, w[0] + w[1]);
+        }
+        sub.push_from(frames, frames.len() - 1);
+        let mut sh = Shooting::new(model.clone(), sub, h, starts, grid.len() - 1, boundary);
+        sh.steps = Some(grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect());
+        sh
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn new<'a>(
         model: TrunkModel,
@@ -1164,11 +1305,15 @@ impl Shooting<'_> {
 /// experiments). Its nodes are the initial guess on the sample grid and its last factorised Jacobian serves
 /// the chord method there (Newton's iteration with a fixed matrix: Kelley, *Iterative Methods for Linear and
 /// Nonlinear Equations*, SIAM 1995, ch. 5): the two grids' flows differ by the RK4 error only, so each chord
-/// step gains about four digits with residual evaluations alone (measured: 1.6e-4 → 1.0e-8 → 9.7e-13 on
-/// experiment 1; three residual evaluations on the sample grid in all). If the coarse solve fails or the
-/// chord stops contracting, Newton runs on the sample grid from rest, as without the coarse grid. Either way
-/// the iteration stops at the same tolerance on the sample grid's residual, so the solution is that of the
-/// sample grid.
+/// step gains about four digits with residual evaluations alone (measured on experiment 1: 1.6e-4 → 1.0e-8 →
+/// 9.7e-13, three residual evaluations on the sample grid). When the residual the coarse solution leaves the
+/// sample grid is predicted above [`MEDIUM_ABOVE`] ([`predicted_residual`]), the first chord step is taken on a
+/// medium grid of steps of at most [`MEDIUM_STEP`] samples instead, at half the cost: its flow is within
+/// (2/15)⁴ of the sample grid's error of the coarse one, so the sample grid's chord starts at 6.3e-8 instead of
+/// 1.6e-4 on experiment 1 and one step there reaches the tolerance (two residual evaluations on the sample
+/// grid, one on the medium grid). If the coarse solve fails or the chord stops contracting, Newton runs on the
+/// sample grid from rest, as without the coarse grid. Either way the iteration stops at the same tolerance on
+/// the sample grid's residual, so the solution is that of the sample grid.
 pub fn solve_bvp(
     trunk: &ChainDynamics<2>,
     ctx: &[TrunkContext],
@@ -1216,7 +1361,7 @@ impl TrunkGrid {
     }
 
     /// A grid of `len` points for `trunk` under gravity `g`, every point to be set through [`TrunkGrid::runs`]
-    /// (a standing hip at the origin until then).
+    /// before the grid is solved (until then, points of an earlier solve or a standing hip at the origin).
     pub(crate) fn with_len(trunk: &ChainDynamics<2>, g: &Vector3<f64>, len: usize) -> Self {
         let model = TrunkModel::new(trunk);
         let rest = TrunkContext {
@@ -1226,7 +1371,7 @@ impl TrunkGrid {
             mass: (0.0, Vector3::zeros()),
             zmp: (0.0, 0.0),
         };
-        let frames = Frames(vec![frame(&model, &rest, g); len]);
+        let frames = Frames::with_len(len, frame(&model, &rest, g));
         Self {
             model,
             g: *g,
@@ -1279,29 +1424,53 @@ pub(crate) fn solve_bvp_on(
         grid.frames.len()
     );
     let TrunkGrid { model, frames, .. } = grid;
-    let coarse_at = match initial {
-        None => coarse_grid(seg_starts, n, &kinks(&frames)),
-        Some(_) => None,
+    let kinks = match initial {
+        None => kinks(&frames),
+        Some(_) => Vec::new(),
     };
+    // Newton on the coarse grid (at least three times coarser than the sample grid)
+    let coarse_at = initial
+        .is_none()
+        .then(|| coarse_grid(seg_starts, n, &kinks, COARSE_STEP))
+        .filter(|(grid, _)| 3 * (grid.len() - 1) <= n);
     let coarse = coarse_at.as_ref().and_then(|(grid, starts)| {
-        // sample j of the coarse grid is sample grid[j]; the middle of its step, half-sample grid[j] + grid[j+1]
-        let mut frames_c = Frames::with_capacity(2 * grid.len() - 1);
-        for w in grid.windows(2) {
-            frames_c.push_from(&frames, 2 * w[0]);
-            frames_c.push_from(&frames, w[0] + w[1]);
-        }
-        frames_c.push_from(&frames, 2 * n);
-        let mut sh = Shooting::new(model.clone(), frames_c, h, starts, grid.len() - 1, boundary);
-        sh.steps = Some(grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect());
+        let sh = Shooting::on_samples(&model, &frames, h, grid, starts, boundary);
         sh.newton(DVector::zeros(sh.dim)).ok()
     });
+    // one chord step on the medium grid (at least 1.5 times coarser) from the coarse solution, when the
+    // residual it would leave the sample grid is predicted above MEDIUM_ABOVE
+    let medium_at = coarse
+        .as_ref()
+        .filter(|c| {
+            predicted_residual(&model, &frames, h, seg_starts, n, &kinks, boundary, &c.x)
+                > MEDIUM_ABOVE
+        })
+        .map(|_| coarse_grid(seg_starts, n, &kinks, MEDIUM_STEP))
+        .filter(|(grid, _)| 3 * (grid.len() - 1) <= 2 * n);
+    let medium = coarse
+        .as_ref()
+        .zip(medium_at.as_ref())
+        .and_then(|(c, (grid, starts))| {
+            let sh = Shooting::on_samples(&model, &frames, h, grid, starts, boundary);
+            let mut shot = sh.new_shot();
+            sh.eval(&c.x, false, &mut shot).ok()?;
+            Some(&c.x + c.lu.as_ref()?.solve(&(-&shot.r))?)
+        });
     let shooting = Shooting::new(model, frames, h, seg_starts, n, boundary);
     let dim = shooting.dim;
+    // chord steps on the sample grid with the coarse grid's Jacobian: from the medium grid's step, else (if
+    // that did not contract) from the coarse solution
     let chord = coarse.and_then(|c| {
         let lu = c.lu.as_ref()?;
-        let mut f = shooting.chord(c.x.clone(), lu)?;
-        f.iterations += c.iterations;
-        Some(f)
+        let from = |x: &DVector<f64>, steps_before: usize| {
+            let mut f = shooting.chord(x.clone(), lu)?;
+            f.iterations += steps_before;
+            Some(f)
+        };
+        medium
+            .as_ref()
+            .and_then(|xm| from(xm, c.iterations + 1))
+            .or_else(|| from(&c.x, c.iterations))
     });
     let Converged {
         x,
@@ -1326,9 +1495,11 @@ pub(crate) fn solve_bvp_on(
             shooting.newton(x)?
         }
     };
-    let Shot {
-        states, mut qdd, ..
-    } = shot;
+    let mut shot = shot;
+    let (states, mut qdd) = (
+        std::mem::take(&mut shot.states),
+        std::mem::take(&mut shot.qdd),
+    );
     let (model, xn) = (&shooting.model, &states[n]);
     qdd[n] = accel(model, shooting.frames.zmp(2 * n), xn, &model.angles(xn))?.0;
     let boundary_residual = match boundary {
@@ -1590,9 +1761,14 @@ mod tests {
         assert_eq!(kinks(&frames(Some(0.037))), vec![37]);
         assert_eq!(kinks(&frames(Some(0.0615))), vec![62]);
         // the coarse grid steps to it
-        let (grid, starts) = coarse_grid(&[0, 50], n, &[37]).unwrap();
+        let (grid, starts) = coarse_grid(&[0, 50], n, &[37], COARSE_STEP);
         assert_eq!(grid, vec![0, 12, 24, 37, 50, 62, 75, 87, 100]);
         assert_eq!(starts, vec![0, 4]);
+        // and so does the medium grid, in steps of one or two samples
+        let (grid, starts) = coarse_grid(&[0, 50], n, &[37], MEDIUM_STEP);
+        assert_eq!(grid.len(), 19 + 7 + 25 + 1);
+        assert!(grid.windows(2).all(|w| (1..=2).contains(&(w[1] - w[0]))));
+        assert!(grid.contains(&37) && grid[starts[1]] == 50);
     }
 
     #[test]
