@@ -464,19 +464,17 @@ pub(crate) fn solve_stages_1_to_3(
         let mut scratch = leg_scratch();
         let start = run.start;
         for k in run {
-            let with_legs = keep && k % 2 == 0;
-            known.fill(
-                robot,
-                plan,
-                &gravity,
-                0.5 * h * k as f64,
-                with_legs,
-                &mut scratch,
-            )?;
-            points.set(k - start, &known.ctx());
-            if with_legs {
-                // one copy of 2.3 kB, straight into the grid
-                kept[k / 2 - start.div_ceil(2)] = known;
+            let t = 0.5 * h * k as f64;
+            if keep && k % 2 == 0 {
+                // a sample's stages 1-2 written in place into the grid (2.3 kB not copied): every value of
+                // it, as the point before it (between two samples) computed no legs to reuse
+                let slot = &mut kept[k / 2 - start.div_ceil(2)];
+                slot.filled = false;
+                slot.fill(robot, plan, &gravity, t, true, &mut scratch)?;
+                points.set(k - start, &slot.ctx());
+            } else {
+                known.fill(robot, plan, &gravity, t, false, &mut scratch)?;
+                points.set(k - start, &known.ctx());
             }
         }
         Ok(())

@@ -286,11 +286,6 @@ impl Frames {
     fn push(&mut self, m: &TrunkModel, ctx: &TrunkContext, g: &Vector3<f64>) {
         self.0.push(frame(m, ctx, g));
     }
-
-    /// Appends point `i` of `other`.
-    fn push_from(&mut self, other: &Frames, i: usize) {
-        self.0.push(other.0[i]);
-    }
 }
 
 impl FromIterator<(ZmpFrame, SpatialFrame)> for Frames {
@@ -496,16 +491,18 @@ fn flow(
     phi: Option<&mut Matrix4<f64>>,
     rec: Option<Record<'_>>,
 ) -> Result<TrunkState> {
-    flow_with(m, frames, |_| h, i0, i1, x0, phi, rec)
+    flow_with(m, frames, |_| h, |j| j, i0, i1, x0, phi, rec)
 }
 
-/// [`flow`] with step `i` of length `step(i)` (s); `frames[2i+1]` is then the middle of step i.
+/// [`flow`] with step `i` of length `step(i)` (s) and the points of `frames` at `point(2i)` (its start),
+/// `point(2i + 1)` (its middle) and `point(2i + 2)` (its end).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn flow_with(
     m: &TrunkModel,
     frames: &Frames,
     step: impl Fn(usize) -> f64,
+    point: impl Fn(usize) -> usize,
     i0: usize,
     i1: usize,
     x0: TrunkState,
@@ -517,11 +514,8 @@ fn flow_with(
         |x: &TrunkState| x.iter().all(|v| v.is_finite()) && x[0].abs() <= 1e3 && x[1].abs() <= 1e3;
     for i in i0..i1 {
         let h = step(i);
-        let (f0, fm, f1) = (
-            frames.zmp(2 * i),
-            frames.zmp(2 * i + 1),
-            frames.zmp(2 * i + 2),
-        );
+        let (p0, pm, p1) = (point(2 * i), point(2 * i + 1), point(2 * i + 2));
+        let (f0, fm, f1) = (frames.zmp(p0), frames.zmp(pm), frames.zmp(p1));
         // the stages' angles from those at the step's start ([`TrunkModel::angles_near`])
         let a1 = m.angles(&x);
         let y2 = |k1: &TrunkState| x + 0.5 * h * k1;
@@ -541,11 +535,7 @@ fn flow_with(
                 x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
             }
             Some(p) => {
-                let (s0, sm, s1) = (
-                    frames.spatial(2 * i),
-                    frames.spatial(2 * i + 1),
-                    frames.spatial(2 * i + 2),
-                );
+                let (s0, sm, s1) = (frames.spatial(p0), frames.spatial(pm), frames.spatial(p1));
                 let (k1, v1) = rate_and_variation(m, (f0, s0), &x, &a1, p)?;
                 if let Some(r) = rec.as_mut() {
                     r.states[i - i0] = x;
@@ -700,10 +690,11 @@ impl TrunkSolution {
 /// The multiple-shooting equations of one trunk BVP.
 struct Shooting<'a> {
     model: TrunkModel,
-    frames: Frames,
+    /// The sample grid's points.
+    frames: &'a Frames,
     h: f64,
-    /// Step lengths of a non-uniform grid (s; `None`: every step `h`).
-    steps: Option<Vec<f64>>,
+    /// A grid of whole samples: its sample indices, and its step lengths (s); `None`: the sample grid itself.
+    on: Option<(&'a [usize], Vec<f64>)>,
     starts: &'a [usize],
     ends: Vec<usize>,
     n: usize,
@@ -743,10 +734,10 @@ impl Shooting<'_> {
         let (i0, i1) = (self.starts[k], self.ends[k]);
         let mut phi = Matrix4::identity();
         let phi_arg = with_jac.then_some(&mut phi);
-        let end = match &self.steps {
+        let end = match &self.on {
             None => flow(
                 &self.model,
-                &self.frames,
+                self.frames,
                 self.h,
                 i0,
                 i1,
@@ -754,10 +745,12 @@ impl Shooting<'_> {
                 phi_arg,
                 Some(rec),
             ),
-            Some(hs) => flow_with(
+            // step i from sample grid[i] to grid[i + 1], its middle at half-sample grid[i] + grid[i + 1]
+            Some((grid, hs)) => flow_with(
                 &self.model,
-                &self.frames,
+                self.frames,
                 |i| hs[i],
+                |j| grid[j / 2] + grid[j.div_ceil(2)],
                 i0,
                 i1,
                 x0,
@@ -1142,29 +1135,25 @@ impl Shooting<'_> {
     /// The shooting equations of the sample grid whose points are `frames` (spacing `h`) on a grid of whole
     /// samples `grid` (the last one n) whose segments start at `starts` (indices into `grid`): sample j of the
     /// grid is sample `grid[j]`, the middle of its step half-sample `grid[j] + grid[j+1]`.
+    /// Read from `frames` in place (no copy of the grid's points).
     fn on_samples<'a>(
         model: &TrunkModel,
-        frames: &Frames,
+        frames: &'a Frames,
         h: f64,
-        grid: &[usize],
+        grid: &'a [usize],
         starts: &'a [usize],
         boundary: TrunkBoundary,
     ) -> Shooting<'a> {
-        let mut sub = Frames::with_capacity(2 * grid.len() - 1);
-        for w in grid.windows(2) {
-            sub.push_from(frames, 2 * w[0]);
-            sub.push_from(frames, w[0] + w[1]);
-        }
-        sub.push_from(frames, frames.len() - 1);
-        let mut sh = Shooting::new(model.clone(), sub, h, starts, grid.len() - 1, boundary);
-        sh.steps = Some(grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect());
+        let mut sh = Shooting::new(model.clone(), frames, h, starts, grid.len() - 1, boundary);
+        let steps = grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect();
+        sh.on = Some((grid, steps));
         sh
     }
 
     #[allow(clippy::too_many_arguments)]
     fn new<'a>(
         model: TrunkModel,
-        frames: Frames,
+        frames: &'a Frames,
         h: f64,
         starts: &'a [usize],
         n: usize,
@@ -1180,7 +1169,7 @@ impl Shooting<'_> {
             model,
             frames,
             h,
-            steps: None,
+            on: None,
             starts,
             ends,
             n,
@@ -1456,7 +1445,7 @@ pub(crate) fn solve_bvp_on(
             sh.eval(&c.x, false, &mut shot).ok()?;
             Some(&c.x + c.lu.as_ref()?.solve(&(-&shot.r))?)
         });
-    let shooting = Shooting::new(model, frames, h, seg_starts, n, boundary);
+    let shooting = Shooting::new(model, &frames, h, seg_starts, n, boundary);
     let dim = shooting.dim;
     // chord steps on the sample grid with the coarse grid's Jacobian: from the medium grid's step, else (if
     // that did not contract) from the coarse solution
