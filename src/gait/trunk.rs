@@ -1008,8 +1008,10 @@ enum Factor {
 
 /// A band LU: the row-ordered matrix with L's multipliers below the diagonal and U on and above it.
 struct BandLu {
-    /// L and U (on a buffer of [`MATRICES`]).
-    a: DMatrix<f64>,
+    /// L and U, row by row (row p at p·n; on a buffer of [`MATRICES`]).
+    a: Vec<f64>,
+    /// Order of the matrix.
+    n: usize,
     /// Row p of the band matrix is row `order[p]` of the Jacobian.
     order: Vec<usize>,
     /// Row exchanged with row k at elimination step k.
@@ -1021,8 +1023,7 @@ struct BandLu {
 
 impl Drop for BandLu {
     fn drop(&mut self) {
-        let a = std::mem::replace(&mut self.a, DMatrix::zeros(0, 0));
-        MATRICES.give(a.data.into());
+        MATRICES.give(std::mem::take(&mut self.a));
     }
 }
 
@@ -1048,46 +1049,47 @@ impl Factor {
             let lu = j.lu();
             return lu.is_invertible().then_some(Factor::Dense(lu));
         }
-        // the rows in band order, in place (`select_rows` without a copy of the matrix)
-        let mut a = j;
-        let mut column = vec![0.0; n];
-        for c in 0..n {
-            let mut col = a.column_mut(c);
-            for (p, &i) in order.iter().enumerate() {
-                column[p] = col[i];
+        // the rows in band order, each contiguous (row p at p·n): the elimination then runs along rows
+        let mut a = MATRICES.take(n * n, 0.0);
+        for (p, &i) in order.iter().enumerate() {
+            for (c, v) in a[p * n..(p + 1) * n].iter_mut().enumerate() {
+                *v = j[(i, c)];
             }
-            col.copy_from_slice(&column);
         }
+        MATRICES.give(j.data.into());
         let upper = upper + lower;
         let mut pivots = vec![0; n];
         for k in 0..n {
             let last_row = (k + lower).min(n - 1);
             let last_col = (k + upper).min(n - 1);
             let p = (k..=last_row)
-                .max_by(|&x, &y| a[(x, k)].abs().total_cmp(&a[(y, k)].abs()))
+                .max_by(|&x, &y| a[x * n + k].abs().total_cmp(&a[y * n + k].abs()))
                 .expect("non-empty pivot range");
-            let d = a[(p, k)];
+            let d = a[p * n + k];
             if d == 0.0 || !d.is_finite() {
                 return None;
             }
             pivots[k] = p;
             if p != k {
                 for c in k..=last_col {
-                    a.swap((p, c), (k, c));
+                    a.swap(p * n + c, k * n + c);
                 }
             }
             for i in k + 1..=last_row {
-                let l = a[(i, k)] / d;
-                a[(i, k)] = l;
+                let l = a[i * n + k] / d;
+                a[i * n + k] = l;
                 if l != 0.0 {
+                    let (above, from_i) = a.split_at_mut(i * n);
+                    let (rk, ri) = (&above[k * n..(k + 1) * n], &mut from_i[..n]);
                     for c in k + 1..=last_col {
-                        a[(i, c)] -= l * a[(k, c)];
+                        ri[c] -= l * rk[c];
                     }
                 }
             }
         }
         Some(Factor::Band(BandLu {
             a,
+            n,
             order,
             pivots,
             lower,
@@ -1103,20 +1105,21 @@ impl Factor {
         };
         let n = b.len();
         let a = &f.a;
+        debug_assert_eq!(n, f.n);
         let mut y = DVector::from_iterator(n, f.order.iter().map(|&i| b[i]));
         for k in 0..n {
             y.swap_rows(k, f.pivots[k]);
             let yk = y[k];
             for i in k + 1..=(k + f.lower).min(n - 1) {
-                y[i] -= a[(i, k)] * yk;
+                y[i] -= a[i * n + k] * yk;
             }
         }
         for k in (0..n).rev() {
             let mut v = y[k];
             for c in k + 1..=(k + f.upper).min(n - 1) {
-                v -= a[(k, c)] * y[c];
+                v -= a[k * n + c] * y[c];
             }
-            y[k] = v / a[(k, k)];
+            y[k] = v / a[k * n + k];
         }
         Some(y)
     }
@@ -1722,6 +1725,37 @@ mod tests {
             }
         }
         assert!(worst < 5e-16, "largest difference {worst:e}");
+    }
+
+    /// The band LU (rows reordered by their first non-zero column, partial pivoting within the band) solves a
+    /// shooting-shaped system as nalgebra's dense LU does, and a zero pivot column is singular.
+    #[test]
+    fn band_lu_solves_as_the_dense_lu_does() {
+        let n = 24;
+        // blocks of 4 rows coupling node k with node k + 1 (as a walk's segments do), rows shuffled
+        let mut j = DMatrix::<f64>::zeros(n, n);
+        for r in 0..n {
+            let k = r / 4;
+            for c in 4 * k..(4 * k + 8).min(n) {
+                j[(r, c)] =
+                    ((r * 7 + c * 13) % 17) as f64 / 4.0 - 2.0 + if r == c { 5.0 } else { 0.0 };
+            }
+        }
+        let shuffled = DMatrix::from_fn(n, n, |r, c| j[((r * 5) % n, c)]);
+        let b = DVector::from_fn(n, |i, _| (i as f64 * 0.37).sin());
+        let f = Factor::new(shuffled.clone()).expect("regular");
+        assert!(matches!(f, Factor::Band(_)));
+        let x = f.solve(&b).unwrap();
+        let x_dense = shuffled.clone().lu().solve(&b).unwrap();
+        assert!(
+            (&x - &x_dense).norm() <= 1e-12 * x_dense.norm(),
+            "{}",
+            (&x - &x_dense).norm()
+        );
+        assert!((&shuffled * &x - &b).norm() <= 1e-12);
+        let mut singular = j;
+        singular.column_mut(3).fill(0.0);
+        assert!(Factor::new(singular).is_none());
     }
 
     #[test]
