@@ -60,8 +60,11 @@ impl<T: Copy> Pool<T> {
     }
 
     /// The smallest kept buffer with room for `capacity` elements (its old contents in place), else a new
-    /// empty one with that room.
+    /// empty one with that room (none taken for no room).
     fn take_with_capacity(&self, capacity: usize) -> Vec<T> {
+        if capacity == 0 {
+            return Vec::new();
+        }
         if let Ok(mut free) = self.free.try_lock() {
             let best = (0..free.len())
                 .filter(|&i| free[i].capacity() >= capacity)
