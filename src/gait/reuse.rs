@@ -22,8 +22,10 @@ use std::sync::Mutex;
 /// Most buffers a pool keeps.
 pub const MAX_KEPT: usize = 8;
 
-/// Most bytes a pool keeps in all (its buffers' capacities).
-pub const MAX_KEPT_BYTES: usize = 64 << 20;
+/// Most bytes a pool keeps in all (its buffers' capacities): the solve has six pools, so at most 192 MB stay
+/// with the process; BipedGait's default walk keeps about 4 MB. A longer walk's larger buffers (a 60 s walk at
+/// 1 ms has 48 MB of trunk points) are freed as before.
+pub const MAX_KEPT_BYTES: usize = 32 << 20;
 
 /// Buffers of `T` kept between solves (see the module's documentation). `T: Copy`: a kept buffer holds plain
 /// values and nothing to release.
