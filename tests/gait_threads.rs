@@ -18,14 +18,13 @@ fn fingerprint(robot: &BipedRobot, plan: &GaitPlan, dt: f64) -> (String, usize) 
     (s, r.samples.len())
 }
 
-#[test]
-fn a_cycle_and_a_walk_are_the_same_on_one_two_and_three_threads() {
-    let robot = BipedRobot::default_robot();
+/// One cycle of experiment 2, and a walk of three of its steps from standing to standing (0.4 s each side).
+fn cycle_and_walk(robot: &BipedRobot) -> (GaitPlan, GaitPlan) {
     let e = experiment(2).unwrap();
-    let cyclic = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).unwrap();
+    let cyclic = GaitPlan::cyclic(robot, &e.params, 1, ZmpDesign::default()).unwrap();
     let steps = step_pattern(&e.params, robot.geometry.hip_width, 3);
     let walk = GaitPlan::sequence(
-        &robot,
+        robot,
         &e.params,
         &steps,
         Side::Left,
@@ -33,6 +32,13 @@ fn a_cycle_and_a_walk_are_the_same_on_one_two_and_three_threads() {
         ZmpDesign::default(),
     )
     .unwrap();
+    (cyclic, walk)
+}
+
+#[test]
+fn a_cycle_and_a_walk_are_the_same_on_one_two_and_three_threads() {
+    let robot = BipedRobot::default_robot();
+    let (cyclic, walk) = cycle_and_walk(&robot);
     // 1 ms keeps stages 1-2 of the samples for stage 4; 0.1 ms (over 10,000 samples) computes them again there
     for (plan, dt) in [(&cyclic, 1e-3), (&walk, 1e-3), (&cyclic, 1e-4)] {
         par::set_threads(1);
@@ -87,23 +93,12 @@ fn a_solved_walk_is_the_same_on_one_and_two_threads() {
 fn a_solve_on_the_buffers_of_other_solves_gives_the_same_results() {
     use biped_cosim::gait::release_buffers;
     let robot = BipedRobot::default_robot();
-    let e = experiment(2).unwrap();
-    let cyclic = GaitPlan::cyclic(&robot, &e.params, 1, ZmpDesign::default()).unwrap();
+    let (cyclic, walk) = cycle_and_walk(&robot);
     // as many samples, other values: shorter steps, a lower hip
-    let mut shorter = e.params;
+    let mut shorter = experiment(2).unwrap().params;
     shorter.s_x *= 0.8;
     shorter.h_h -= 0.02;
     let other = GaitPlan::cyclic(&robot, &shorter, 1, ZmpDesign::default()).unwrap();
-    let steps = step_pattern(&e.params, robot.geometry.hip_width, 3);
-    let walk = GaitPlan::sequence(
-        &robot,
-        &e.params,
-        &steps,
-        Side::Left,
-        0.4,
-        ZmpDesign::default(),
-    )
-    .unwrap();
     for threads in [1, 2] {
         par::set_threads(threads);
         release_buffers();
