@@ -556,17 +556,14 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
     const KEEP_SAMPLES: usize = 10_000;
     error::check_positive("dt", dt, 0.1)?;
     let keep = ((plan.duration() / dt).round() as usize).max(2) < KEEP_SAMPLES;
-    let TrunkSolved {
-        h,
-        gravity,
-        sol,
-        grid,
-        runs,
-    } = solve_stages_1_to_3(robot, &plan, dt, keep)?;
+    let solved = solve_stages_1_to_3(robot, &plan, dt, keep)?;
+    let (h, gravity, sol) = (solved.h, solved.gravity, &solved.sol);
     // stage 4, over threads in the runs of samples stages 1–2 kept (or in even runs, computing those again)
     let runs: Vec<(std::ops::Range<usize>, Option<&[Known]>)> = if keep {
-        runs.into_iter()
-            .map(|r| (r.clone(), Some(&grid[r])))
+        solved
+            .runs
+            .iter()
+            .map(|r| (r.clone(), Some(&solved.grid[r.clone()])))
             .collect()
     } else {
         par::split(sol.states.len(), par::threads(), MIN_POINTS_PER_THREAD)
@@ -626,9 +623,8 @@ pub fn simulate(robot: &BipedRobot, plan: GaitPlan, dt: f64) -> Result<GaitResul
         samples.extend_from_slice(&part);
         PARTS.give(part);
     }
-    KEPT.give(grid);
     let (trunk_residual, trunk_iterations) = (sol.boundary_residual, sol.iterations);
-    sol.recycle();
+    solved.recycle();
     Ok(GaitResult {
         plan,
         gravity,

@@ -693,8 +693,8 @@ struct Shooting<'a> {
     /// The sample grid's points.
     frames: &'a Frames,
     h: f64,
-    /// A grid of whole samples: its sample indices, and its step lengths (s); `None`: the sample grid itself.
-    on: Option<(&'a [usize], Vec<f64>)>,
+    /// A grid of whole samples, its sample indices; `None`: the sample grid itself.
+    on: Option<&'a [usize]>,
     starts: &'a [usize],
     ends: Vec<usize>,
     n: usize,
@@ -746,10 +746,10 @@ impl Shooting<'_> {
                 Some(rec),
             ),
             // step i from sample grid[i] to grid[i + 1], its middle at half-sample grid[i] + grid[i + 1]
-            Some((grid, hs)) => flow_with(
+            Some(grid) => flow_with(
                 &self.model,
                 self.frames,
-                |i| hs[i],
+                |i| (grid[i + 1] - grid[i]) as f64 * self.h,
                 |j| grid[j / 2] + grid[j.div_ceil(2)],
                 i0,
                 i1,
@@ -1008,10 +1008,8 @@ enum Factor {
 
 /// A band LU: the row-ordered matrix with L's multipliers below the diagonal and U on and above it.
 struct BandLu {
-    /// L and U, row by row (row p at p·n; on a buffer of [`MATRICES`]).
+    /// L and U, row by row (row p at p·n for order n; on a buffer of [`MATRICES`]).
     a: Vec<f64>,
-    /// Order of the matrix.
-    n: usize,
     /// Row p of the band matrix is row `order[p]` of the Jacobian.
     order: Vec<usize>,
     /// Row exchanged with row k at elimination step k.
@@ -1089,7 +1087,6 @@ impl Factor {
         }
         Some(Factor::Band(BandLu {
             a,
-            n,
             order,
             pivots,
             lower,
@@ -1105,7 +1102,7 @@ impl Factor {
         };
         let n = b.len();
         let a = &f.a;
-        debug_assert_eq!(n, f.n);
+        debug_assert_eq!(a.len(), n * n);
         let mut y = DVector::from_iterator(n, f.order.iter().map(|&i| b[i]));
         for k in 0..n {
             y.swap_rows(k, f.pivots[k]);
@@ -1148,8 +1145,7 @@ impl Shooting<'_> {
         boundary: TrunkBoundary,
     ) -> Shooting<'a> {
         let mut sh = Shooting::new(model.clone(), frames, h, starts, grid.len() - 1, boundary);
-        let steps = grid.windows(2).map(|w| (w[1] - w[0]) as f64 * h).collect();
-        sh.on = Some((grid, steps));
+        sh.on = Some(grid);
         sh
     }
 
@@ -1433,12 +1429,14 @@ pub(crate) fn solve_bvp_on(
     // residual it would leave the sample grid is predicted above MEDIUM_ABOVE
     let medium_at = coarse
         .as_ref()
-        .filter(|c| {
-            predicted_residual(&model, &frames, h, seg_starts, n, &kinks, boundary, &c.x)
-                > MEDIUM_ABOVE
-        })
         .map(|_| coarse_grid(seg_starts, n, &kinks, MEDIUM_STEP))
-        .filter(|(grid, _)| 3 * (grid.len() - 1) <= 2 * n);
+        .filter(|(grid, _)| 3 * (grid.len() - 1) <= 2 * n)
+        .filter(|_| {
+            coarse.as_ref().is_some_and(|c| {
+                predicted_residual(&model, &frames, h, seg_starts, n, &kinks, boundary, &c.x)
+                    > MEDIUM_ABOVE
+            })
+        });
     let medium = coarse
         .as_ref()
         .zip(medium_at.as_ref())
